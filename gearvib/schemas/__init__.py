@@ -1,0 +1,1 @@
+"""Pydantic schemas shared by the API, CLI, runners, tasks and solver."""

@@ -1,0 +1,1 @@
+"""The solver core: pure numerical code (numpy, scipy, numba), no service imports."""
