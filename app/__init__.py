@@ -1,0 +1,1 @@
+"""The gearvib HTTP service: REST API under /api/v1 and the browser dashboard."""

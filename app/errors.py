@@ -1,0 +1,44 @@
+"""One error shape for every failure: ``{"detail": [{"loc", "msg", "type"}]}``."""
+
+from fastapi import FastAPI, Request
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import JSONResponse
+from starlette.exceptions import HTTPException
+
+from gearvib.jobs.input_errors import without_union_tag
+from gearvib.jobs.submission import InputErrors
+
+
+def error_response(status: int, loc: list[str | int], msg: str, kind: str) -> JSONResponse:
+    """A single-entry error document."""
+    return JSONResponse({"detail": [{"loc": loc, "msg": msg, "type": kind}]}, status_code=status)
+
+
+def not_found(what: str, ident: str) -> HTTPException:
+    """A 404 naming the missing resource."""
+    return HTTPException(404, detail=f"{what} {ident!r} not found")
+
+
+def install_error_handlers(app: FastAPI) -> None:
+    """Route validation, rule and HTTP errors into the shared shape."""
+
+    @app.exception_handler(RequestValidationError)
+    async def _validation(request: Request, error: RequestValidationError) -> JSONResponse:
+        entries = [
+            {"loc": without_union_tag(entry["loc"]), "msg": entry["msg"], "type": entry["type"]}
+            for entry in error.errors()
+        ]
+        return JSONResponse({"detail": entries}, status_code=422)
+
+    @app.exception_handler(InputErrors)
+    async def _rules(request: Request, error: InputErrors) -> JSONResponse:
+        entries = [{**entry, "loc": ["body", *entry["loc"]]} for entry in error.errors]
+        return JSONResponse({"detail": entries}, status_code=422)
+
+    @app.exception_handler(HTTPException)
+    async def _http(request: Request, error: HTTPException) -> JSONResponse:
+        kinds = {404: "not_found", 405: "method_not_allowed", 409: "conflict", 413: "too_large"}
+        return error_response(
+            error.status_code, ["path" if error.status_code == 404 else "request"],
+            str(error.detail), kinds.get(error.status_code, "http_error"),
+        )

@@ -1,0 +1,73 @@
+"""The FastAPI application: API under /api/v1, dashboard at /."""
+
+from collections.abc import AsyncIterator
+from contextlib import asynccontextmanager
+from pathlib import Path
+
+from fastapi import FastAPI
+from fastapi.responses import FileResponse
+from fastapi.staticfiles import StaticFiles
+
+from app.body_limit import BodySizeLimit
+from app.errors import install_error_handlers
+from app.openapi import install_openapi
+from app.routes import analyses, designs, health, jobs
+from gearvib import __version__
+from gearvib.config import Settings, get_settings
+from gearvib.jobs.local_runner import LocalRunner
+from gearvib.jobs.store import JobStore
+from gearvib.jobs.submission import Runner
+
+FRONTEND_DIR = Path(__file__).resolve().parent.parent / "frontend"
+API_PREFIX = "/api/v1"
+
+
+def _runner(settings: Settings, store: JobStore) -> Runner:
+    if settings.distributed:
+        from worker.runner import CeleryRunner
+
+        return CeleryRunner()
+    local = LocalRunner(store, settings.local_workers)
+    local.resume()
+    return local
+
+
+def create_app(settings: Settings | None = None) -> FastAPI:
+    """Build the service for ``settings`` (default: from the environment)."""
+    settings = settings or get_settings()
+
+    @asynccontextmanager
+    async def lifespan(app: FastAPI) -> AsyncIterator[None]:
+        app.state.store = JobStore(settings.job_store_url)
+        app.state.runner = _runner(settings, app.state.store)
+        yield
+        shutdown = getattr(app.state.runner, "shutdown", None)
+        if shutdown is not None:
+            shutdown()
+
+    app = FastAPI(
+        title="gearvib",
+        version=__version__,
+        description="Three-dimensional nonlinear dynamics of gear pairs and planetary gears.",
+        lifespan=lifespan,
+    )
+    install_error_handlers(app)
+    for router in (designs.router, jobs.router, analyses.router, health.router):
+        app.include_router(router, prefix=API_PREFIX)
+    app.include_router(health.router)
+    _mount_frontend(app)
+    install_openapi(app)
+    app.add_middleware(BodySizeLimit, max_bytes=settings.max_body_bytes)
+    return app
+
+
+def _mount_frontend(app: FastAPI) -> None:
+    import plotly
+
+    plotly_js = Path(plotly.__file__).parent / "package_data" / "plotly.min.js"
+
+    @app.get("/vendor/plotly.min.js", include_in_schema=False)
+    def plotly_bundle() -> FileResponse:
+        return FileResponse(plotly_js, media_type="text/javascript")
+
+    app.mount("/", StaticFiles(directory=FRONTEND_DIR, html=True), name="frontend")

@@ -1,0 +1,74 @@
+"""Jobs: submit, list, status, result, cancel."""
+
+from typing import Any
+
+from fastapi import APIRouter, HTTPException, Response
+
+from app.deps import RunnerDep, StoreDep
+from app.errors import not_found
+from gearvib.jobs.spec import JobSpec
+from gearvib.jobs.status import JobStatus
+from gearvib.jobs.submission import UnknownDesign, submit_job
+
+router = APIRouter(prefix="/jobs", tags=["jobs"])
+
+
+@router.post("", status_code=202, response_model=JobStatus)
+def create_job(spec: JobSpec, store: StoreDep, runner: RunnerDep, response: Response) -> JobStatus:
+    """Queue a job (202). An identical earlier job (same analysis, design, options and solver
+    version) is returned instead with 200, unless ``"force": true``."""
+    try:
+        job, created = submit_job(store, runner, spec.spec)
+    except UnknownDesign as missing:
+        raise not_found("design", str(missing)) from missing
+    response.status_code = 202 if created else 200
+    response.headers["Location"] = f"/api/v1/jobs/{job.id}"
+    return job.to_status()
+
+
+@router.get("", response_model=list[JobStatus])
+def list_jobs(store: StoreDep, limit: int = 200) -> list[JobStatus]:
+    """The newest jobs first."""
+    return [job.to_status() for job in store.list_jobs(limit)]
+
+
+@router.get("/{job_id}", response_model=JobStatus)
+def get_job(job_id: str, store: StoreDep) -> JobStatus:
+    """Status, progress 0..1, message and timestamps of one job."""
+    job = store.get_job(job_id)
+    if job is None:
+        raise not_found("job", job_id)
+    return job.to_status()
+
+
+@router.get("/{job_id}/spec")
+def get_job_spec(job_id: str, store: StoreDep) -> dict[str, Any]:
+    """The job spec as run, with its design resolved."""
+    job = store.get_job(job_id)
+    if job is None:
+        raise not_found("job", job_id)
+    return job.spec
+
+
+@router.get(
+    "/{job_id}/result",
+    responses={200: {"description": "The result of the job's analysis (see the *Result schemas)."}},
+)
+def get_job_result(job_id: str, store: StoreDep) -> dict[str, Any]:
+    """The result of a succeeded job; 409 while it has not succeeded."""
+    job = store.get_job(job_id)
+    if job is None:
+        raise not_found("job", job_id)
+    result = store.job_result(job_id) if job.status == "succeeded" else None
+    if result is None:
+        raise HTTPException(409, detail=f"job {job_id} is {job.public_status}, it has no result")
+    return result
+
+
+@router.post("/{job_id}/cancel", response_model=JobStatus)
+def cancel_job(job_id: str, store: StoreDep) -> JobStatus:
+    """Cancel a job; running chunks stop at their next progress report."""
+    job = store.cancel_job(job_id)
+    if job is None:
+        raise not_found("job", job_id)
+    return job.to_status()

@@ -1,0 +1,74 @@
+"""Analysis ``geometry``: derived geometry of a gear pair (and, later analyses build on it)."""
+
+from math import degrees
+
+from gearvib.analyses.base import InputRuleError, Progress, whole_analysis
+from gearvib.schemas.gear_pair import GearPairDesign
+from gearvib.schemas.geometry_analysis import GeometryOptions, PairGeometryResult
+from gearvib.solver.involute import meshing_violations, pair_geometry
+
+MM_PER_M = 1e3
+
+
+def check_pair(design: GearPairDesign, options: object = None) -> None:
+    """Reject a pair whose geometry is inconsistent or that does not mesh."""
+    try:
+        geometry = pair_geometry(design)
+    except ValueError as error:
+        raise InputRuleError(("design", "center_distance_mm"), str(error)) from error
+    problems = meshing_violations(geometry)
+    if problems:
+        loc, message = problems[0]
+        raise InputRuleError(("design", *loc), message)
+
+
+def pair_geometry_result(design: GearPairDesign) -> PairGeometryResult:
+    """The derived geometry of ``design`` in the units of the result schema."""
+    g = pair_geometry(design)
+    sap_p = g.start_of_active_profile_diameter_pinion_m()
+    sap_g = g.start_of_active_profile_diameter_gear_m()
+    return PairGeometryResult(
+        gear_ratio=g.gear_ratio,
+        base_radius_pinion_mm=g.base_radius_pinion_m * MM_PER_M,
+        base_radius_gear_mm=g.base_radius_gear_m * MM_PER_M,
+        reference_radius_pinion_mm=g.reference_radius_pinion_m * MM_PER_M,
+        reference_radius_gear_mm=g.reference_radius_gear_m * MM_PER_M,
+        operating_pressure_angle_deg=degrees(g.operating_pressure_angle_rad),
+        reference_pressure_angle_deg=degrees(g.reference_pressure_angle_rad),
+        base_helix_angle_deg=degrees(g.base_helix_angle_rad),
+        reference_helix_angle_deg=degrees(g.reference_helix_angle_rad),
+        base_pitch_mm=g.base_pitch_m * MM_PER_M,
+        line_of_action_length_mm=g.line_of_action_length_m * MM_PER_M,
+        contact_start_mm=g.contact_start_m * MM_PER_M,
+        contact_end_mm=g.contact_end_m * MM_PER_M,
+        path_of_contact_mm=g.path_of_contact_m * MM_PER_M,
+        contact_ratio_transverse=g.contact_ratio_transverse,
+        contact_ratio_overlap=g.contact_ratio_overlap,
+        contact_ratio_total=g.contact_ratio_transverse + g.contact_ratio_overlap,
+        tip_roll_angle_pinion_deg=degrees(g.roll_angle_pinion(g.contact_end_m)),
+        tip_roll_angle_gear_deg=degrees(g.roll_angle_gear(g.contact_start_m)),
+        start_of_active_profile_diameter_pinion_mm=sap_p * MM_PER_M,
+        start_of_active_profile_diameter_gear_mm=sap_g * MM_PER_M,
+        start_of_active_profile_roll_angle_pinion_deg=degrees(g.roll_angle_pinion(g.contact_start_m)),
+        start_of_active_profile_roll_angle_gear_deg=degrees(g.roll_angle_gear(g.contact_end_m)),
+        form_diameter_pinion_mm=2 * g.form_radius_pinion_m * MM_PER_M,
+        form_diameter_gear_mm=2 * g.form_radius_gear_m * MM_PER_M,
+    )
+
+
+def run_geometry(design: GearPairDesign, options: GeometryOptions, progress: Progress) -> PairGeometryResult:
+    """The ``geometry`` analysis of a gear pair."""
+    return pair_geometry_result(design)
+
+
+ANALYSES = [
+    whole_analysis(
+        name="geometry",
+        summary="Derived geometry: base radii, pressure angles, base pitch, path of contact, contact ratios, form diameters.",
+        design_type=GearPairDesign,
+        options_model=GeometryOptions,
+        result_model=PairGeometryResult,
+        run=run_geometry,
+        check=check_pair,
+    )
+]

@@ -1,0 +1,52 @@
+"""Settings read from the environment (prefix ``GEARVIB_``); one place for every default."""
+
+import os
+from functools import lru_cache
+from pathlib import Path
+
+from pydantic import Field
+from pydantic_settings import BaseSettings, SettingsConfigDict
+
+
+def default_data_dir() -> Path:
+    """``$XDG_DATA_HOME/gearvib``, else ``~/.local/share/gearvib``."""
+    base = os.environ.get("XDG_DATA_HOME") or str(Path.home() / ".local" / "share")
+    return Path(base) / "gearvib"
+
+
+class Settings(BaseSettings):
+    """Service settings.
+
+    With no ``broker_url`` jobs run in a local process pool and the job store is SQLite in
+    ``data_dir``; with a broker URL they run on Celery workers and ``database_url`` should point
+    at a store every machine reaches (PostgreSQL).
+    """
+
+    model_config = SettingsConfigDict(env_prefix="GEARVIB_", extra="ignore")
+
+    data_dir: Path = Field(default_factory=default_data_dir)
+    database_url: str | None = None
+    broker_url: str | None = None
+    local_workers: int = Field(default_factory=lambda: os.cpu_count() or 1, ge=1)
+    max_body_bytes: int = Field(default=5_000_000, ge=1024)
+    task_soft_time_limit_s: int = Field(default=3600, ge=1)
+    task_hard_time_limit_s: int = Field(default=3900, ge=1)
+    progress_interval_s: float = Field(default=0.25, gt=0)
+
+    @property
+    def job_store_url(self) -> str:
+        """The SQLAlchemy URL of the job store."""
+        if self.database_url:
+            return self.database_url
+        return f"sqlite:///{self.data_dir / 'gearvib.sqlite3'}"
+
+    @property
+    def distributed(self) -> bool:
+        """True when jobs go to Celery workers."""
+        return bool(self.broker_url)
+
+
+@lru_cache(maxsize=1)
+def get_settings() -> Settings:
+    """The process-wide settings, read once from the environment."""
+    return Settings()

@@ -1,0 +1,1 @@
+"""The job pipeline: spec, store, execution and runners (local process pool or Celery)."""

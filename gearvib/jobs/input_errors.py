@@ -1,0 +1,44 @@
+"""One error shape for bad input: ``[{"loc": [...], "msg": str, "type": str}]``."""
+
+from typing import Any
+
+from pydantic import ValidationError
+
+from gearvib.analyses import REGISTRY
+from gearvib.analyses.base import InputRuleError
+
+ErrorList = list[dict[str, Any]]
+
+
+def without_union_tag(loc: tuple[Any, ...] | list[Any]) -> list[Any]:
+    """``loc`` without the analysis tag pydantic inserts for the job-spec union.
+
+    ``("body", "mesh", "design", "torque_Nm")`` becomes ``["body", "design", "torque_Nm"]``.
+    """
+    parts = list(loc)
+    start = 1 if parts[:1] == ["body"] else 0
+    if len(parts) > start + 1 and parts[start] in REGISTRY:
+        del parts[start]
+    return parts
+
+
+def validation_errors(error: ValidationError, prefix: tuple[str | int, ...] = ()) -> ErrorList:
+    """The entries of a pydantic ValidationError, with ``prefix`` before each location."""
+    return [
+        {"loc": [*prefix, *without_union_tag(entry["loc"])], "msg": entry["msg"], "type": entry["type"]}
+        for entry in error.errors(include_url=False, include_context=False, include_input=False)
+    ]
+
+
+def rule_errors(error: InputRuleError, prefix: tuple[str | int, ...] = ()) -> ErrorList:
+    """The entry of an InputRuleError."""
+    return [{"loc": [*prefix, *error.loc], "msg": error.msg, "type": "value_error.rule"}]
+
+
+def one_line(errors: ErrorList) -> str:
+    """All entries on one line: ``loc.path: message (type); ...``."""
+    parts = []
+    for entry in errors:
+        where = ".".join(str(part) for part in entry["loc"]) or "input"
+        parts.append(f"{where}: {entry['msg']} ({entry['type']})")
+    return "; ".join(parts)

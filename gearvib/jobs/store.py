@@ -1,0 +1,344 @@
+"""The job store: designs, jobs and their chunks in SQLite (embedded) or PostgreSQL (distributed).
+
+Job state lives here, not in a broker's expiring result backend. Every writer may be a different
+process or machine; the only cross-process decision — who assembles a finished job — is taken by
+one conditional UPDATE (:meth:`JobStore.claim_assembly`).
+"""
+
+import json
+import uuid
+from dataclasses import dataclass
+from datetime import UTC, datetime
+from pathlib import Path
+from typing import Any
+
+from sqlalchemy import (
+    JSON,
+    Boolean,
+    Column,
+    DateTime,
+    Float,
+    Integer,
+    MetaData,
+    String,
+    Table,
+    Text,
+    create_engine,
+    event,
+    func,
+    select,
+    update,
+)
+from sqlalchemy.engine import Engine
+from sqlalchemy.pool import NullPool
+
+from gearvib.jobs.status import TERMINAL, JobRecord
+
+metadata = MetaData()
+
+designs = Table(
+    "designs",
+    metadata,
+    Column("id", String(32), primary_key=True),
+    Column("name", String(200), nullable=False),
+    Column("kind", String(40), nullable=False),
+    Column("body", JSON, nullable=False),
+    Column("created_at", DateTime(timezone=True), nullable=False),
+    Column("updated_at", DateTime(timezone=True), nullable=False),
+)
+
+jobs = Table(
+    "jobs",
+    metadata,
+    Column("id", String(32), primary_key=True),
+    Column("spec_hash", String(64), nullable=False, index=True),
+    Column("analysis", String(60), nullable=False),
+    Column("spec", JSON, nullable=False),
+    Column("status", String(16), nullable=False),
+    Column("message", Text, nullable=False, default=""),
+    Column("error", Text),
+    Column("chunk_count", Integer, nullable=False),
+    Column("cancel_requested", Boolean, nullable=False, default=False),
+    Column("result", Text),
+    Column("created_at", DateTime(timezone=True), nullable=False),
+    Column("started_at", DateTime(timezone=True)),
+    Column("finished_at", DateTime(timezone=True)),
+)
+
+chunks = Table(
+    "chunks",
+    metadata,
+    Column("job_id", String(32), primary_key=True),
+    Column("idx", Integer, primary_key=True),
+    Column("descriptor", JSON, nullable=False),
+    Column("status", String(16), nullable=False),
+    Column("progress", Float, nullable=False, default=0.0),
+    Column("message", Text, nullable=False, default=""),
+    Column("result", Text),
+)
+
+
+def _now() -> datetime:
+    return datetime.now(UTC)
+
+
+def _new_id() -> str:
+    return uuid.uuid4().hex
+
+
+def make_engine(url: str) -> Engine:
+    """An engine for ``url``; SQLite gets WAL, a busy timeout and no cross-process pooling."""
+    if not url.startswith("sqlite"):
+        return create_engine(url, pool_pre_ping=True, future=True)
+    path = url.split("///", 1)[-1]
+    if path and path != ":memory:":
+        Path(path).parent.mkdir(parents=True, exist_ok=True)
+    engine = create_engine(url, poolclass=NullPool, connect_args={"timeout": 30}, future=True)
+
+    @event.listens_for(engine, "connect")
+    def _sqlite_pragmas(connection: Any, _record: Any) -> None:
+        cursor = connection.cursor()
+        cursor.execute("PRAGMA journal_mode=WAL")
+        cursor.execute("PRAGMA busy_timeout=30000")
+        cursor.close()
+
+    return engine
+
+
+@dataclass
+class DesignRecord:
+    """A stored design."""
+
+    id: str
+    name: str
+    kind: str
+    body: dict[str, Any]
+    created_at: datetime
+    updated_at: datetime
+
+
+class JobStore:
+    """Designs, jobs and chunks behind one SQLAlchemy engine."""
+
+    def __init__(self, url: str) -> None:
+        self.url = url
+        self.engine = make_engine(url)
+        metadata.create_all(self.engine)
+
+    def ping(self) -> bool:
+        """True when the store answers a query."""
+        with self.engine.connect() as connection:
+            return connection.execute(select(1)).scalar() == 1
+
+    # designs -------------------------------------------------------------------------------
+    def create_design(self, body: dict[str, Any]) -> DesignRecord:
+        """Store a validated design document."""
+        now = _now()
+        record = DesignRecord(_new_id(), body.get("name", ""), body["kind"], body, now, now)
+        with self.engine.begin() as connection:
+            connection.execute(designs.insert().values(**record.__dict__))
+        return record
+
+    def list_designs(self) -> list[DesignRecord]:
+        """All designs, newest first."""
+        with self.engine.connect() as connection:
+            rows = connection.execute(select(designs).order_by(designs.c.created_at.desc()))
+            return [DesignRecord(**row._mapping) for row in rows]
+
+    def get_design(self, design_id: str) -> DesignRecord | None:
+        """The design ``design_id`` or None."""
+        with self.engine.connect() as connection:
+            row = connection.execute(select(designs).where(designs.c.id == design_id)).first()
+        return DesignRecord(**row._mapping) if row else None
+
+    def replace_design(self, design_id: str, body: dict[str, Any]) -> DesignRecord | None:
+        """Replace the body of ``design_id``; None when it does not exist."""
+        values = {"body": body, "name": body.get("name", ""), "kind": body["kind"], "updated_at": _now()}
+        with self.engine.begin() as connection:
+            changed = connection.execute(
+                update(designs).where(designs.c.id == design_id).values(**values)
+            ).rowcount
+        return self.get_design(design_id) if changed else None
+
+    def delete_design(self, design_id: str) -> bool:
+        """Delete ``design_id``; False when it does not exist."""
+        with self.engine.begin() as connection:
+            return bool(connection.execute(designs.delete().where(designs.c.id == design_id)).rowcount)
+
+    # jobs ----------------------------------------------------------------------------------
+    def create_job(
+        self, analysis: str, spec: dict[str, Any], digest: str, descriptors: list[dict[str, Any]]
+    ) -> JobRecord:
+        """Store a queued job and its chunk descriptors."""
+        job_id = _new_id()
+        with self.engine.begin() as connection:
+            connection.execute(
+                jobs.insert().values(
+                    id=job_id, spec_hash=digest, analysis=analysis, spec=spec, status="queued",
+                    message="queued", chunk_count=len(descriptors), cancel_requested=False,
+                    created_at=_now(),
+                )
+            )
+            connection.execute(
+                chunks.insert(),
+                [
+                    {"job_id": job_id, "idx": i, "descriptor": d, "status": "queued", "progress": 0.0, "message": ""}
+                    for i, d in enumerate(descriptors)
+                ],
+            )
+        record = self.get_job(job_id)
+        assert record is not None
+        return record
+
+    def find_job(self, digest: str) -> JobRecord | None:
+        """The newest job with this spec hash that has not failed or been cancelled."""
+        with self.engine.connect() as connection:
+            row = connection.execute(
+                select(jobs.c.id)
+                .where(jobs.c.spec_hash == digest, jobs.c.status.not_in(["failed", "cancelled"]))
+                .order_by(jobs.c.created_at.desc())
+            ).first()
+        return self.get_job(row.id) if row else None
+
+    def get_job(self, job_id: str) -> JobRecord | None:
+        """The job ``job_id`` with its aggregated progress, or None."""
+        with self.engine.connect() as connection:
+            row = connection.execute(select(jobs).where(jobs.c.id == job_id)).first()
+            if row is None:
+                return None
+            progress = connection.execute(
+                select(func.coalesce(func.sum(chunks.c.progress), 0.0)).where(chunks.c.job_id == job_id)
+            ).scalar_one()
+        return JobRecord.from_row(row._mapping, float(progress))
+
+    def list_jobs(self, limit: int = 200) -> list[JobRecord]:
+        """The newest jobs first."""
+        with self.engine.connect() as connection:
+            ids = connection.execute(
+                select(jobs.c.id).order_by(jobs.c.created_at.desc()).limit(limit)
+            ).scalars()
+            job_ids = list(ids)
+        return [record for job_id in job_ids if (record := self.get_job(job_id)) is not None]
+
+    def job_result(self, job_id: str) -> dict[str, Any] | None:
+        """The result document of a succeeded job."""
+        with self.engine.connect() as connection:
+            text = connection.execute(select(jobs.c.result).where(jobs.c.id == job_id)).scalar()
+        return json.loads(text) if text else None
+
+    def chunk_descriptor(self, job_id: str, idx: int) -> dict[str, Any]:
+        """What chunk ``idx`` of ``job_id`` computes."""
+        with self.engine.connect() as connection:
+            return connection.execute(  # type: ignore[no-any-return]
+                select(chunks.c.descriptor).where(chunks.c.job_id == job_id, chunks.c.idx == idx)
+            ).scalar_one()
+
+    def pending_chunks(self, job_id: str) -> list[int]:
+        """Indices of the chunks of ``job_id`` that have not finished."""
+        with self.engine.connect() as connection:
+            rows = connection.execute(
+                select(chunks.c.idx).where(chunks.c.job_id == job_id, chunks.c.status != "done")
+            )
+            return [row.idx for row in rows]
+
+    def unfinished_jobs(self) -> list[str]:
+        """Ids of queued or running jobs (to resume after a restart of the embedded service)."""
+        with self.engine.connect() as connection:
+            rows = connection.execute(select(jobs.c.id).where(jobs.c.status.in_(["queued", "running"])))
+            return [row.id for row in rows]
+
+    # chunk life cycle ----------------------------------------------------------------------
+    def start_chunk(self, job_id: str, idx: int) -> None:
+        """Mark a chunk running (and its job, the first time)."""
+        with self.engine.begin() as connection:
+            connection.execute(
+                update(chunks).where(chunks.c.job_id == job_id, chunks.c.idx == idx, chunks.c.status != "done")
+                .values(status="running")
+            )
+            connection.execute(
+                update(jobs).where(jobs.c.id == job_id, jobs.c.status == "queued")
+                .values(status="running", started_at=_now(), message="running")
+            )
+
+    def report_progress(self, job_id: str, idx: int, fraction: float, message: str) -> bool:
+        """Record a chunk's progress; returns True when the job has been cancelled."""
+        share = min(max(fraction, 0.0), 1.0) / self._chunk_count(job_id)
+        with self.engine.begin() as connection:
+            connection.execute(
+                update(chunks).where(chunks.c.job_id == job_id, chunks.c.idx == idx, chunks.c.status != "done")
+                .values(progress=share, message=message)
+            )
+            if message:
+                connection.execute(update(jobs).where(jobs.c.id == job_id).values(message=message))
+            return bool(connection.execute(select(jobs.c.cancel_requested).where(jobs.c.id == job_id)).scalar())
+
+    def complete_chunk(self, job_id: str, idx: int, result: dict[str, Any]) -> bool:
+        """Store a chunk's result; True when every chunk of the job is now done."""
+        text = json.dumps(result, allow_nan=True)
+        share = 1.0 / self._chunk_count(job_id)
+        with self.engine.begin() as connection:
+            connection.execute(
+                update(chunks).where(chunks.c.job_id == job_id, chunks.c.idx == idx, chunks.c.status != "done")
+                .values(status="done", progress=share, result=text)
+            )
+            remaining = connection.execute(
+                select(func.count()).where(chunks.c.job_id == job_id, chunks.c.status != "done")
+            ).scalar_one()
+        return remaining == 0
+
+    def claim_assembly(self, job_id: str) -> bool:
+        """Atomically move a job from running to assembling; exactly one caller gets True."""
+        with self.engine.begin() as connection:
+            changed = connection.execute(
+                update(jobs).where(jobs.c.id == job_id, jobs.c.status.in_(["queued", "running"]))
+                .values(status="assembling", message="assembling")
+            ).rowcount
+        return changed == 1
+
+    def chunk_results(self, job_id: str) -> list[dict[str, Any]]:
+        """All chunk results of ``job_id`` in chunk order."""
+        with self.engine.connect() as connection:
+            rows = connection.execute(
+                select(chunks.c.result).where(chunks.c.job_id == job_id).order_by(chunks.c.idx)
+            )
+            return [json.loads(row.result) for row in rows]
+
+    def finish_job(self, job_id: str, result: dict[str, Any]) -> None:
+        """Store the assembled result and mark the job succeeded."""
+        with self.engine.begin() as connection:
+            connection.execute(
+                update(jobs).where(jobs.c.id == job_id).values(
+                    status="succeeded", result=json.dumps(result, allow_nan=True),
+                    message="done", finished_at=_now(),
+                )
+            )
+        self._drop_chunk_results(job_id)
+
+    def fail_job(self, job_id: str, error: str) -> None:
+        """Mark a job failed with ``error`` unless it already ended."""
+        self._end(job_id, "failed", error)
+
+    def cancel_job(self, job_id: str) -> JobRecord | None:
+        """Request cancellation; a job that has not ended is marked cancelled at once."""
+        with self.engine.begin() as connection:
+            connection.execute(update(jobs).where(jobs.c.id == job_id).values(cancel_requested=True))
+        self._end(job_id, "cancelled", None)
+        return self.get_job(job_id)
+
+    def _end(self, job_id: str, status: str, error: str | None) -> None:
+        with self.engine.begin() as connection:
+            connection.execute(
+                update(jobs).where(jobs.c.id == job_id, jobs.c.status.not_in(list(TERMINAL))).values(
+                    status=status, error=error, message=status if error is None else error,
+                    finished_at=_now(),
+                )
+            )
+
+    def _drop_chunk_results(self, job_id: str) -> None:
+        with self.engine.begin() as connection:
+            connection.execute(update(chunks).where(chunks.c.job_id == job_id).values(result=None))
+
+    def _chunk_count(self, job_id: str) -> int:
+        with self.engine.connect() as connection:
+            count = connection.execute(select(jobs.c.chunk_count).where(jobs.c.id == job_id)).scalar()
+        return max(int(count or 1), 1)

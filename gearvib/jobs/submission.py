@@ -1,0 +1,77 @@
+"""Turning a job spec into a stored job and handing its chunks to a runner."""
+
+from typing import Any, Protocol
+
+from pydantic import ValidationError
+
+from gearvib.analyses import REGISTRY
+from gearvib.analyses.base import InputRuleError
+from gearvib.jobs.input_errors import ErrorList, rule_errors, validation_errors
+from gearvib.jobs.spec import JobSpecBase, design_adapter, spec_hash, with_design
+from gearvib.jobs.status import JobRecord
+from gearvib.jobs.store import JobStore
+
+
+class Runner(Protocol):
+    """How chunks are carried to where they run (local pool or Celery)."""
+
+    name: str
+
+    def submit(self, job_id: str, chunk_indices: list[int]) -> None:
+        """Start the given chunks of a stored job."""
+
+    def health(self) -> dict[str, Any]:
+        """``{"mode": ..., "ok": bool, ...}``."""
+
+
+class InputErrors(ValueError):
+    """Bad input found after schema validation, in the shared error shape."""
+
+    def __init__(self, errors: ErrorList) -> None:
+        super().__init__(errors)
+        self.errors = errors
+
+
+class UnknownDesign(LookupError):
+    """A ``design_id`` that is not in the store."""
+
+
+def resolve_design(spec: JobSpecBase, store: JobStore | None) -> JobSpecBase:
+    """``spec`` with its ``design_id`` replaced by the stored design, validated for the analysis."""
+    if spec.design_id is None:
+        return spec
+    record = store.get_design(spec.design_id) if store is not None else None
+    if record is None:
+        raise UnknownDesign(spec.design_id)
+    try:
+        design = design_adapter(spec.analysis).validate_python(record.body)  # type: ignore[attr-defined]
+    except ValidationError as error:
+        raise InputErrors(validation_errors(error, ("design_id",))) from error
+    return with_design(spec, design)
+
+
+def check_rules(spec: JobSpecBase) -> None:
+    """Run the analysis's physical input rules; raises :class:`InputErrors`."""
+    analysis = REGISTRY[spec.analysis]  # type: ignore[attr-defined]
+    try:
+        analysis.check(spec.design, spec.options)  # type: ignore[attr-defined]
+    except InputRuleError as error:
+        raise InputErrors(rule_errors(error)) from error
+
+
+def submit_job(store: JobStore, runner: Runner, spec: JobSpecBase) -> tuple[JobRecord, bool]:
+    """Store and start a job; an identical earlier job is returned instead unless ``force``.
+
+    Returns ``(job, created)``.
+    """
+    spec = resolve_design(spec, store)
+    check_rules(spec)
+    digest = spec_hash(spec)
+    if not spec.force and (existing := store.find_job(digest)) is not None:
+        return existing, False
+    analysis = REGISTRY[spec.analysis]  # type: ignore[attr-defined]
+    descriptors = analysis.plan(spec.design, spec.options)  # type: ignore[attr-defined]
+    document = spec.model_dump(mode="json", exclude={"design_id", "force"})
+    job = store.create_job(spec.analysis, document, digest, descriptors)  # type: ignore[attr-defined]
+    runner.submit(job.id, list(range(len(descriptors))))
+    return job, True

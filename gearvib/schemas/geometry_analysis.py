@@ -1,0 +1,40 @@
+"""Options and results of the ``geometry`` analysis."""
+
+from pydantic import Field
+
+from gearvib.schemas.common import ResultSchema, Schema
+
+
+class GeometryOptions(Schema):
+    """The geometry analysis takes no options."""
+
+
+class PairGeometryResult(ResultSchema):
+    """Derived transverse geometry of a gear pair."""
+
+    kind: str = "gear-pair"
+    gear_ratio: float = Field(description="z_g / z_p.")
+    base_radius_pinion_mm: float
+    base_radius_gear_mm: float
+    reference_radius_pinion_mm: float
+    reference_radius_gear_mm: float
+    operating_pressure_angle_deg: float = Field(description="Transverse operating pressure angle Φ.")
+    reference_pressure_angle_deg: float = Field(description="Transverse reference pressure angle.")
+    base_helix_angle_deg: float
+    reference_helix_angle_deg: float
+    base_pitch_mm: float = Field(description="Transverse base pitch p_bt.")
+    line_of_action_length_mm: float = Field(description="B = (r_p + r_g) tan Φ, T1 to T2.")
+    contact_start_mm: float = Field(description="First point of contact from T1 along the line of action.")
+    contact_end_mm: float = Field(description="Last point of contact from T1 along the line of action.")
+    path_of_contact_mm: float = Field(description="Transverse length of path of contact g_α.")
+    contact_ratio_transverse: float = Field(description="ε_α = g_α / p_bt.")
+    contact_ratio_overlap: float = Field(description="ε_β = b tan ψ_b / p_bt.")
+    contact_ratio_total: float
+    tip_roll_angle_pinion_deg: float
+    tip_roll_angle_gear_deg: float
+    start_of_active_profile_diameter_pinion_mm: float = Field(description="Pinion SAP (root form in use).")
+    start_of_active_profile_diameter_gear_mm: float = Field(description="Gear SAP (root form in use).")
+    start_of_active_profile_roll_angle_pinion_deg: float
+    start_of_active_profile_roll_angle_gear_deg: float
+    form_diameter_pinion_mm: float
+    form_diameter_gear_mm: float

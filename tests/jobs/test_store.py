@@ -1,0 +1,64 @@
+"""The job store on SQLite and on the machine's PostgreSQL: the same behaviour on both."""
+
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+from gearvib.jobs.store import JobStore
+
+
+@pytest.fixture(params=["sqlite", "postgres"])
+def store(request: pytest.FixtureRequest, tmp_path: Path) -> Iterator[JobStore]:
+    if request.param == "sqlite":
+        yield JobStore(f"sqlite:///{tmp_path / 'jobs.sqlite3'}")
+    else:
+        url = request.getfixturevalue("postgres_url")
+        store = JobStore(url)
+        yield store
+        store.engine.dispose()
+
+
+def test_design_round_trip(store: JobStore) -> None:
+    record = store.create_design({"kind": "gear-pair", "name": "a", "x": 1})
+    assert store.get_design(record.id).body == {"kind": "gear-pair", "name": "a", "x": 1}
+    replaced = store.replace_design(record.id, {"kind": "gear-pair", "name": "b", "x": 2})
+    assert replaced is not None and replaced.name == "b" and replaced.body["x"] == 2
+    assert [d.id for d in store.list_designs()] == [record.id]
+    assert store.delete_design(record.id) and store.get_design(record.id) is None
+    assert not store.delete_design(record.id)
+    assert store.replace_design("missing", {"kind": "gear-pair"}) is None
+
+
+def test_chunks_aggregate_progress_and_assemble_once(store: JobStore) -> None:
+    job = store.create_job("geometry", {"analysis": "geometry"}, "h" * 64, [{"i": 0}, {"i": 1}])
+    assert job.status == "queued" and job.chunk_count == 2 and job.progress == 0
+    store.start_chunk(job.id, 0)
+    assert not store.report_progress(job.id, 0, 0.5, "half")
+    running = store.get_job(job.id)
+    assert running.status == "running" and running.progress == pytest.approx(0.25)
+    assert not store.complete_chunk(job.id, 0, {"value": 0})
+    assert store.complete_chunk(job.id, 1, {"value": 1})
+    assert store.complete_chunk(job.id, 1, {"value": 99}), "a redelivered chunk is not counted twice"
+    assert store.claim_assembly(job.id) and not store.claim_assembly(job.id)
+    assert store.chunk_results(job.id) == [{"value": 0}, {"value": 1}]
+    store.finish_job(job.id, {"answer": 42})
+    done = store.get_job(job.id)
+    assert done.status == "succeeded" and done.to_status().progress == 1.0
+    assert store.job_result(job.id) == {"answer": 42}
+    assert store.find_job("h" * 64).id == job.id
+
+
+def test_cancel_and_failure_are_final(store: JobStore) -> None:
+    job = store.create_job("geometry", {}, "c" * 64, [{}])
+    cancelled = store.cancel_job(job.id)
+    assert cancelled.status == "cancelled"
+    assert store.report_progress(job.id, 0, 0.1, ""), "progress reports see the cancellation"
+    store.fail_job(job.id, "late failure")
+    assert store.get_job(job.id).status == "cancelled"
+    assert store.find_job("c" * 64) is None
+    other = store.create_job("geometry", {}, "d" * 64, [{}])
+    store.fail_job(other.id, "ValueError: boom")
+    failed = store.get_job(other.id)
+    assert failed.status == "failed" and failed.error == "ValueError: boom"
+    assert store.unfinished_jobs() == []

@@ -1,0 +1,1 @@
+"""Celery workers: the distributed runner of gearvib jobs (``gearvib worker``)."""

@@ -1,0 +1,26 @@
+"""The distributed runner: chunks become Celery tasks on the broker."""
+
+from typing import Any
+
+from worker.celery_app import TASK_RUN_CHUNK, celery_app
+
+
+class CeleryRunner:
+    """Sends each chunk as a ``gearvib.run_chunk`` task; workers may be on any machine."""
+
+    name = "celery"
+
+    def submit(self, job_id: str, chunk_indices: list[int]) -> None:
+        """Queue one task per chunk."""
+        for idx in chunk_indices:
+            celery_app.send_task(TASK_RUN_CHUNK, args=[job_id, idx])
+
+    def health(self) -> dict[str, Any]:
+        """Whether the broker answers, and how many workers reply to a ping."""
+        try:
+            with celery_app.connection_for_write() as connection:
+                connection.ensure_connection(max_retries=1, timeout=2)
+        except Exception as error:  # noqa: BLE001 - any broker failure is "not ok"
+            return {"mode": self.name, "ok": False, "error": str(error)}
+        replies = celery_app.control.ping(timeout=0.5) or []
+        return {"mode": self.name, "ok": True, "workers": len(replies)}
