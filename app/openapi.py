@@ -1,9 +1,10 @@
 """The OpenAPI document, with every analysis's result schema published in its components."""
 
-from typing import Any
+from typing import Any, Literal
 
 from fastapi import FastAPI
 from fastapi.openapi.utils import get_openapi
+from pydantic import BaseModel
 from pydantic.json_schema import models_json_schema
 
 from gearvib.analyses import REGISTRY
@@ -18,7 +19,10 @@ def install_openapi(app: FastAPI) -> None:
         if app.openapi_schema:
             return app.openapi_schema
         document = get_openapi(title=app.title, version=app.version, description=app.description, routes=app.routes)
-        models = [(analysis.result_model, "serialization") for analysis in REGISTRY.values()]
+        mode: Literal["serialization"] = "serialization"
+        models: list[tuple[type[BaseModel], Literal["serialization"]]] = [
+            (analysis.result_model, mode) for analysis in REGISTRY.values()
+        ]
         refs, definitions = models_json_schema(models, ref_template=REF)
         schemas = document.setdefault("components", {}).setdefault("schemas", {})
         for name, schema in definitions.get("$defs", {}).items():

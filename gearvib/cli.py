@@ -57,7 +57,7 @@ def cmd_run(args: argparse.Namespace) -> None:
     try:
         result = run_spec_inline(spec, progress)
     except Exception as error:  # noqa: BLE001 - a solver failure is exit 1 with its message
-        _fail(EXIT_FAILED, f"{spec.analysis} failed: {type(error).__name__}: {error}")  # type: ignore[attr-defined]
+        _fail(EXIT_FAILED, f"{spec.analysis} failed: {type(error).__name__}: {error}")
     json.dump(result, sys.stdout, indent=None if args.compact else 2)
     sys.stdout.write("\n")
 

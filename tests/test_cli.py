@@ -11,7 +11,7 @@ from support import EXAMPLES, REPO, service_env
 
 def gearvib(*args: str, stdin: str | None = None, env: dict | None = None) -> subprocess.CompletedProcess[str]:
     return subprocess.run(
-        [sys.executable, "-m", "gearvib", *args], input=stdin, capture_output=True, text=True,
+        [sys.executable, "-m", "gearvib", *args], check=False, input=stdin, capture_output=True, text=True,
         cwd=REPO, timeout=600, env=env,
     )
 
@@ -50,7 +50,7 @@ def test_worker_needs_a_broker(tmp_path: Path) -> None:
     assert done.returncode == 2 and "GEARVIB_BROKER_URL" in done.stderr
 
 
-def test_submit_follows_a_job_to_its_result(service) -> None:  # noqa: ANN001 - fixture
+def test_submit_follows_a_job_to_its_result(service) -> None:
     done = gearvib("submit", str(EXAMPLES / "geometry--table2.1-unmodified-spur.json"), "--url", service.url)
     assert done.returncode == 0, done.stderr
     assert json.loads(done.stdout)["contact_ratio_overlap"] == 0

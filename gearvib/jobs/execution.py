@@ -43,8 +43,8 @@ def execute_chunk(store: JobStore, job_id: str, idx: int) -> None:
     if job is None or job.status in TERMINAL or idx not in store.pending_chunks(job_id):
         return
     spec = parse_spec(job.spec)
-    analysis = REGISTRY[spec.analysis]  # type: ignore[attr-defined]
-    design, options = spec.design, spec.options  # type: ignore[attr-defined]
+    analysis = REGISTRY[spec.analysis]
+    design, options = spec.design, spec.options
     store.start_chunk(job_id, idx)
     progress = StoreProgress(store, job_id, idx, get_settings().progress_interval_s)
     try:

@@ -12,8 +12,8 @@ def run_spec_inline(spec: JobSpecBase, progress: Progress = no_progress) -> dict
 
     ``spec`` must carry its design (not a ``design_id``).
     """
-    analysis = REGISTRY[spec.analysis]  # type: ignore[attr-defined]
-    design, options = spec.design, spec.options  # type: ignore[attr-defined]
+    analysis = REGISTRY[spec.analysis]
+    design, options = spec.design, spec.options
     analysis.check(design, options)
     descriptors = analysis.plan(design, options)
     outputs = []

@@ -9,7 +9,7 @@ import hashlib
 import json
 import re
 from functools import cache
-from typing import Annotated, Any, Literal, Self, Union
+from typing import Annotated, Any, Literal, Self
 
 from pydantic import BaseModel, Field, RootModel, TypeAdapter, create_model, model_validator
 
@@ -20,14 +20,17 @@ from gearvib.schemas.common import Schema
 
 
 class JobSpecBase(Schema):
-    """Fields every job spec has besides ``analysis``, ``design`` and ``options``."""
+    """Fields every job spec has; each analysis narrows ``analysis``, ``design``, ``options``."""
 
+    analysis: str
+    design: Any = None
+    options: Any = None
     design_id: str | None = Field(default=None, max_length=64, description="Id of a stored design.")
     force: bool = Field(default=False, description="Run again even if an identical job exists.")
 
     @model_validator(mode="after")
     def _one_design(self) -> Self:
-        if (getattr(self, "design", None) is None) == (self.design_id is None):
+        if (self.design is None) == (self.design_id is None):
             raise ValueError("give exactly one of design and design_id")
         return self
 
@@ -41,7 +44,7 @@ def _spec_model(analysis: Analysis) -> type[JobSpecBase]:
         _model_name(analysis.name),
         __base__=JobSpecBase,
         __doc__=f"Job spec of analysis '{analysis.name}': {analysis.summary}",
-        analysis=(Literal[analysis.name], ...),  # type: ignore[valid-type]
+        analysis=(Literal[analysis.name], ...),  # type: ignore[valid-type,arg-type]
         design=(analysis.design_type | None, None),
         options=(analysis.options_model, Field(default_factory=analysis.options_model)),
     )
@@ -52,7 +55,7 @@ SPEC_MODELS: dict[str, type[JobSpecBase]] = {
 }
 
 if len(SPEC_MODELS) > 1:
-    _SpecUnion: Any = Annotated[Union[tuple(SPEC_MODELS.values())], Field(discriminator="analysis")]
+    _SpecUnion: Any = Annotated[tuple(SPEC_MODELS.values()), Field(discriminator="analysis")]
 else:
     _SpecUnion = next(iter(SPEC_MODELS.values()))
 
@@ -87,9 +90,9 @@ def with_design(spec: JobSpecBase, design: Any) -> JobSpecBase:
 def canonical_document(spec: JobSpecBase) -> dict[str, Any]:
     """What identifies a job's computation: analysis, design, options (defaults filled)."""
     return {
-        "analysis": getattr(spec, "analysis"),
-        "design": getattr(spec, "design").model_dump(mode="json"),
-        "options": getattr(spec, "options").model_dump(mode="json"),
+        "analysis": spec.analysis,
+        "design": spec.design.model_dump(mode="json"),
+        "options": spec.options.model_dump(mode="json"),
     }
 
 

@@ -209,7 +209,7 @@ class JobStore:
             progress = connection.execute(
                 select(func.coalesce(func.sum(chunks.c.progress), 0.0)).where(chunks.c.job_id == job_id)
             ).scalar_one()
-        return JobRecord.from_row(row._mapping, float(progress))
+        return JobRecord.from_row(dict(row._mapping), float(progress))
 
     def list_jobs(self, limit: int = 200) -> list[JobRecord]:
         """The newest jobs first."""

@@ -44,7 +44,7 @@ def resolve_design(spec: JobSpecBase, store: JobStore | None) -> JobSpecBase:
     if record is None:
         raise UnknownDesign(spec.design_id)
     try:
-        design = design_adapter(spec.analysis).validate_python(record.body)  # type: ignore[attr-defined]
+        design = design_adapter(spec.analysis).validate_python(record.body)
     except ValidationError as error:
         raise InputErrors(validation_errors(error, ("design_id",))) from error
     return with_design(spec, design)
@@ -52,9 +52,9 @@ def resolve_design(spec: JobSpecBase, store: JobStore | None) -> JobSpecBase:
 
 def check_rules(spec: JobSpecBase) -> None:
     """Run the analysis's physical input rules; raises :class:`InputErrors`."""
-    analysis = REGISTRY[spec.analysis]  # type: ignore[attr-defined]
+    analysis = REGISTRY[spec.analysis]
     try:
-        analysis.check(spec.design, spec.options)  # type: ignore[attr-defined]
+        analysis.check(spec.design, spec.options)
     except InputRuleError as error:
         raise InputErrors(rule_errors(error)) from error
 
@@ -69,9 +69,9 @@ def submit_job(store: JobStore, runner: Runner, spec: JobSpecBase) -> tuple[JobR
     digest = spec_hash(spec)
     if not spec.force and (existing := store.find_job(digest)) is not None:
         return existing, False
-    analysis = REGISTRY[spec.analysis]  # type: ignore[attr-defined]
-    descriptors = analysis.plan(spec.design, spec.options)  # type: ignore[attr-defined]
+    analysis = REGISTRY[spec.analysis]
+    descriptors = analysis.plan(spec.design, spec.options)
     document = spec.model_dump(mode="json", exclude={"design_id", "force"})
-    job = store.create_job(spec.analysis, document, digest, descriptors)  # type: ignore[attr-defined]
+    job = store.create_job(spec.analysis, document, digest, descriptors)
     runner.submit(job.id, list(range(len(descriptors))))
     return job, True

@@ -1,8 +1,8 @@
 """The job spec: one model for every analysis, canonical hashing."""
 
 import pytest
-from support import load_example
 from pydantic import ValidationError
+from support import load_example
 
 from gearvib.jobs.spec import JobSpec, parse_spec, spec_hash
 
