@@ -22,7 +22,7 @@ from gearvib.schemas.planetary_analysis import (
     SweepTrack,
 )
 from gearvib.solver.mode_classification import classify_modes, count_types, frequency_groups
-from gearvib.solver.mode_tracking import signature, track_groups
+from gearvib.solver.mode_tracking import SIGNATURE_DOFS, signature, track_groups
 from gearvib.solver.planetary_energy import kinetic_energy_fractions, strain_energy_fractions
 from gearvib.solver.planetary_gyroscopic import gyroscopic_modes
 from gearvib.solver.planetary_mass import body_mass_diagonal
@@ -70,7 +70,9 @@ def _sweep_designs(
             out.append((loc, swept_design(design, options.sweep.parameter, value)))
         except (KeyError, IndexError, ValueError, TypeError) as error:
             if isinstance(error, ValidationError):
-                raise InputRuleError(loc, f"sweep value {value} gives an invalid design: {error}") from error
+                raise InputRuleError(
+                    loc, f"sweep value {value} gives an invalid design: {error}"
+                ) from error
             raise InputRuleError(
                 ("options", "sweep", "parameter"),
                 f"'{options.sweep.parameter}' is not a numeric field of the design",
@@ -95,9 +97,17 @@ def _check_geometry(design: PlanetaryDesign, model: PlanetaryModel, at: Loc) -> 
     p = design.planet_count
     teeth = design.sun_teeth + design.ring_teeth
     if design.planet_spacing == "equal" and p > 1 and teeth % p:
-        _fail(at, ("design", "planet_count"), f"rule: (Z_s + Z_r) = {teeth} must be divisible by N = {p} for equal spacing")
+        _fail(
+            at,
+            ("design", "planet_count"),
+            f"rule: (Z_s + Z_r) = {teeth} must be divisible by N = {p} for equal spacing",
+        )
     if design.planet_spacing == "diametrically-opposed" and teeth % 2:
-        _fail(at, ("design", "planet_spacing"), "rule: diametrically opposed planets need Z_s + Z_r even")
+        _fail(
+            at,
+            ("design", "planet_spacing"),
+            "rule: diametrically opposed planets need Z_s + Z_r even",
+        )
     if design.planet_spacing == "custom":
         steps = model.planet_angles_rad / assembly_step_rad(design)
         for i, s in enumerate(steps):
@@ -113,8 +123,14 @@ def _check_geometry(design: PlanetaryDesign, model: PlanetaryModel, at: Loc) -> 
         ordered = np.sort(np.mod(model.planet_angles_rad, 2 * pi))
         gaps = np.diff(np.r_[ordered, ordered[0] + 2 * pi])
         if 2 * a_sun * MM * sin(gaps.min() / 2) <= tip:
-            field: Loc = ("design", "planet_tip_diameter_mm") if design.planet_tip_diameter_mm else ("design", "planet_count")
-            _fail(at, field, f"rule: adjacent planets collide (tip circles of {tip:.2f} mm overlap)")
+            field: Loc = (
+                ("design", "planet_tip_diameter_mm")
+                if design.planet_tip_diameter_mm
+                else ("design", "planet_count")
+            )
+            _fail(
+                at, field, f"rule: adjacent planets collide (tip circles of {tip:.2f} mm overlap)"
+            )
 
 
 def _check_rigid(model: PlanetaryModel, at: Loc) -> None:
@@ -122,15 +138,16 @@ def _check_rigid(model: PlanetaryModel, at: Loc) -> None:
     lam, vec = np.linalg.eigh(stiffness_matrix(model) * scale[:, None] * scale[None, :])
     rigid = rigid_mask(lam)
     if rigid.any():
-        energy = (vec[:, rigid] ** 2).sum(axis=1).reshape(-1, 6).sum(axis=1)
-        body = model.bodies[int(np.argmax(energy))]
-        dof = DOF_NAMES[int(np.argmax((vec[:, rigid] ** 2).sum(axis=1).reshape(-1, 6)[int(np.argmax(energy))]))]
+        energy = (vec[:, rigid] ** 2).sum(axis=1).reshape(-1, 6)
+        b, dof = np.unravel_index(int(np.argmax(energy)), energy.shape)
+        body = model.bodies[int(b)]
         name = "planet" if body.name.startswith("planet") else body.name
         _fail(
             at,
             ("design", name, "bearings"),
-            f"rule: the set has {int(rigid.sum())} unconstrained rigid-body mode(s) (mostly {body.name} {dof}); "
-            "add bearing stiffness or set options.allow_rigid_body_modes",
+            f"rule: the set has {int(rigid.sum())} unconstrained rigid-body mode(s) (mostly "
+            f"{body.name} {DOF_NAMES[int(dof)]}); add bearing stiffness or set "
+            "options.allow_rigid_body_modes",
         )
 
 
@@ -140,9 +157,17 @@ def check(design: PlanetaryDesign, options: PlanetaryModesOptions) -> None:
         model = planetary_model(point)
         _check_geometry(point, model, at)
         if options.method == "reduced" and not reduced_applicable(model):
-            _fail(at, ("options", "method"), "rule: 'reduced' needs a tuned set with p >= 3 equally spaced planets")
+            _fail(
+                at,
+                ("options", "method"),
+                "rule: 'reduced' needs a tuned set with p >= 3 equally spaced planets",
+            )
         if options.method == "reduced" and options.carrier_speed_rpm:
-            _fail(at, ("options", "method"), "rule: the gyroscopic problem (carrier_speed_rpm != 0) needs method 'full'")
+            _fail(
+                at,
+                ("options", "method"),
+                "rule: the gyroscopic problem (carrier_speed_rpm != 0) needs method 'full'",
+            )
         if not options.allow_rigid_body_modes:
             _check_rigid(model, at)
 
@@ -230,29 +255,41 @@ def _mode_entries(
         if k < options.shape_mode_count:
             motion = _to_fixed_basis(model, real[:, k])
             entry["motion"] = [
-                dict(zip(("body", "phi_rad", "theta_rad", "beta_rad", "x_m", "y_m", "z_m"), (b.name, *row.tolist())))
+                dict(
+                    zip(
+                        ("body", "phi_rad", "theta_rad", "beta_rad", "x_m", "y_m", "z_m"),
+                        (b.name, *row.tolist()),
+                    )
+                )
                 for b, row in zip(model.bodies, motion)
             ]
         entries.append(entry)
     return entries
 
 
-def _signatures(model: PlanetaryModel, frequencies: np.ndarray, shapes: np.ndarray, tolerance: float) -> list[list[list[float]]]:
+def _signatures(
+    model: PlanetaryModel, frequencies: np.ndarray, shapes: np.ndarray, tolerance: float
+) -> list[list[list[float]]]:
+    """Tracking signature of every frequency group (see :mod:`gearvib.solver.mode_tracking`)."""
     weighted = shapes * np.sqrt(body_mass_diagonal(model))[:, None]
-    stacked = np.concatenate([weighted.real, weighted.imag]) if np.iscomplexobj(weighted) else weighted
     out = []
     for members in frequency_groups(frequencies, tolerance):
-        part = stacked[:, members]
-        if np.iscomplexobj(weighted):
-            n = weighted.shape[0]
-            part = np.hstack([part[:24], part[n : n + 24]])
+        part = weighted[:, members]
+        if np.iscomplexobj(part):
+            part = np.hstack([part.real, part.imag])
         out.append(signature(part).tolist())
     return out
 
 
-def run_chunk(design: PlanetaryDesign, options: PlanetaryModesOptions, chunk: JSONDict, progress: Progress) -> JSONDict:
+def run_chunk(
+    design: PlanetaryDesign, options: PlanetaryModesOptions, chunk: JSONDict, progress: Progress
+) -> JSONDict:
     """Modes at one sweep value (or of the design itself)."""
-    point = design if chunk["value"] is None else swept_design(design, options.sweep.parameter, chunk["value"])  # type: ignore[union-attr]
+    point = (
+        design
+        if chunk["value"] is None
+        else swept_design(design, options.sweep.parameter, chunk["value"])
+    )  # type: ignore[union-attr]
     model = planetary_model(point)
     progress(0.1, "eigen-solution")
     if options.carrier_speed_rpm:
@@ -265,7 +302,11 @@ def run_chunk(design: PlanetaryDesign, options: PlanetaryModesOptions, chunk: JS
         )
         method, stable = "gyroscopic", gyro.stable
         frequencies, types, multiplicity, group, shapes = (
-            gyro.frequencies_Hz, gyro.types, gyro.multiplicity, gyro.group, gyro.shapes
+            gyro.frequencies_Hz,
+            gyro.types,
+            gyro.multiplicity,
+            gyro.group,
+            gyro.shapes,
         )
     else:
         if options.method == "reduced":
@@ -277,7 +318,11 @@ def run_chunk(design: PlanetaryDesign, options: PlanetaryModesOptions, chunk: JS
             )
         method, stable = options.method, True
         frequencies, types, multiplicity, group, shapes = (
-            solution.frequencies_Hz, classified.types, classified.multiplicity, classified.group, classified.shapes
+            solution.frequencies_Hz,
+            classified.types,
+            classified.multiplicity,
+            classified.group,
+            classified.shapes,
         )
     progress(0.7, "energies and shapes")
     out: JSONDict = {
@@ -291,7 +336,9 @@ def run_chunk(design: PlanetaryDesign, options: PlanetaryModesOptions, chunk: JS
         "signatures": _signatures(model, frequencies, shapes, options.degeneracy_tolerance),
     }
     if chunk["index"] == 0:
-        out["modes"] = _mode_entries(model, frequencies, types, multiplicity, group, shapes, options)
+        out["modes"] = _mode_entries(
+            model, frequencies, types, multiplicity, group, shapes, options
+        )
         out["geometry"] = geometry(point, model).model_dump(mode="json")
     progress(1.0, "done")
     return out
@@ -303,15 +350,27 @@ def _distinct_counts(types: list[str], group: list[int]) -> dict[str, int]:
 
 
 def _sweep_result(options: PlanetaryModesOptions, results: list[JSONDict]) -> PlanetarySweepResult:
-    signatures = [[np.array(s).reshape(-1, len(s[0]) if s and s[0] else 0) for s in r["signatures"]] for r in results]
+    signatures = [
+        [np.array(s, dtype=float).reshape(SIGNATURE_DOFS, -1) for s in r["signatures"]]
+        for r in results
+    ]
     ids = track_groups(signatures)
     points = []
     tracks: dict[int, JSONDict] = {}
     for k, (r, group_ids) in enumerate(zip(results, ids)):
         mode_tracks = [group_ids[g] for g in r["group"]]
-        points.append(SweepPoint(value=r["value"], frequencies_Hz=r["frequencies_Hz"], types=r["types"], track=mode_tracks))
+        points.append(
+            SweepPoint(
+                value=r["value"],
+                frequencies_Hz=r["frequencies_Hz"],
+                types=r["types"],
+                track=mode_tracks,
+            )
+        )
         for f, t, track in zip(r["frequencies_Hz"], r["types"], mode_tracks):
-            entry = tracks.setdefault(track, {"track": track, "type": t, "frequencies_Hz": [None] * len(results)})
+            entry = tracks.setdefault(
+                track, {"track": track, "type": t, "frequencies_Hz": [None] * len(results)}
+            )
             if entry["frequencies_Hz"][k] is None:
                 entry["frequencies_Hz"][k] = f
     return PlanetarySweepResult(
@@ -322,7 +381,9 @@ def _sweep_result(options: PlanetaryModesOptions, results: list[JSONDict]) -> Pl
     )
 
 
-def assemble(design: PlanetaryDesign, options: PlanetaryModesOptions, chunk_results: list[JSONDict]) -> PlanetaryModesResult:
+def assemble(
+    design: PlanetaryDesign, options: PlanetaryModesOptions, chunk_results: list[JSONDict]
+) -> PlanetaryModesResult:
     """The result of the first (or only) point, plus the tracked sweep."""
     results = sorted(chunk_results, key=lambda r: r["index"])
     first = results[0]

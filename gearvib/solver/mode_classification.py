@@ -123,7 +123,7 @@ def _complement(basis: np.ndarray, taken: np.ndarray) -> np.ndarray:
     if taken.shape[1] == 0:
         return basis
     coeff = basis.T @ taken
-    u, sigma, _ = np.linalg.svd(coeff, full_matrices=True)
+    u = np.linalg.svd(coeff, full_matrices=True)[0]
     rest = u[:, taken.shape[1] :]
     return basis @ rest
 
@@ -165,7 +165,9 @@ def _classify_group(
             pairs, _ = _tt_pairs(model, found, tolerance)
             found = np.column_stack(pairs) if pairs else np.zeros((basis.shape[0], 0))
         elif name == "planet":
-            keep = [j for j in range(found.shape[1]) if _planet_rank_one(model, found[:, j], tolerance)]
+            keep = [
+                j for j in range(found.shape[1]) if _planet_rank_one(model, found[:, j], tolerance)
+            ]
             found = found[:, keep]
         types += [name] * found.shape[1]  # type: ignore[list-item]
         vectors += list(found.T)
@@ -212,7 +214,9 @@ def classify_modes(
         for k, t, v in zip(idx, group_types, vectors):
             types[k] = t
             shapes[:, k] = v / weight
-    return ClassifiedModes(types=tuple(types), multiplicity=multiplicity, group=group_of, shapes=shapes)
+    return ClassifiedModes(
+        types=tuple(types), multiplicity=multiplicity, group=group_of, shapes=shapes
+    )
 
 
 def count_types(types: tuple[ModeType, ...] | list[ModeType]) -> dict[str, int]:

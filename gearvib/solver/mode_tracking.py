@@ -9,6 +9,8 @@ matched by a maximum-correlation assignment; a group with correlation below ``mi
 to every group of the previous point starts a new track.
 """
 
+from itertools import pairwise
+
 import numpy as np
 from scipy.optimize import linear_sum_assignment
 
@@ -35,7 +37,7 @@ def track_groups(points: list[list[np.ndarray]], min_correlation: float = 0.5) -
         return []
     ids = [list(range(len(points[0])))]
     next_id = len(points[0])
-    for previous, current in zip(points, points[1:]):
+    for previous, current in pairwise(points):
         score = np.array([[correlation(a, b) for b in current] for a in previous])
         assigned = [-1] * len(current)
         if score.size:

@@ -24,7 +24,9 @@ def strain_energy_fractions(springs: Springs, shapes: np.ndarray) -> tuple[list[
     return names, per_element / np.where(total > 0, total, 1.0)
 
 
-def kinetic_energy_fractions(model: PlanetaryModel, shapes: np.ndarray) -> tuple[list[str], np.ndarray]:
+def kinetic_energy_fractions(
+    model: PlanetaryModel, shapes: np.ndarray
+) -> tuple[list[str], np.ndarray]:
     """Body names and the (bodies × modes) kinetic-energy fractions of each mode."""
     weighted = body_mass_diagonal(model)[:, None] * np.abs(shapes) ** 2
     per_body = weighted.reshape(len(model.bodies), 6, -1).sum(axis=1)

@@ -159,7 +159,11 @@ def contact_lines(
     Lines σ = (τ + n)p_b + z·slope, σ ∈ [0, L] from the start of contact, z ∈ [−b/2, b/2],
     clipped to the zone; τ is the mesh-cycle fraction.
     """
-    length, pitch, half_b = geometry.contact_length_m, geometry.base_pitch_m, geometry.face_width_m / 2
+    length, pitch, half_b = (
+        geometry.contact_length_m,
+        geometry.base_pitch_m,
+        geometry.face_width_m / 2,
+    )
     slope = geometry.line_slope
     reach = abs(slope) * half_b
     n = np.arange(int(np.floor(-reach / pitch)) - 1, int(np.ceil((length + reach) / pitch)) + 2)

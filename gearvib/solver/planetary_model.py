@@ -184,7 +184,9 @@ def planetary_model(design: PlanetaryDesign) -> PlanetaryModel:
                 rotational_inertia_kg_m2=o.rotational_inertia_kg_m2 if o else None,
             )
         )
-        sun_meshes.append(_mesh(o.sun_planet_mesh if o and o.sun_planet_mesh else design.sun_planet_mesh))
+        sun_meshes.append(
+            _mesh(o.sun_planet_mesh if o and o.sun_planet_mesh else design.sun_planet_mesh)
+        )
         ring_meshes.append(
             _mesh(o.ring_planet_mesh if o and o.ring_planet_mesh else design.ring_planet_mesh)
         )
@@ -193,7 +195,11 @@ def planetary_model(design: PlanetaryDesign) -> PlanetaryModel:
         _body("ring", design.ring),
         _body("carrier", design.carrier),
     )
-    tuned = len(set(sun_meshes)) <= 1 and len(set(ring_meshes)) <= 1 and len(set(_inertias(planets))) <= 1
+    tuned = (
+        len(set(sun_meshes)) <= 1
+        and len(set(ring_meshes)) <= 1
+        and len(set(_inertias(planets))) <= 1
+    )
     return PlanetaryModel(
         sun_base_radius_m=design.sun.base_radius_mm * MM,
         ring_base_radius_m=design.ring.base_radius_mm * MM,
@@ -213,8 +219,10 @@ def _inertias(planets: list[BodySI]) -> list[tuple[float, float, float]]:
 
 def ring_center_distance_m(design: PlanetaryDesign) -> float:
     """Ring-side centre distance (r_r − r_p) / cos Φ_rp, m."""
-    return (design.ring.base_radius_mm - design.planet.base_radius_mm) * MM / cos(
-        radians(design.ring_planet_mesh.operating_pressure_angle_deg)
+    return (
+        (design.ring.base_radius_mm - design.planet.base_radius_mm)
+        * MM
+        / cos(radians(design.ring_planet_mesh.operating_pressure_angle_deg))
     )
 
 

@@ -49,7 +49,13 @@ def reduced_blocks(model: PlanetaryModel) -> tuple[np.ndarray, np.ndarray, np.nd
     """K_central (18×18, sums over p planets), K_{h,1} (18×6) and K_1 (6×6)."""
     p = model.planet_count
     ground = stiffness_matrix(
-        replace(model, planet_angles_rad=np.zeros(0), bodies=model.bodies[:3], sun_meshes=(), ring_meshes=())
+        replace(
+            model,
+            planet_angles_rad=np.zeros(0),
+            bodies=model.bodies[:3],
+            sun_meshes=(),
+            ring_meshes=(),
+        )
     )
     single = stiffness_matrix(
         replace(
@@ -61,9 +67,7 @@ def reduced_blocks(model: PlanetaryModel) -> tuple[np.ndarray, np.ndarray, np.nd
         )
     )
     contribution = single[:18, :18] - ground
-    rotated = sum(
-        q.T @ contribution @ q for q in (_central_rotation(k * pi / 2) for k in range(4))
-    )
+    rotated = sum(q.T @ contribution @ q for q in (_central_rotation(k * pi / 2) for k in range(4)))
     return ground + (p / 4) * rotated, single[:18, 18:], single[18:, 18:]
 
 
@@ -117,7 +121,9 @@ def planet_mode_weights(angles: np.ndarray) -> np.ndarray:
 def reduced_modes(model: PlanetaryModel) -> tuple[ModalSolution, ClassifiedModes]:
     """All 6(p+3) modes from the three reduced problems, full shapes rebuilt by Eq. (5.57)."""
     if not reduced_applicable(model):
-        raise ValueError("reduced eigenproblems need a tuned set with p >= 3 equally spaced planets")
+        raise ValueError(
+            "reduced eigenproblems need a tuned set with p >= 3 equally spaced planets"
+        )
     p, n = model.planet_count, model.dof_count
     angles = model.planet_angles_rad
     cos_a, sin_a = np.cos(angles), np.sin(angles)
