@@ -1,13 +1,27 @@
-"""Analysis ``geometry``: derived geometry of a gear pair (and, later analyses build on it)."""
+"""Analysis ``geometry``: derived geometry of a gear pair or of a planetary set."""
 
 from math import degrees
 
+from typing import Annotated
+
+from pydantic import BaseModel, Field, RootModel
+
 from gearvib.analyses.base import InputRuleError, Progress, whole_analysis
+from gearvib.analyses.planetary_geometry import planetary_geometry_result
+from gearvib.schemas.design_union import design_union
 from gearvib.schemas.gear_pair import GearPairDesign
-from gearvib.schemas.geometry_analysis import GeometryOptions, PairGeometryResult
+from gearvib.schemas.geometry_analysis import GeometryOptions, PairGeometryResult, PlanetaryGeometryResult
+from gearvib.schemas.planetary import PlanetaryDesign
 from gearvib.solver.involute import meshing_violations, pair_geometry
 
 MM_PER_M = 1e3
+
+
+GeometryDesign = design_union(GearPairDesign, PlanetaryDesign)
+
+
+class GeometryResult(RootModel[Annotated[PairGeometryResult | PlanetaryGeometryResult, Field(discriminator="kind")]]):
+    """The geometry of a gear pair or of a planetary set, by the design's ``kind``."""
 
 
 def check_pair(design: GearPairDesign, options: object = None) -> None:
@@ -56,19 +70,29 @@ def pair_geometry_result(design: GearPairDesign) -> PairGeometryResult:
     )
 
 
-def run_geometry(design: GearPairDesign, options: GeometryOptions, progress: Progress) -> PairGeometryResult:
-    """The ``geometry`` analysis of a gear pair."""
+def check_geometry(design: GearPairDesign | PlanetaryDesign, options: GeometryOptions) -> None:
+    """Gear pairs must mesh; a planetary set's geometry is reported, including what fails."""
+    if isinstance(design, GearPairDesign):
+        check_pair(design)
+
+
+def run_geometry(
+    design: GearPairDesign | PlanetaryDesign, options: GeometryOptions, progress: Progress
+) -> BaseModel:
+    """The ``geometry`` analysis of a gear pair or a planetary set."""
+    if isinstance(design, PlanetaryDesign):
+        return planetary_geometry_result(design)
     return pair_geometry_result(design)
 
 
 ANALYSES = [
     whole_analysis(
         name="geometry",
-        summary="Derived geometry: base radii, pressure angles, base pitch, path of contact, contact ratios, form diameters.",
-        design_type=GearPairDesign,
+        summary="Derived geometry: base radii, pressure angles, path of contact, contact ratios; planetary assembly and mesh phases.",
+        design_type=GeometryDesign,
         options_model=GeometryOptions,
-        result_model=PairGeometryResult,
+        result_model=GeometryResult,
         run=run_geometry,
-        check=check_pair,
+        check=check_geometry,
     )
 ]

@@ -9,7 +9,7 @@ import hashlib
 import json
 import re
 from functools import cache
-from typing import Annotated, Any, Literal, Self
+from typing import Annotated, Any, Literal, Self, Union
 
 from pydantic import BaseModel, Field, RootModel, TypeAdapter, create_model, model_validator
 
@@ -55,7 +55,7 @@ SPEC_MODELS: dict[str, type[JobSpecBase]] = {
 }
 
 if len(SPEC_MODELS) > 1:
-    _SpecUnion: Any = Annotated[tuple(SPEC_MODELS.values()), Field(discriminator="analysis")]
+    _SpecUnion: Any = Annotated[Union[tuple(SPEC_MODELS.values())], Field(discriminator="analysis")]  # noqa: UP007
 else:
     _SpecUnion = next(iter(SPEC_MODELS.values()))
 

@@ -1,5 +1,7 @@
 """Options and results of the ``geometry`` analysis."""
 
+from typing import Literal
+
 from pydantic import Field
 
 from gearvib.schemas.common import ResultSchema, Schema
@@ -12,7 +14,7 @@ class GeometryOptions(Schema):
 class PairGeometryResult(ResultSchema):
     """Derived transverse geometry of a gear pair."""
 
-    kind: str = "gear-pair"
+    kind: Literal["gear-pair"] = "gear-pair"
     gear_ratio: float = Field(description="z_g / z_p.")
     base_radius_pinion_mm: float
     base_radius_gear_mm: float
@@ -38,3 +40,34 @@ class PairGeometryResult(ResultSchema):
     start_of_active_profile_roll_angle_gear_deg: float
     form_diameter_pinion_mm: float
     form_diameter_gear_mm: float
+
+
+class PlanetPosition(ResultSchema):
+    """One planet's position, assembly and fundamental mesh phases (relative to planet 1)."""
+
+    planet: int
+    angle_deg: float
+    assemblable: bool
+    nearest_assemblable_angle_deg: float
+    sun_planet_phase_cycles: float = Field(description="Fundamental sun-planet mesh phase, cycles in [0, 1).")
+    ring_planet_phase_cycles: float = Field(description="Fundamental ring-planet mesh phase, cycles in [0, 1).")
+
+
+class PlanetaryGeometryResult(ResultSchema):
+    """Derived geometry of a single-stage planetary set."""
+
+    kind: Literal["planetary"] = "planetary"
+    ratio_ring_fixed: float = Field(description="Sun-to-carrier speed ratio with the ring held, 1 + Z_r/Z_s.")
+    module_mm: float = Field(description="Transverse module from the sun base radius and pressure angle.")
+    sun_pitch_radius_mm: float
+    planet_pitch_radius_mm: float
+    ring_pitch_radius_mm: float
+    carrier_radius_mm: float = Field(description="Planet centre distance (r_s + r_p)/cos Φ_sp.")
+    ring_side_center_distance_mm: float = Field(description="(r_r − r_p)/cos Φ_rp; equals the carrier radius for a consistent set.")
+    planet_tip_diameter_mm: float
+    min_planet_tip_clearance_mm: float = Field(description="Smallest gap between adjacent planets' tip circles.")
+    spacing_pattern: str = Field(description="equal, diametrically-opposed or general.")
+    assemblable: bool = Field(description="(Z_s + Z_r)(ψ_i − ψ_1)/360° is an integer for every planet.")
+    tooth_sum: int
+    assembly_angle_step_deg: float
+    planets: list[PlanetPosition]
