@@ -7,8 +7,14 @@ from gearvib.schemas.contact_oscillator import (
 )
 from gearvib.schemas.design_union import design_union
 from gearvib.schemas.gear_pair import GearPairDesign
+from gearvib.schemas.phasing_analysis import PhasingSearchSpace
 from gearvib.schemas.planetary import PlanetaryDesign
 
 Design = design_union(
-    GearPairDesign, PlanetaryDesign, NondimensionalInput, ForceTableInput, HertzContactInput
+    GearPairDesign,
+    PlanetaryDesign,
+    NondimensionalInput,
+    ForceTableInput,
+    HertzContactInput,
+    PhasingSearchSpace,
 )
