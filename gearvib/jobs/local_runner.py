@@ -3,6 +3,7 @@
 import logging
 import multiprocessing
 from concurrent.futures import Future, ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
 from typing import Any
 
 from gearvib.jobs.execution import execute_chunk
@@ -27,13 +28,21 @@ class LocalRunner:
     def __init__(self, store: JobStore, workers: int) -> None:
         self.store = store
         self.workers = workers
+        self._pool = self._new_pool()
+
+    def _new_pool(self) -> ProcessPoolExecutor:
+        # spawn, not fork: the service process runs threads (uvicorn) that fork would copy.
         context = multiprocessing.get_context("spawn")
-        self._pool = ProcessPoolExecutor(max_workers=workers, mp_context=context)
+        return ProcessPoolExecutor(max_workers=self.workers, mp_context=context)
 
     def submit(self, job_id: str, chunk_indices: list[int]) -> None:
-        """Queue the chunks on the pool."""
+        """Queue the chunks on the pool (a new pool if a crashed worker broke the old one)."""
         for idx in chunk_indices:
-            future = self._pool.submit(_run_chunk, self.store.url, job_id, idx)
+            try:
+                future = self._pool.submit(_run_chunk, self.store.url, job_id, idx)
+            except BrokenProcessPool:
+                self._pool = self._new_pool()
+                future = self._pool.submit(_run_chunk, self.store.url, job_id, idx)
             future.add_done_callback(self._report_crash(job_id, idx))
 
     def resume(self) -> None:
