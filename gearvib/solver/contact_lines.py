@@ -87,7 +87,7 @@ def contact_field(
     b_start, b_end = active_path_m(geometry)
     c_lo, c_hi = face_overlap_m(design)
     spread_b = (c_hi - c_lo) * tan(geometry.base_helix_angle_rad)
-    n_lines = int(floor((b_end - b_start + spread_b) / geometry.base_pitch_m)) + 2
+    n_lines = floor((b_end - b_start + spread_b) / geometry.base_pitch_m) + 1
     return ContactField(
         b_start_m=b_start,
         b_end_m=b_end,
@@ -116,7 +116,7 @@ def layout_segments(
     spread = (c_hi - c_lo) * tan_psi
     phase = position - floor(position)
     for k in range(n_lines):
-        b_mid = b_start - 0.5 * spread + (phase + k - 1) * pitch
+        b_mid = b_start - 0.5 * spread + (phase + k) * pitch
         lo, hi = c_lo, c_hi
         if tan_psi > 0.0:
             lo = max(lo, c_mid + (b_start - b_mid) / tan_psi)
