@@ -101,6 +101,7 @@ def standin_mesh(
     k_t: float = 4.0e4,
     k_t_fluctuation: float = 0.1,
     c_shuttle_m: float = 1e-3,
+    b_shuttle_pitches: float = 0.1,
     separation_m: float = 0.0,
 ) -> StandinMesh:
     g = pair_geometry(design)
@@ -110,7 +111,7 @@ def standin_mesh(
             g.base_radius_pinion_m, g.base_radius_gear_m, g.line_of_action_length_m,
             g.base_helix_angle_rad, design.pinion.center_of_mass_mm * 1e-3,
             design.gear.center_of_mass_mm * 1e-3, k_m, k_m_fluctuation, k_t, k_t_fluctuation,
-            b0, 0.1 * g.base_pitch_m, c_shuttle_m, separation_m,
+            b0, b_shuttle_pitches * g.base_pitch_m, c_shuttle_m, separation_m,
         ]
     )
     return StandinMesh(params, 2 * pi / design.pinion.teeth)

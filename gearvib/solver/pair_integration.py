@@ -28,6 +28,8 @@ MIN_STEPS_PER_MESH_CYCLE = 64
 DEFAULT_STEPS_PER_PERIOD = 32
 DEFAULT_TOLERANCE = 1e-3
 BLOCK_CYCLES = 2
+PERIOD_ONE_FACTOR = 10.0
+"""A steady response is period-1 when it also repeats over one cycle within 10× the tolerance."""
 
 
 @njit(cache=True)
@@ -207,7 +209,7 @@ def run_to_steady_state(
         if cycles >= settings.min_cycles and residual < settings.tolerance:
             break
     converged = residual < settings.tolerance
-    period = (1 if lag_one < settings.tolerance else 2) if converged else None
+    period = (1 if lag_one < PERIOD_ONE_FACTOR * settings.tolerance else 2) if converged else None
     lost_steps = np.concatenate([b[2] for b in blocks])
     return SteadyState(
         q=np.concatenate([b[0] for b in blocks]),
