@@ -6,7 +6,7 @@ from typing import Any
 
 from gearvib.schemas.planetary import PlanetaryDesign
 
-EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "planetary-modes--table5.1-p4.json"
+EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "planetary-modes--table5.1-p4.json"
 
 
 def table51_document(planet_count: int = 4) -> dict[str, Any]:
