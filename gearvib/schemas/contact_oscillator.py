@@ -46,12 +46,17 @@ class ForceTableInput(Schema):
     kind: Literal["force-table"] = "force-table"
     name: str = Field(default="", max_length=200)
     deflection_um: list[float] = Field(min_length=5, description="Deflection grid, µm (ascending).")
-    phase: list[float] = Field(min_length=8, description="Phase grid, fraction of a period in [0, 1).")
+    phase: list[float] = Field(
+        min_length=8, description="Phase grid, fraction of a period in [0, 1); at least 8 samples."
+    )
     force_N: list[list[float]] = Field(description="f(x, t), N, one row per deflection.")
     applied_force_N: float | list[float] = Field(description="F(t), N: constant or per phase.")
     mass_kg: float = Field(gt=0, description="Equivalent mass m, kg.")
     damping_N_s_per_m: float = Field(gt=0, description="Viscous damping c, N·s/m.")
-    period_s: float = Field(default=1.0, gt=0, description="Period P_f of f(x, t), s.")
+    period_s: float | None = Field(
+        default=None, gt=0,
+        description="Period P_f of f(x, t), s (optional: the response is swept in Ω = ω/ω_n).",
+    )
 
     @model_validator(mode="after")
     def _grid(self) -> Self:

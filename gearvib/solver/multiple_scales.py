@@ -201,17 +201,21 @@ def initial_state(
     return float(u[1]), float(omega * (u[2] - u[0]) / (2 * h))
 
 
-def predicted_sweep(curve: FrequencyResponse, omegas: np.ndarray) -> tuple[np.ndarray, list[dict]]:
-    """Amplitudes a slow sweep through ``omegas`` follows on the curve, and its jumps.
+def predicted_sweep(
+    curve: FrequencyResponse, omegas: np.ndarray
+) -> tuple[np.ndarray, np.ndarray, list[dict]]:
+    """Where on the curve a slow sweep through ``omegas`` is, and its jumps.
 
     The state moves continuously along its branch while Ω moves monotonically; at a turning point
-    it jumps to the stable solution at the new Ω nearest in amplitude. Returns the amplitude per Ω
-    and the jumps as {"Omega", "amplitude_from", "amplitude_to"}.
+    it jumps to the stable solution at the new Ω nearest in amplitude. Returns the amplitude and
+    the (fractional) curve index per Ω, and the jumps as {"Omega", "amplitude_from",
+    "amplitude_to"}.
     """
     omegas = np.asarray(omegas, dtype=float)
     segments = _segments(curve)
     position = _nearest_solution(curve, segments, omegas[0], None)
     amplitudes = np.empty(omegas.size)
+    positions = np.empty(omegas.size)
     jumps = []
     for k, target in enumerate(omegas):
         moved = _walk(curve, position, target)
@@ -223,7 +227,8 @@ def predicted_sweep(curve: FrequencyResponse, omegas: np.ndarray) -> tuple[np.nd
         else:
             position = moved
         amplitudes[k] = _amplitude_at(curve, position)
-    return amplitudes, jumps
+        positions[k] = position
+    return amplitudes, positions, jumps
 
 
 def _segments(curve: FrequencyResponse) -> np.ndarray:
@@ -232,9 +237,14 @@ def _segments(curve: FrequencyResponse) -> np.ndarray:
 
 
 def _amplitude_at(curve: FrequencyResponse, position: float) -> float:
-    i = min(int(position), curve.amplitude.size - 2)
+    return interpolate_along(curve.amplitude, position)
+
+
+def interpolate_along(values: np.ndarray, position: float) -> float:
+    """``values`` (one per curve point) at a fractional curve index."""
+    i = min(int(position), values.size - 2)
     f = position - i
-    return float((1 - f) * curve.amplitude[i] + f * curve.amplitude[i + 1])
+    return float((1 - f) * values[i] + f * values[i + 1])
 
 
 def _walk(curve: FrequencyResponse, position: float, target: float) -> float | None:
