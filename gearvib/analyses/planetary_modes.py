@@ -140,13 +140,15 @@ def _check_rigid(model: PlanetaryModel, at: Loc) -> None:
     if rigid.any():
         energy = (vec[:, rigid] ** 2).sum(axis=1).reshape(-1, 6)
         b, dof = np.unravel_index(int(np.argmax(energy)), energy.shape)
+        share = energy.sum(axis=1) / energy.sum()
+        moving = ", ".join(body.name for body, e in zip(model.bodies, share) if e > 0.01)
         body = model.bodies[int(b)]
         name = "planet" if body.name.startswith("planet") else body.name
         _fail(
             at,
             ("design", name, "bearings"),
-            f"rule: the set has {int(rigid.sum())} unconstrained rigid-body mode(s) (mostly "
-            f"{body.name} {DOF_NAMES[int(dof)]}); add bearing stiffness or set "
+            f"rule: the set has {int(rigid.sum())} unconstrained rigid-body mode(s), mostly "
+            f"{body.name} {DOF_NAMES[int(dof)]} (moving: {moving}); add bearing stiffness or set "
             "options.allow_rigid_body_modes",
         )
 

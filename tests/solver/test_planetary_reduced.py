@@ -29,7 +29,7 @@ def test_union_of_reduced_spectra_is_full_spectrum(design) -> None:
     assert union.size == full.eigenvalues.size
     assert np.abs(union / full.eigenvalues - 1).max() < 1e-7
     # The same frequency gets the same type by either route.
-    solution, reduced_types = reduced_modes(model)
+    _, reduced_types = reduced_modes(model)
     assert reduced_types.types == classify_modes(model, full).types
 
 

@@ -21,7 +21,7 @@ CASES = {
 
 def _rigid_motions(model) -> np.ndarray:
     """Six rigid-body motions of the whole set plus the carrier-fixed gear-train rotation."""
-    n, p = model.dof_count, model.planet_count
+    n = model.dof_count
     r_off = model.planet_offset_m
     p1, p2 = r_off * tan(model.sun_pressure_rad), -r_off
     out = []
