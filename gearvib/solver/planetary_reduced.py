@@ -6,7 +6,7 @@
 * planet, Eq. (5.105) (6×6): K_1 v_1 = λ M_1 v_1, each of multiplicity p − 3.
 
 Only the blocks of one planet are needed. K_{h,1} and K_1 come from the energy of a single planet
-at α = 0 (so no printed sub-matrix is used). The sums over planets in the central blocks follow
+at α = 0 (so no printed sub-matrix is used; ground bearings kept apart). The sums over planets in the central blocks follow
 from rotating that single-planet contribution C(0): a planet at α contributes Q(α)ᵀ C(0) Q(α), Q
 turning the in-plane components of the central coordinates by α, and for p ≥ 3 equally spaced
 planets Σ_i Q(α_i)ᵀ C Q(α_i) = (p/4) Σ over α = 0, π/2, π, 3π/2 (Eqs. 5.70, 5.92). Planet
@@ -22,9 +22,9 @@ import scipy.linalg as sl
 
 from gearvib.solver.mode_classification import ROTATION_R, ClassifiedModes, ModeType
 from gearvib.solver.planetary_mass import body_mass_diagonal
-from gearvib.solver.planetary_model import PlanetaryModel
+from gearvib.solver.planetary_model import BODY_NAMES_CENTRAL, PlanetaryModel
 from gearvib.solver.planetary_modes import ModalSolution, rigid_mask
-from gearvib.solver.planetary_stiffness import stiffness_matrix
+from gearvib.solver.planetary_stiffness import planetary_springs
 
 RA_DOFS = np.array([2, 5, 8, 11, 14, 17])
 TT_DOFS = np.array([0, 1, 3, 4, 6, 7, 9, 10, 12, 13, 15, 16])
@@ -48,16 +48,7 @@ def _central_rotation(alpha: float) -> np.ndarray:
 def reduced_blocks(model: PlanetaryModel) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """K_central (18×18, sums over p planets), K_{h,1} (18×6) and K_1 (6×6)."""
     p = model.planet_count
-    ground = stiffness_matrix(
-        replace(
-            model,
-            planet_angles_rad=np.zeros(0),
-            bodies=model.bodies[:3],
-            sun_meshes=(),
-            ring_meshes=(),
-        )
-    )
-    single = stiffness_matrix(
+    springs = planetary_springs(
         replace(
             model,
             planet_angles_rad=np.zeros(1),
@@ -66,7 +57,11 @@ def reduced_blocks(model: PlanetaryModel) -> tuple[np.ndarray, np.ndarray, np.nd
             ring_meshes=model.ring_meshes[:1],
         )
     )
-    contribution = single[:18, :18] - ground
+    grounded = np.array([e.split("-bearing")[0] in BODY_NAMES_CENTRAL for e in springs.element])
+    rows, k = springs.rows, springs.stiffness
+    ground = (rows[grounded].T @ (k[grounded, None] * rows[grounded]))[:18, :18]
+    single = rows[~grounded].T @ (k[~grounded, None] * rows[~grounded])
+    contribution = single[:18, :18]
     rotated = sum(q.T @ contribution @ q for q in (_central_rotation(k * pi / 2) for k in range(4)))
     return ground + (p / 4) * rotated, single[:18, 18:], single[18:, 18:]
 
