@@ -197,3 +197,12 @@ def test_non_positive_mass_and_no_planets_rejected_by_schema() -> None:
     ):
         with pytest.raises(ValueError, match=path.split(".")[-1]):
             analysis.design_type.model_validate(_with(table51_document(4), path, value))
+
+
+def test_example_end_to_end_through_the_inline_runner() -> None:
+    from gearvib.jobs.inline import run_job_inline
+
+    spec = json.loads((EXAMPLES / "planetary-modes--table5.1-p5.json").read_text())
+    result = run_job_inline(spec)
+    assert [round(m["frequency_Hz"]) for m in result["modes"][:4]] == [1011, 3069, 3069, 3113]
+    assert result["counts_by_type"]["planet"] == 12
