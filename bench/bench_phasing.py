@@ -13,7 +13,11 @@ from typing import Any
 
 from gearvib.analyses.base import no_progress
 from gearvib.analyses.phasing import ANALYSES
-from gearvib.schemas.phasing_analysis import PhasingOptions, PhasingSearchOptions, PhasingSearchSpace
+from gearvib.schemas.phasing_analysis import (
+    PhasingOptions,
+    PhasingSearchOptions,
+    PhasingSearchSpace,
+)
 from gearvib.schemas.planetary import PlanetaryDesign
 from gearvib.solver.phasing_rules import phasing_rules
 from gearvib.solver.planet_assembly import equal_angles
@@ -36,17 +40,20 @@ def timed(call: Any, repeats: int) -> float:
 def _chunk(args: tuple[dict, dict, dict]) -> dict:
     space, options, chunk = args
     return SEARCH.run_chunk(
-        PhasingSearchSpace.model_validate(space), PhasingSearchOptions.model_validate(options),
-        chunk, no_progress,
+        PhasingSearchSpace.model_validate(space),
+        PhasingSearchOptions.model_validate(options),
+        chunk,
+        no_progress,
     )
 
 
-def search(
-    space: dict, options: dict, pool: ProcessPoolExecutor | None
-) -> tuple[float, int, int]:
+def search(space: dict, options: dict, pool: ProcessPoolExecutor | None) -> tuple[float, int, int]:
     """Wall time of plan + chunks + assemble (pool already started); candidates, chunks."""
     start = time.perf_counter()
-    design, opts = PhasingSearchSpace.model_validate(space), PhasingSearchOptions.model_validate(options)
+    design, opts = (
+        PhasingSearchSpace.model_validate(space),
+        PhasingSearchOptions.model_validate(options),
+    )
     chunks = SEARCH.plan(design, opts)
     work = [(space, options, c) for c in chunks]
     outputs = [_chunk(w) for w in work] if pool is None else list(pool.map(_chunk, work))
@@ -63,27 +70,45 @@ def main() -> None:
     design = PlanetaryDesign.model_validate(spec["design"])
     for verify in (False, True):
         options = PhasingOptions(harmonics=50, verify=verify)
-        full = timed(lambda: PHASING.run_chunk(design, options, {}, no_progress), 20)
+        full = timed(lambda o=options: PHASING.run_chunk(design, o, {}, no_progress), 20)
         print(f"phasing analysis, P = 50, verify={verify!s:5}: {full * 1e3:8.3f} ms")
 
-    example = json.loads((EXAMPLES / "phasing-search--ratio4.5-no-torque-thrust-h1-3.json").read_text())
+    example = json.loads(
+        (EXAMPLES / "phasing-search--ratio4.5-no-torque-thrust-h1-3.json").read_text()
+    )
     space, options = example["design"], example["options"]
-    big = space | {"sun_teeth_max": 400, "ring_teeth_max": 1200, "planet_count_min": 2,
-                   "planet_count_max": 16}
+    big = space | {
+        "sun_teeth_max": 400,
+        "ring_teeth_max": 1200,
+        "planet_count_min": 2,
+        "planet_count_max": 16,
+    }
     cases = [
         ("Z_s 12-60, Z_r 40-200, N 3-8 (target < 10 s)", space, options),
         ("Z_s 12-400, Z_r 40-1200, N 2-16", big, options | {"max_candidates_per_chunk": 100_000}),
     ]
     with ProcessPoolExecutor(2) as pool:
-        list(pool.map(_chunk, [(space, options, c) for c in SEARCH.plan(
-            PhasingSearchSpace.model_validate(space), PhasingSearchOptions.model_validate(options))]))
+        list(
+            pool.map(
+                _chunk,
+                [
+                    (space, options, c)
+                    for c in SEARCH.plan(
+                        PhasingSearchSpace.model_validate(space),
+                        PhasingSearchOptions.model_validate(options),
+                    )
+                ],
+            )
+        )
         for label, case_space, case_options in cases:
             runs = [search(case_space, case_options, None) for _ in range(3)]
             one, candidates, chunks = min(runs)
             two = min(search(case_space, case_options, pool)[0] for _ in range(3))
             print(f"search {label}: {candidates} candidates, {chunks} chunks")
-            print(f"    best of 3: 1 process {one:7.3f} s, 2-process pool {two:7.3f} s, "
-                  f"speed-up {one / two:.2f}")
+            print(
+                f"    best of 3: 1 process {one:7.3f} s, 2-process pool {two:7.3f} s, "
+                f"speed-up {one / two:.2f}"
+            )
 
 
 if __name__ == "__main__":

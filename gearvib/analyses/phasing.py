@@ -1,6 +1,5 @@
 """Analyses ``phasing`` (rules and numerical check for one design) and ``phasing-search``."""
 
-from math import ceil
 from typing import Any
 
 import numpy as np
@@ -9,6 +8,7 @@ from gearvib.analyses.base import Analysis, InputRuleError, JSONDict, Progress, 
 from gearvib.schemas.phasing_analysis import (
     AssemblyResult,
     HarmonicResult,
+    Member,
     MemberSpectrumResult,
     MemberVanishing,
     MeshLoadSamples,
@@ -53,7 +53,7 @@ def check_phasing(design: PlanetaryDesign, options: PhasingOptions) -> None:
     """Rules the schemas cannot state: N ≥ 2, enough samples, a path of contact."""
     if design.planet_count < 2:
         raise InputRuleError(("design", "planet_count"), "mesh phasing needs at least 2 planets")
-    for mesh in _GEOMETRY:
+    for mesh, mesh_geometry in _GEOMETRY.items():
         samples: MeshLoadSamples | None = getattr(options, f"{mesh}_waveform")
         if samples is not None and len(samples.force_N) < 2 * options.harmonics + 1:
             raise InputRuleError(
@@ -61,14 +61,13 @@ def check_phasing(design: PlanetaryDesign, options: PhasingOptions) -> None:
                 f"{len(samples.force_N)} samples cannot resolve {options.harmonics} harmonics "
                 f"(need at least 2P + 1 = {2 * options.harmonics + 1})",
             )
-        if samples is None and options.verify:
-            geometry = _GEOMETRY[mesh](design, options.sun_torque_Nm)
-            if geometry.contact_length_m <= 0:
-                raise InputRuleError(
-                    ("design", "planet_tip_diameter_mm"),
-                    f"the {mesh.replace('_', '-')} mesh has no path of contact "
-                    "(tip circles too small for the base radii and pressure angle)",
-                )
+        default = samples is None and options.verify
+        if default and mesh_geometry(design, options.sun_torque_Nm).contact_length_m <= 0:
+            raise InputRuleError(
+                ("design", "planet_tip_diameter_mm"),
+                f"the {mesh.replace('_', '-')} mesh has no path of contact "
+                "(tip circles too small for the base radii and pressure angle)",
+            )
 
 
 def _waveform(
@@ -94,7 +93,9 @@ def _verification(
 ) -> VerificationResult:
     sun, sun_info = _waveform(design, options, "sun_planet")
     ring, ring_info = _waveform(design, options, "ring_planet")
-    phases = np.array([[p.sun_planet_phase_cycles, p.ring_planet_phase_cycles] for p in rules.planets])
+    phases = np.array(
+        [[p.sun_planet_phase_cycles, p.ring_planet_phase_cycles] for p in rules.planets]
+    )
     verification = verify_phasing(
         sun, ring, angles, phases[:, 0], phases[:, 1], carrier_radius_m(design), options.harmonics
     )
@@ -113,7 +114,7 @@ def _verification(
 def _verification_harmonics(verification: Verification) -> list[VerificationHarmonic]:
     rows = []
     for row in range(verification.harmonic_count):
-        members = {}
+        members: dict[Member, MemberSpectrumResult] = {}
         for member in MEMBERS:
             spectrum = verification.members[member]
             a, r = spectrum.amplitudes[row], spectrum.relative[row]
@@ -148,7 +149,9 @@ def _warnings(design: PlanetaryDesign, rules: PhasingRules, assemblable: bool) -
     return notes
 
 
-def run_phasing(design: PlanetaryDesign, options: PhasingOptions, progress: Progress) -> PhasingResult:
+def run_phasing(
+    design: PlanetaryDesign, options: PhasingOptions, progress: Progress
+) -> PhasingResult:
     """Rules per harmonic, assembly, and the numerical verification."""
     angles = design_planet_angles(design)
     rules = phasing_rules(design.sun_teeth, design.ring_teeth, angles, options.harmonics)
@@ -218,7 +221,9 @@ def plan_search(space: PhasingSearchSpace, options: PhasingSearchOptions) -> lis
                 continue
             for start in range(space.sun_teeth_min, space.sun_teeth_max + 1, step):
                 stop = min(start + step - 1, space.sun_teeth_max)
-                chunks.append({"planet_count": count, "spacing": spacing, "sun_teeth": [start, stop]})
+                chunks.append(
+                    {"planet_count": count, "spacing": spacing, "sun_teeth": [start, stop]}
+                )
     return chunks
 
 
@@ -254,7 +259,12 @@ def run_search_chunk(
 
 
 def _match(row: dict[str, Any], score_harmonics: int) -> PhasingSearchMatch:
-    count, spacing, z_s, z_r = row["planet_count"], row["spacing"], row["sun_teeth"], row["ring_teeth"]
+    count, spacing, z_s, z_r = (
+        row["planet_count"],
+        row["spacing"],
+        row["sun_teeth"],
+        row["ring_teeth"],
+    )
     if spacing == "equal":
         angles = equal_angles(count)
         ks = [p * z_s % count for p in range(1, score_harmonics + 1)]
@@ -283,13 +293,24 @@ def assemble_search(
 ) -> PhasingSearchResult:
     """Merge the chunks' best matches and rank them again."""
     rows = [
-        {"planet_count": out["planet_count"], "spacing": out["spacing"], **dict(zip(out["rows"], values))}
+        {
+            "planet_count": out["planet_count"],
+            "spacing": out["spacing"],
+            **dict(zip(out["rows"], values)),
+        }
         for out in outputs
         for values in zip(*out["rows"].values())
     ]
     columns = {key: np.array([r[key] for r in rows]) for key in _RANK_KEYS}
     order = (
-        rank_order(*(columns[key] for key in _RANK_KEYS[:4]), options.rank_by, columns["planet_count"])
+        rank_order(
+            columns["score"],
+            columns["ratio_error"],
+            columns["sun_teeth"],
+            columns["ring_teeth"],
+            options.rank_by,
+            columns["planet_count"],
+        )
         if rows
         else np.zeros(0, dtype=int)
     )

@@ -181,6 +181,13 @@ class PhasingResult(ResultSchema):
     warnings: list[str]
 
 
+SearchSpacing = Literal["equal", "diametrically-opposed"]
+
+
+def _equal_only() -> list[SearchSpacing]:
+    return ["equal"]
+
+
 _RANGES = (
     ("sun_teeth_min", "sun_teeth_max"),
     ("planet_count_min", "planet_count_max"),
@@ -205,8 +212,8 @@ class PhasingSearchSpace(Schema):
     planet_teeth_max: int | None = Field(default=None, ge=MIN_PLANET_TEETH, le=1000)
     planet_count_min: int = Field(default=3, ge=2, le=64, description="Smallest N.")
     planet_count_max: int = Field(default=8, ge=2, le=64, description="Largest N.")
-    planet_spacings: list[Literal["equal", "diametrically-opposed"]] = Field(
-        default_factory=lambda: ["equal"], min_length=1, max_length=2
+    planet_spacings: list[SearchSpacing] = Field(
+        default_factory=_equal_only, min_length=1, max_length=2
     )
     check_neighbours: bool = Field(
         default=True, description="Reject sets whose neighbouring planets' tips touch."
@@ -222,17 +229,19 @@ class PhasingSearchSpace(Schema):
                 raise ValueError(f"{low} must not exceed {high}")
         if self.ring_teeth_min is None and self.planet_teeth_min is None:
             raise ValueError("give ring_teeth_min/max or planet_teeth_min/max")
-        low, high = self.planet_teeth_range()
-        if low > high:
+        planet_low, planet_high = self.planet_teeth_range()
+        if planet_low > planet_high:
             raise ValueError("ring_teeth range leaves no planet with at least 6 teeth")
         count = (
             (self.sun_teeth_max - self.sun_teeth_min + 1)
-            * (high - low + 1)
+            * (planet_high - planet_low + 1)
             * (self.planet_count_max - self.planet_count_min + 1)
             * len(self.planet_spacings)
         )
         if count > MAX_SEARCH_CANDIDATES:
-            raise ValueError(f"search space has {count} candidates; at most {MAX_SEARCH_CANDIDATES}")
+            raise ValueError(
+                f"search space has {count} candidates; at most {MAX_SEARCH_CANDIDATES}"
+            )
         return self
 
     def ring_teeth_range(self) -> tuple[int, int]:
@@ -298,7 +307,7 @@ class PhasingSearchMatch(ResultSchema):
     ring_teeth: int
     planet_teeth: int
     planet_count: int
-    planet_spacing: Literal["equal", "diametrically-opposed"]
+    planet_spacing: SearchSpacing
     planet_angles_deg: list[float]
     gear_ratio: float
     ratio_error: float = Field(description="|ratio − target| / target (0 without a target).")

@@ -25,7 +25,8 @@ from gearvib.solver.planet_assembly import SpacingPattern, relative_fractions, s
 Category = Literal["in-phase", "sequential-phase", "counter-phase", "out-of-phase"]
 PlanetRelation = Literal["identical", "rotated", "multiples"]
 ModeType = Literal["rotational-axial", "translational-tilting", "planet"]
-MEMBERS = ("sun", "ring", "carrier")
+Member = Literal["sun", "ring", "carrier"]
+MEMBERS: tuple[Member, ...] = ("sun", "ring", "carrier")
 SUM_TOLERANCE = 1e-8
 
 _EQUATIONS = {
@@ -64,7 +65,7 @@ class HarmonicPhasing:
     k_ring: int
     ring_category: Category
     equations: str
-    vanishing: dict[str, MemberLoads]
+    vanishing: dict[Member, MemberLoads]
     planet_relation: PlanetRelation
     planet_multipliers_deg: tuple[float, ...]
     mode_types: tuple[ModeType, ...]
@@ -193,7 +194,7 @@ def phasing_rules(
         k = harmonic * sun_teeth % n if pattern == "equal" else harmonic * sun_teeth
         k_ring = -harmonic * ring_teeth % n if pattern == "equal" else -harmonic * ring_teeth
         category = category_of(k, n, pattern, sun_p[row])
-        loads = {
+        loads: dict[Member, MemberLoads] = {
             "sun": _member_loads(sun_plane[row], sun_axial[row]),
             "ring": _member_loads(ring_plane[row], ring_axial[row]),
             "carrier": _member_loads(

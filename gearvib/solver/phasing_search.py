@@ -158,7 +158,9 @@ def search_block(block: Block, criteria: Criteria) -> BlockResult:
     if criteria.target_ratio is not None:
         error = np.abs(ratio - criteria.target_ratio) / criteria.target_ratio
         ok &= error <= criteria.ratio_tolerance
-    in_plane, axial = vanishing_groups(sun, block.planet_count, block.spacing, criteria.harmonic_count)
+    in_plane, axial = vanishing_groups(
+        sun, block.planet_count, block.spacing, criteria.harmonic_count
+    )
     for requirement in criteria.requirements:
         columns = np.asarray(requirement.harmonics) - 1
         if any(q in IN_PLANE for q in requirement.quantities):

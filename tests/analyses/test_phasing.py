@@ -18,11 +18,16 @@ def test_phasing_contract_table_5_1() -> None:
     first, second = harmonics[0], harmonics[1]
     assert all(all(first["vanishing"][m].values()) for m in ("sun", "ring", "carrier"))
     assert second["vanishing"]["carrier"] == {
-        "radial_force": True, "tilting_moment": True, "axial_thrust": False, "torque": False,
+        "radial_force": True,
+        "tilting_moment": True,
+        "axial_thrust": False,
+        "torque": False,
     }
     assert first["mode_types"] == ["planet"] and second["mode_types"] == ["rotational-axial"]
     assert first["planet_relation"] == "multiples" and second["planet_relation"] == "identical"
-    assert [p["sun_planet_phase_cycles"] for p in result["planets"]] == pytest.approx([0, 0.5, 0, 0.5])
+    assert [p["sun_planet_phase_cycles"] for p in result["planets"]] == pytest.approx(
+        [0, 0.5, 0, 0.5]
+    )
     assert result["assembly"]["assemblable"] and result["assembly"]["tooth_sum"] == 100
     verification = result["verification"]
     assert verification["agrees"] and verification["max_cancelled_relative"] < 1e-9
@@ -33,7 +38,9 @@ def test_phasing_contract_table_5_1() -> None:
 
 def test_diametrically_opposed_example() -> None:
     result = run_job_inline(load_example("phasing--diametrically-opposed-p4"))
-    assert result["spacing_pattern"] == "diametrically-opposed" and result["assembly"]["assemblable"]
+    assert (
+        result["spacing_pattern"] == "diametrically-opposed" and result["assembly"]["assemblable"]
+    )
     assert [h["category"] for h in result["harmonics"][:2]] == ["out-of-phase", "in-phase"]
     assert result["verification"]["agrees"]
 
@@ -65,7 +72,10 @@ def test_single_planet_is_rejected_with_its_field() -> None:
 def test_too_few_waveform_samples() -> None:
     document = load_example("phasing--table5.1-p4")
     short = [[1.0, 0.0, 0.0]] * 8
-    document["options"] = {"harmonics": 10, "ring_planet_waveform": {"force_N": short, "moment_Nm": short}}
+    document["options"] = {
+        "harmonics": 10,
+        "ring_planet_waveform": {"force_N": short, "moment_Nm": short},
+    }
     with pytest.raises(InputRuleError) as raised:
         run_job_inline(document)
     assert raised.value.loc == ("options", "ring_planet_waveform", "force_N")

@@ -50,7 +50,13 @@ def test_table_6_1_equal_spacing(planets: int) -> None:
         for h in rules.harmonics:
             k = h.harmonic * sun % planets
             assert h.k == k
-            expected = "in-phase" if k == 0 else "sequential-phase" if k in (1, planets - 1) else "counter-phase"
+            expected = (
+                "in-phase"
+                if k == 0
+                else "sequential-phase"
+                if k in (1, planets - 1)
+                else "counter-phase"
+            )
             assert h.category == expected == h.ring_category
             in_plane, axial, relation = TABLE_6_1[expected]
             for member in ("sun", "ring", "carrier"):
@@ -61,7 +67,9 @@ def test_table_6_1_equal_spacing(planets: int) -> None:
             assert brute_force(angles, sun, h.harmonic) == (in_plane, axial)
             assert brute_force(angles, -ring, h.harmonic) == (in_plane, axial)
             w = np.mod(k * np.arange(planets) / planets, 1.0) * 360  # Eq. (6.26)
-            assert np.allclose(np.exp(1j * np.radians(h.planet_multipliers_deg)), np.exp(1j * np.radians(w)))
+            assert np.allclose(
+                np.exp(1j * np.radians(h.planet_multipliers_deg)), np.exp(1j * np.radians(w))
+            )
             seen.add(expected)
     assert seen == ({"in-phase", "sequential-phase"} if planets == 3 else set(TABLE_6_1))
 
@@ -95,7 +103,9 @@ def test_default_opposed_positions_follow_table_6_2() -> None:
     assert rules.spacing == "diametrically-opposed"
     for h in rules.harmonics:
         odd = h.harmonic % 2 == 1
-        assert h.vanishing["carrier"].torque == odd and h.vanishing["carrier"].radial_force == (not odd)
+        assert h.vanishing["carrier"].torque == odd and h.vanishing["carrier"].radial_force == (
+            not odd
+        )
         assert h.mode_types == (("translational-tilting",) if odd else ("rotational-axial",))
 
 

@@ -22,16 +22,16 @@ from gearvib.solver.planet_assembly import (
 
 
 def criteria(harmonics: tuple[int, ...] = (1, 2, 3), **changes: object) -> Criteria:
-    base = dict(
-        requirements=(Requirement(("torque", "axial_thrust"), harmonics),),
-        score_harmonics=6,
-        ratio_kind="sun-to-carrier",
-        target_ratio=4.0,
-        ratio_tolerance=0.05,
-        check_neighbours=False,
-        rank_by="suppression",
-        max_results=10_000,
-    )
+    base = {
+        "requirements": (Requirement(("torque", "axial_thrust"), harmonics),),
+        "score_harmonics": 6,
+        "ratio_kind": "sun-to-carrier",
+        "target_ratio": 4.0,
+        "ratio_tolerance": 0.05,
+        "check_neighbours": False,
+        "rank_by": "suppression",
+        "max_results": 10_000,
+    }
     return Criteria(**(base | changes))
 
 
@@ -45,11 +45,15 @@ def test_vanishing_groups_match_rules(spacing: str, planets: int) -> None:
     for row, z_s in enumerate(sun):
         angles = equal_angles(planets)
         if spacing != "equal":
-            angles = diametrically_opposed_angles(planets, int(z_s), int(z_s) + 60 + 2 * (planets == 4))
+            angles = diametrically_opposed_angles(
+                planets, int(z_s), int(z_s) + 60 + 2 * (planets == 4)
+            )
             if spacing_pattern(angles) != "diametrically-opposed":
                 continue
         rules = phasing_rules(int(z_s), int(z_s) + 60, angles, 8)
-        assert in_plane[row].tolist() == [h.vanishing["carrier"].radial_force for h in rules.harmonics]
+        assert in_plane[row].tolist() == [
+            h.vanishing["carrier"].radial_force for h in rules.harmonics
+        ]
         assert axial[row].tolist() == [h.vanishing["carrier"].torque for h in rules.harmonics]
 
 
@@ -71,7 +75,9 @@ def brute_force(block: Block, crit: Criteria) -> set[tuple[int, int]]:
             if abs(1 + z_r / z_s - crit.target_ratio) > crit.ratio_tolerance * crit.target_ratio:
                 continue
             rules = phasing_rules(z_s, z_r, angles, max(crit.requirements[0].harmonics))
-            if all(h.vanishing[m].torque for h in rules.harmonics for m in ("sun", "ring", "carrier")):
+            if all(
+                h.vanishing[m].torque for h in rules.harmonics for m in ("sun", "ring", "carrier")
+            ):
                 found.add((z_s, z_r))
     return found
 
@@ -84,14 +90,21 @@ def test_search_block_matches_brute_force(spacing: str, planets: int, harmonics:
     block = Block(planets, spacing, (12, 40), (40, 160), (6, 80))
     crit = criteria(harmonics)
     result = search_block(block, crit)
-    assert set(zip(result.sun_teeth.tolist(), result.ring_teeth.tolist())) == brute_force(block, crit)
+    assert set(zip(result.sun_teeth.tolist(), result.ring_teeth.tolist())) == brute_force(
+        block, crit
+    )
     assert result.matches == len(result.sun_teeth) > 0
     assert np.all(np.diff(-result.score) >= 0)
 
 
 def test_impossible_targets_find_nothing() -> None:
     """N = 3: p = 3 is always in-phase (3Z_s mod 3 = 0); opposed planets: p = 2 always in-phase."""
-    assert search_block(Block(3, "equal", (12, 60), (40, 200), (6, 90)), criteria((3,), target_ratio=None)).matches == 0
+    assert (
+        search_block(
+            Block(3, "equal", (12, 60), (40, 200), (6, 90)), criteria((3,), target_ratio=None)
+        ).matches
+        == 0
+    )
     opposed = Block(6, "diametrically-opposed", (12, 60), (40, 200), (6, 90))
     assert search_block(opposed, criteria((2,), target_ratio=None)).matches == 0
     assert search_block(opposed, criteria((1,), target_ratio=None)).matches > 0
@@ -100,7 +113,9 @@ def test_impossible_targets_find_nothing() -> None:
 def test_neighbour_check_removes_crowded_sets() -> None:
     block = Block(8, "equal", (12, 30), (40, 200), (6, 90))
     free = search_block(block, criteria(requirements=(), target_ratio=None))
-    checked = search_block(block, criteria(requirements=(), target_ratio=None, check_neighbours=True))
+    checked = search_block(
+        block, criteria(requirements=(), target_ratio=None, check_neighbours=True)
+    )
     assert checked.matches < free.matches
     gap = np.sin(np.pi / 8)
     assert np.all((checked.sun_teeth + checked.planet_teeth) * gap > checked.planet_teeth + 2)

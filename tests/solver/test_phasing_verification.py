@@ -39,8 +39,11 @@ def table_5_1(**changes: object) -> PlanetaryDesign:
 def scaled(sun: int, planet: int, planets: int, spacing: str = "equal") -> PlanetaryDesign:
     """Table 5.1 proportions (0.8 mm base radius per tooth) with other tooth counts."""
     design = table_5_1(
-        sun_teeth=sun, planet_teeth=planet, ring_teeth=sun + 2 * planet,
-        planet_count=planets, planet_spacing=spacing,
+        sun_teeth=sun,
+        planet_teeth=planet,
+        ring_teeth=sun + 2 * planet,
+        planet_count=planets,
+        planet_spacing=spacing,
     )
     for body, teeth in (("sun", sun), ("planet", planet), ("ring", sun + 2 * planet)):
         getattr(design, body).base_radius_mm = 0.8 * teeth
@@ -51,8 +54,12 @@ def verify(design: PlanetaryDesign, angles: np.ndarray):
     sun = mesh_load_waveform(sun_planet_geometry(design, 100.0), 2048).stacked()
     ring = mesh_load_waveform(ring_planet_geometry(design, 100.0), 2048).stacked()
     rules = phasing_rules(design.sun_teeth, design.ring_teeth, angles, HARMONICS)
-    phases = np.array([[p.sun_planet_phase_cycles, p.ring_planet_phase_cycles] for p in rules.planets])
-    result = verify_phasing(sun, ring, angles, phases[:, 0], phases[:, 1], carrier_radius_m(design), HARMONICS)
+    phases = np.array(
+        [[p.sun_planet_phase_cycles, p.ring_planet_phase_cycles] for p in rules.planets]
+    )
+    result = verify_phasing(
+        sun, ring, angles, phases[:, 0], phases[:, 1], carrier_radius_m(design), HARMONICS
+    )
     return rules, result, cancellation_summary(rules, result)
 
 
@@ -60,7 +67,7 @@ def verify(design: PlanetaryDesign, angles: np.ndarray):
 def test_equal_spacing_cancellation(planets: int) -> None:
     sun = 31
     planet = next(zp for zp in range(20, 40) if (2 * sun + 2 * zp) % planets == 0)
-    rules, result, summary = verify(scaled(sun, planet, planets), equal_angles(planets))
+    rules, _, summary = verify(scaled(sun, planet, planets), equal_angles(planets))
     assert summary.max_cancelled_relative < 1e-9
     assert summary.min_uncancelled_relative > 1e-3
     assert summary.agrees
@@ -89,7 +96,9 @@ def test_in_phase_thrust_is_full_addition() -> None:
     sun = mesh_load_waveform(sun_planet_geometry(design, 100.0), 2048).stacked()
     c = waveform_harmonics(sun, 2)[2]
     assert result.members["sun"].amplitudes[1, 2] == pytest.approx(4 * abs(c[2]), rel=1e-9)
-    assert result.members["sun"].relative[1, 2] == pytest.approx(abs(c[2]) / np.linalg.norm(c[:3]), rel=1e-9)
+    assert result.members["sun"].relative[1, 2] == pytest.approx(
+        abs(c[2]) / np.linalg.norm(c[:3]), rel=1e-9
+    )
 
 
 def test_user_waveform_random_harmonics() -> None:
@@ -123,7 +132,9 @@ def test_contact_lines_mean_length() -> None:
     expected = geometry.profile_contact_ratio * geometry.face_width_m / cos(radians(28.5))
     assert total.mean() == pytest.approx(expected, rel=1e-6)
     assert geometry.profile_contact_ratio == pytest.approx(1.557, abs=1e-3)
-    assert geometry.overlap_ratio == pytest.approx(0.020 * np.tan(radians(28.5)) / (2 * np.pi * 0.8e-3), rel=1e-9)
+    assert geometry.overlap_ratio == pytest.approx(
+        0.020 * np.tan(radians(28.5)) / (2 * np.pi * 0.8e-3), rel=1e-9
+    )
     assert total.std() > 1e-3 * total.mean()  # the stiffness fluctuates: ε_β is not an integer
 
 

@@ -31,7 +31,10 @@ def test_vectorised_equal_rule_matches_the_angle_check() -> None:
     sun, ring = sun.ravel(), ring.ravel()
     for planets in range(2, 9):
         fast = equal_spacing_assemblable(sun, ring, planets)
-        slow = [assembly_condition(int(s), int(r), equal_angles(planets)).assemblable for s, r in zip(sun, ring)]
+        slow = [
+            assembly_condition(int(s), int(r), equal_angles(planets)).assemblable
+            for s, r in zip(sun, ring)
+        ]
         assert fast.tolist() == slow
 
 
