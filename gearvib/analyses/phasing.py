@@ -1,5 +1,6 @@
 """Analyses ``phasing`` (rules and numerical check for one design) and ``phasing-search``."""
 
+from dataclasses import asdict
 from typing import Any
 
 import numpy as np
@@ -10,7 +11,6 @@ from gearvib.schemas.phasing_analysis import (
     HarmonicResult,
     Member,
     MemberSpectrumResult,
-    MemberVanishing,
     MeshLoadSamples,
     MeshWaveformInfo,
     PhasingOptions,
@@ -53,13 +53,20 @@ def check_phasing(design: PlanetaryDesign, options: PhasingOptions) -> None:
     """Rules the schemas cannot state: N ≥ 2, enough samples, a path of contact."""
     if design.planet_count < 2:
         raise InputRuleError(("design", "planet_count"), "mesh phasing needs at least 2 planets")
+    needed = 2 * options.harmonics + 1
+    if options.samples_per_mesh_cycle < needed:
+        raise InputRuleError(
+            ("options", "samples_per_mesh_cycle"),
+            f"{options.samples_per_mesh_cycle} samples cannot resolve {options.harmonics} "
+            f"harmonics (need at least 2P + 1 = {needed})",
+        )
     for mesh, mesh_geometry in _GEOMETRY.items():
         samples: MeshLoadSamples | None = getattr(options, f"{mesh}_waveform")
-        if samples is not None and len(samples.force_N) < 2 * options.harmonics + 1:
+        if samples is not None and len(samples.force_N) < needed:
             raise InputRuleError(
                 ("options", f"{mesh}_waveform", "force_N"),
                 f"{len(samples.force_N)} samples cannot resolve {options.harmonics} harmonics "
-                f"(need at least 2P + 1 = {2 * options.harmonics + 1})",
+                f"(need at least 2P + 1 = {needed})",
             )
         default = samples is None and options.verify
         if default and mesh_geometry(design, options.sun_torque_Nm).contact_length_m <= 0:
@@ -174,21 +181,7 @@ def run_phasing(
             condition="(Z_s + Z_r)(α_i − α_1)/360° is an integer for every planet",
             planets=[PlacementResult(**vars(p)) for p in assembly.planets],
         ),
-        harmonics=[
-            HarmonicResult(
-                harmonic=h.harmonic,
-                k=h.k,
-                category=h.category,
-                k_ring=h.k_ring,
-                ring_category=h.ring_category,
-                equations=h.equations,
-                vanishing={m: MemberVanishing(**vars(v)) for m, v in h.vanishing.items()},
-                planet_relation=h.planet_relation,
-                planet_multipliers_deg=list(h.planet_multipliers_deg),
-                mode_types=list(h.mode_types),
-            )
-            for h in rules.harmonics
-        ],
+        harmonics=[HarmonicResult.model_validate(asdict(h)) for h in rules.harmonics],
         verification=verification,
         warnings=_warnings(design, rules, assembly.assemblable),
     )

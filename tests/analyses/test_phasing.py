@@ -71,6 +71,10 @@ def test_single_planet_is_rejected_with_its_field() -> None:
 
 def test_too_few_waveform_samples() -> None:
     document = load_example("phasing--table5.1-p4")
+    document["options"] = {"harmonics": 200, "samples_per_mesh_cycle": 256}
+    with pytest.raises(InputRuleError) as raised:
+        run_job_inline(document)
+    assert raised.value.loc == ("options", "samples_per_mesh_cycle")
     short = [[1.0, 0.0, 0.0]] * 8
     document["options"] = {
         "harmonics": 10,
