@@ -138,7 +138,7 @@ export class DesignEditor {
       for (const [path, options = {}] of entries) {
         if (path.length === 0) {
           options.only.forEach((key) => claimed.add(key));
-          this.form.renderObjectFields(group, schema, holder, [], options);
+          this.form.renderObjectFields(group, schema, this.doc, [], options);
         } else {
           claimed.add(path[0]);
           this.renderPath(group, schema, holder, path, options);
@@ -149,7 +149,7 @@ export class DesignEditor {
     const rest = Object.keys(schema.properties ?? {}).filter((key) => !claimed.has(key));
     if (rest.length) {
       const group = this.group(groups.length ? "Other" : "Parameters");
-      this.form.renderObjectFields(group, schema, holder, [], { only: rest });
+      this.form.renderObjectFields(group, schema, this.doc, [], { only: rest });
       this.el.form.append(group);
     }
   }
@@ -174,7 +174,7 @@ export class DesignEditor {
     if (options.exclude) {
       if (parent[key] == null) parent[key] = this.form.defaultValue(childSchema) ?? {};
       const box = this.form.fieldset(key.charAt(0).toUpperCase() + key.slice(1), path, childSchema.description);
-      this.form.renderObjectFields(box, childSchema, holder, path, options);
+      this.form.renderObjectFields(box, childSchema, parent[key], path, options);
       group.append(box);
       return;
     }

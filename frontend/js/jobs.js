@@ -71,7 +71,7 @@ export class JobsPanel {
     legend.textContent = "Options";
     box.append(legend);
     this.form.fields.clear();
-    this.form.renderObjectFields(box, schema, { value: this.options }, []);
+    this.form.renderObjectFields(box, schema, this.options, []);
     this.el.options.append(box);
   }
 

@@ -73,13 +73,12 @@ export class SchemaForm {
     return { [union.discriminator.propertyName]: variant.tag, ...value };
   }
 
-  /** Render the properties of ``schema`` at ``path`` of ``holder.value`` (skipping ``exclude``). */
-  renderObjectFields(container, schema, holder, path, { only = null, exclude = [] } = {}) {
+  /** Render the properties of ``schema`` editing ``object``, which sits at ``path`` of the whole value. */
+  renderObjectFields(container, schema, object, path, { only = null, exclude = [] } = {}) {
     const s = this.resolve(schema);
     const required = s.required ?? [];
     for (const [key, child] of Object.entries(s.properties ?? {})) {
       if (exclude.includes(key) || (only && !only.includes(key))) continue;
-      const object = this.at(holder.value, path);
       container.append(
         this.field(child, key, [...path, key], () => object[key], (v) => this.assign(object, key, v), required.includes(key)),
       );
@@ -302,8 +301,7 @@ export class SchemaForm {
       if (get() == null) return box;
     }
     if (get() == null) set(this.defaultValue({ ...schema, default: undefined }));
-    const holder = { value: get() };
-    this.renderObjectFields(box, schema, holder, []);
+    this.renderObjectFields(box, schema, get(), path);
     return box;
   }
 
@@ -334,7 +332,7 @@ export class SchemaForm {
     head.append(label, select);
     box.append(head);
     const variant = variants.find((candidate) => candidate.tag === value[property]) ?? variants[0];
-    this.renderObjectFields(box, variant.schema, { value }, [], { exclude: [property] });
+    this.renderObjectFields(box, variant.schema, value, path, { exclude: [property] });
     return box;
   }
 

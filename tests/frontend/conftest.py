@@ -51,7 +51,7 @@ def dashboard(browser: object, service: Service) -> Iterator[Dashboard]:
     """The dashboard at 1280×800; fails the test on any console error not explicitly allowed."""
     context = browser.new_context(viewport={"width": 1280, "height": 800}, accept_downloads=True)
     page = context.new_page()
-    page.set_default_timeout(30_000)
+    page.set_default_timeout(15_000)
     board = Dashboard(page=page, url=service.url)
     page.on("console", lambda message: message.type == "error" and board.errors.append(f"console: {message.text}"))
     page.on("pageerror", lambda error: board.errors.append(f"pageerror: {error}"))
