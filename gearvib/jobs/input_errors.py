@@ -6,19 +6,25 @@ from pydantic import ValidationError
 
 from gearvib.analyses import REGISTRY
 from gearvib.analyses.base import InputRuleError
+from gearvib.schemas.design_union import DESIGN_KINDS
 
 ErrorList = list[dict[str, Any]]
 
 
 def without_union_tag(loc: tuple[Any, ...] | list[Any]) -> list[Any]:
-    """``loc`` without the analysis tag pydantic inserts for the job-spec union.
+    """``loc`` without the tags pydantic inserts for the job-spec and design unions.
 
-    ``("body", "mesh", "design", "torque_Nm")`` becomes ``["body", "design", "torque_Nm"]``.
+    ``("body", "mesh", "design", "gear-pair", "torque_Nm")`` becomes
+    ``["body", "design", "torque_Nm"]``.
     """
     parts = list(loc)
     start = 1 if parts[:1] == ["body"] else 0
     if len(parts) > start + 1 and parts[start] in REGISTRY:
         del parts[start]
+    if len(parts) > start + 1 and parts[start] in DESIGN_KINDS:
+        del parts[start]
+    if len(parts) > start + 2 and parts[start] == "design" and parts[start + 1] in DESIGN_KINDS:
+        del parts[start + 1]
     return parts
 
 

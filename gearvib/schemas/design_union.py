@@ -12,6 +12,9 @@ _KEY_HINTS = (
 )
 
 
+DESIGN_KINDS: set[str] = set()
+
+
 def design_kind(value: Any) -> str | None:
     """The ``kind`` of a design document, inferred from its keys when it is not given."""
     if isinstance(value, dict):
@@ -23,5 +26,7 @@ def design_kind(value: Any) -> str | None:
 
 def design_union(*models: type[BaseModel]) -> Any:
     """``Annotated[Union[...], Discriminator]`` over models whose ``kind`` default is their tag."""
-    tagged = tuple(Annotated[model, Tag(model.model_fields["kind"].default)] for model in models)
+    kinds = [model.model_fields["kind"].default for model in models]
+    DESIGN_KINDS.update(kinds)
+    tagged = tuple(Annotated[model, Tag(kind)] for model, kind in zip(models, kinds, strict=True))
     return Annotated[Union[tagged], Discriminator(design_kind)]  # noqa: UP007 - built at runtime
