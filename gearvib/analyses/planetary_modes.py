@@ -11,6 +11,7 @@ import numpy as np
 from pydantic import ValidationError
 
 from gearvib.analyses.base import Analysis, InputRuleError, JSONDict, Progress
+from gearvib.analyses.planetary_geometry import planetary_geometry_result
 from gearvib.schemas.planetary import PlanetaryDesign
 from gearvib.schemas.planetary_analysis import (
     BodyGeometry,
@@ -29,10 +30,8 @@ from gearvib.solver.planetary_mass import body_mass_diagonal
 from gearvib.solver.planetary_model import (
     DOF_NAMES,
     PlanetaryModel,
-    assembly_step_rad,
     planet_center_in_frame,
     planetary_model,
-    ring_center_distance_m,
 )
 from gearvib.solver.planetary_modes import planetary_modes, rigid_mask
 from gearvib.solver.planetary_reduced import reduced_applicable, reduced_modes
@@ -86,51 +85,35 @@ def _fail(sweep_loc: Loc, field: Loc, message: str) -> None:
     raise InputRuleError(field, message)
 
 
-def _check_geometry(design: PlanetaryDesign, model: PlanetaryModel, at: Loc) -> None:
-    a_sun = model.carrier_radius_m
-    if abs(ring_center_distance_m(design) / a_sun - 1) > 1e-3:
+_ASSEMBLY_FIELD: dict[str, Loc] = {
+    "equal": ("design", "planet_count"),
+    "diametrically-opposed": ("design", "planet_spacing"),
+}
+
+
+def _check_geometry(design: PlanetaryDesign, at: Loc) -> None:
+    geometry = planetary_geometry_result(design)
+    if abs(geometry.ring_side_center_distance_mm / geometry.carrier_radius_mm - 1) > 1e-3:
         _fail(
             at,
             ("design", "ring", "base_radius_mm"),
             "rule: (r_r - r_p)/cos(Φ_rp) must equal the sun-side centre distance (r_s + r_p)/cos(Φ_sp)",
         )
-    p = design.planet_count
-    teeth = design.sun_teeth + design.ring_teeth
-    if design.planet_spacing == "equal" and p > 1 and teeth % p:
-        _fail(
-            at,
-            ("design", "planet_count"),
-            f"rule: (Z_s + Z_r) = {teeth} must be divisible by N = {p} for equal spacing",
-        )
-    if design.planet_spacing == "diametrically-opposed" and teeth % 2:
-        _fail(
-            at,
-            ("design", "planet_spacing"),
-            "rule: diametrically opposed planets need Z_s + Z_r even",
-        )
-    if design.planet_spacing == "custom":
-        steps = model.planet_angles_rad / assembly_step_rad(design)
-        for i, s in enumerate(steps):
-            if abs(s - round(s)) > 1e-3:
-                _fail(
-                    at,
-                    ("design", "planet_angles_deg", i),
-                    "rule: (Z_s + Z_r)·(ψ_i − ψ_1)/360° must be an integer for the planet to assemble",
-                )
-    module = 2 * a_sun * MM / (design.sun_teeth + design.planet_teeth)
-    tip = design.planet_tip_diameter_mm or module * (design.planet_teeth + 2)
-    if p > 1:
-        ordered = np.sort(np.mod(model.planet_angles_rad, 2 * pi))
-        gaps = np.diff(np.r_[ordered, ordered[0] + 2 * pi])
-        if 2 * a_sun * MM * sin(gaps.min() / 2) <= tip:
-            field: Loc = (
-                ("design", "planet_tip_diameter_mm")
-                if design.planet_tip_diameter_mm
-                else ("design", "planet_count")
-            )
+    for planet in geometry.planets:
+        if not planet.assemblable:
+            field = _ASSEMBLY_FIELD.get(design.planet_spacing, ("design", "planet_angles_deg", planet.planet - 1))
             _fail(
-                at, field, f"rule: adjacent planets collide (tip circles of {tip:.2f} mm overlap)"
+                at,
+                field,
+                f"rule: (Z_s + Z_r)·(ψ_i − ψ_1)/360° must be an integer; planet {planet.planet} at "
+                f"{planet.angle_deg:.3f}° cannot be assembled (nearest {planet.nearest_assemblable_angle_deg:.3f}°)",
             )
+    if geometry.min_planet_tip_clearance_mm <= 0:
+        field = ("design", "planet_tip_diameter_mm") if design.planet_tip_diameter_mm else ("design", "planet_count")
+        _fail(
+            at, field,
+            f"rule: adjacent planets collide (tip circles of {geometry.planet_tip_diameter_mm:.2f} mm overlap)",
+        )
 
 
 def _check_rigid(model: PlanetaryModel, at: Loc) -> None:
@@ -157,7 +140,7 @@ def check(design: PlanetaryDesign, options: PlanetaryModesOptions) -> None:
     """Rules the schemas cannot express: geometry, assembly, collisions, constraints, method."""
     for at, point in _sweep_designs(design, options):
         model = planetary_model(point)
-        _check_geometry(point, model, at)
+        _check_geometry(point, at)
         if options.method == "reduced" and not reduced_applicable(model):
             _fail(
                 at,

@@ -17,6 +17,7 @@ from math import cos, pi, radians, tan
 import numpy as np
 
 from gearvib.schemas.planetary import PlanetaryBody, PlanetaryDesign, PlanetaryMesh
+from gearvib.solver.planet_assembly import design_planet_angles
 
 BODY_NAMES_CENTRAL = ("sun", "ring", "carrier")
 DOF_NAMES = ("phi", "theta", "beta", "x", "y", "z")
@@ -144,25 +145,9 @@ def _mesh(mesh: PlanetaryMesh) -> MeshSI:
     )
 
 
-def assembly_step_rad(design: PlanetaryDesign) -> float:
-    """Smallest carrier angle between assemblable planet positions, 2π / (Z_s + Z_r)."""
-    return 2 * pi / (design.sun_teeth + design.ring_teeth)
-
-
 def planet_angles_rad(design: PlanetaryDesign) -> np.ndarray:
-    """The α_i (rad, first planet at 0) for the design's spacing.
-
-    ``diametrically-opposed``: planets i and i + p/2 are opposite; the first half sits at the
-    assemblable positions (multiples of 2π/(Z_s+Z_r)) nearest to equal spacing.
-    """
-    p = design.planet_count
-    if design.planet_spacing == "equal":
-        return 2 * pi * np.arange(p) / p
-    if design.planet_spacing == "diametrically-opposed":
-        step = assembly_step_rad(design)
-        half = np.round(2 * pi * np.arange(p // 2) / p / step) * step
-        return np.concatenate([half, half + pi])
-    angles = np.radians(np.asarray(design.planet_angles_deg, dtype=float))
+    """The α_i (rad, first planet at 0) for the design's spacing (see ``design_planet_angles``)."""
+    angles = design_planet_angles(design)
     return angles - angles[0]
 
 
