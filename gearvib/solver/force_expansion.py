@@ -144,7 +144,7 @@ def expand_force_table(
         )
     if np.any(np.diff(f[inside], axis=0) <= 0.0):
         raise ExpansionError(
-            "force_N", "f(x, t) must increase with deflection inside the expansion window "
+            "force_N", "f(x, t) must be monotone (increasing) in deflection inside the expansion window "
             "around the mean load"
         )
     u = (x[inside] - x_m) / d

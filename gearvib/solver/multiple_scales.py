@@ -22,8 +22,8 @@ from gearvib.solver.response_continuation import (
     solve_at_sigma,
     trace_branch,
 )
-from gearvib.solver.separation_function import response_harmonics, separation_closed_form
-from gearvib.solver.slow_flow import largest_growth_rate, slow_flow_terms
+from gearvib.solver.separation_function import response_harmonics
+from gearvib.solver.slow_flow import point_properties
 
 REGION_LABELS = {
     1: "linear",
@@ -125,16 +125,7 @@ def _assemble(
     onset = np.concatenate([switches for _, switches in branches])
     branch = np.concatenate([np.full(len(t), i) for i, (t, _) in enumerate(branches)])
     a, gamma, sigma = rows[:, 0], rows[:, 1], rows[:, 2]
-    n = len(a)
-    delta = np.zeros((n, 5))
-    growth = np.zeros(n)
-    oscillatory = np.zeros(n, dtype=bool)
-    ratio = np.zeros(n)
-    e1, psi1, a20 = (parameters.e_1, parameters.psi_1, parameters.alpha_2_0) if order == 2 else (0, 0, 0)
-    for i in range(n):
-        delta[i] = separation_closed_form(a[i], gamma[i], e1, psi1, a20, printed)[:5]
-        growth[i], oscillatory[i] = largest_growth_rate(p, a[i], gamma[i], sigma[i], order, printed)
-        ratio[i] = _second_order_ratio(p, a[i], gamma[i], sigma[i], delta[i]) if order == 2 else 0.0
+    delta, growth, oscillatory, ratio = point_properties(p, a, gamma, sigma, order, printed)
     omega = 1.0 + sigma
     linear = parameters.linear_amplitude(omega)
     loss = -delta[:, 0]
@@ -148,15 +139,6 @@ def _assemble(
         growth_rate=growth, oscillatory=oscillatory, delta=delta, region=region, branch=branch,
         onset=onset, second_order_ratio=ratio, statuses=statuses,
     )
-
-
-def _second_order_ratio(p: np.ndarray, a: float, gamma: float, sigma: float, d: np.ndarray) -> float:
-    """Size of the second-order brackets of Eq. (4.33) relative to the first-order terms."""
-    first = slow_flow_terms(p, a, gamma, sigma, 1, d[0], d[1], d[2], d[3], d[4])
-    both = slow_flow_terms(p, a, gamma, sigma, 2, d[0], d[1], d[2], d[3], d[4])
-    a30, a01, q1 = p[3], p[1], p[9]
-    size = abs(a * sigma) + abs(0.5 * d[0] * a) + abs(0.375 * a30 * a**3) + 0.5 * (abs(a01) + abs(q1))
-    return float(max(abs(both[0] - first[0]), abs(both[1] - first[1])) / max(size, 1e-300))
 
 
 def first_order_onset(parameters: OscillatorParameters) -> list[tuple[float, float]]:

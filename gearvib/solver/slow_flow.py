@@ -114,3 +114,28 @@ def largest_growth_rate(
     if disc >= 0.0:
         return 0.5 * trace + math.sqrt(disc), False
     return 0.5 * trace, True
+
+
+@njit(cache=True)
+def point_properties(
+    p: np.ndarray, a: np.ndarray, gamma: np.ndarray, sigma: np.ndarray, order: int, printed: bool
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Per stationary point: Δ₀, Δ₁, Δ₂, ν₁, ν₂; growth rate; complex eigenvalues; and the size
+    of the second-order brackets of Eq. (4.33) relative to the first-order terms."""
+    n = a.size
+    delta = np.zeros((n, 5))
+    growth = np.zeros(n)
+    oscillatory = np.zeros(n, dtype=np.bool_)
+    ratio = np.zeros(n)
+    e1, psi1, a20 = (p[6], p[7], p[2]) if order == 2 else (0.0, 0.0, 0.0)
+    for i in range(n):
+        d0, d1, d2, nu1, nu2, _ = separation_closed_form_jit(a[i], gamma[i], e1, psi1, a20, printed)
+        delta[i, 0], delta[i, 1], delta[i, 2], delta[i, 3], delta[i, 4] = d0, d1, d2, nu1, nu2
+        growth[i], oscillatory[i] = largest_growth_rate(p, a[i], gamma[i], sigma[i], order, printed)
+        if order == 2:
+            f1, f2 = slow_flow_terms(p, a[i], gamma[i], sigma[i], 1, d0, d1, d2, nu1, nu2)
+            s1, s2 = slow_flow_terms(p, a[i], gamma[i], sigma[i], 2, d0, d1, d2, nu1, nu2)
+            size = (abs(a[i] * sigma[i]) + abs(0.5 * d0 * a[i]) + abs(0.375 * p[3] * a[i] ** 3)
+                    + 0.5 * (abs(p[1]) + abs(p[9])))
+            ratio[i] = max(abs(s1 - f1), abs(s2 - f2)) / max(size, 1e-300)
+    return delta, growth, oscillatory, ratio
