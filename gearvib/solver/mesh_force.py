@@ -8,6 +8,8 @@ modifications h (tabulated, :mod:`surface_modifications`) and the exact contact 
 ``generalized_force_kernel(*mesh.kernel_args, q, position)`` is a numba function callable from
 other @njit code; it equals :meth:`PairMesh.generalized_force` and is checked against
 :func:`reference_generalized_force` (plain numpy, exact h, bisection contact) in the tests.
+The two kernels here are not disk-cached: numba's cache would not see changes in the modules
+whose jitted functions they call.
 """
 
 from dataclasses import dataclass
@@ -50,7 +52,7 @@ _LAW = {"eq-2.30": EQ_2_30, "series": SERIES}
 _FRAME, _KC, _KB, _LAWI, _TABLES = 9, 15, 16, 17, 18
 
 
-@njit(cache=True)
+@njit
 def evaluate_mesh(
     params: np.ndarray,
     profile: np.ndarray,
@@ -79,7 +81,7 @@ def evaluate_mesh(
     return segment_forces(delta, length, params[_KC], params[_KB], int(params[_LAWI]), force, stiffness)
 
 
-@njit(cache=True)
+@njit
 def generalized_force_kernel(
     params: np.ndarray, profile: np.ndarray, lead: np.ndarray, q: np.ndarray, position: float
 ) -> np.ndarray:

@@ -8,8 +8,9 @@ state at the new q. It stops at a fixed point (the residual is then round-off).
 
 With Eq. (2.30) the segment forces jump when a segment leaves contact, and the iteration can
 cycle (ERRATA). A detected cycle is resolved as a complementarity problem: the segments that
-toggle get a contact weight η ∈ [0, 1] (the set-valued Heaviside at ε = 0) and satisfy
-η = clip(η + κ ε/ε_ref, 0, 1), solved by least squares; the others keep their exact state.
+toggle get a contact weight η ∈ [0, 1] (the set-valued Heaviside at ε = 0) meeting the
+complementarity conditions, solved by projected Gauss–Seidel with an exact 1-D solve per
+segment (ε_i falls as η_i grows); the others keep their exact state.
 Such a solution is reported with ``fractional_segments > 0``. ``converged`` is true only when the
 contact state is consistent and the relative equilibrium residual is below ``tolerance``.
 
@@ -20,10 +21,10 @@ that bearings without rotational stiffness leave free; constrained DOFs keep the
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import least_squares
 
 from gearvib.solver.equivalent_stiffness import THETA_G, THETA_P
 from gearvib.solver.mesh_force import MeshState, PairMesh, PositionSystem
+from gearvib.solver.spring_network import weighted_stiffness
 
 DEFAULT_FREE_DOFS = (0, 1, 2, 3, 4, 5, 6, 7, 9, 10, 11)
 _ROTATIONS = (0, 1, 2, 6, 7, 8)
@@ -42,6 +43,18 @@ class StaticSolution:
     applied_twist_moment_Nm: float
     fractional_segments: int
     message: str
+
+
+def _solve(matrix: np.ndarray, rhs: np.ndarray) -> np.ndarray:
+    """Gauss elimination; minimum-norm least squares when the matrix is singular (e.g. both
+    rotations free on bearings without rotational stiffness: a rigid-body rotation)."""
+    try:
+        x = np.linalg.solve(matrix, rhs)
+        if np.all(np.isfinite(x)) and np.abs(matrix @ x - rhs).max() <= 1e-10 * max(np.abs(rhs).max(), 1e-300):
+            return x
+    except np.linalg.LinAlgError:
+        pass
+    return np.linalg.lstsq(matrix, rhs, rcond=1e-13)[0]
 
 
 class _Problem:
@@ -64,10 +77,17 @@ class _Problem:
 
     def solve(self, weights: np.ndarray) -> tuple[np.ndarray, float]:
         """(q, λ) for fixed contact weights."""
-        s = self.mesh.segment_matrix(self.system, weights)
         rows = self.system.rows
-        matrix = rows.T @ s @ rows + self.bearings
-        rhs = self.f_t - rows.T @ (s @ self.system.offset_m) - matrix @ self.q_fixed
+        if self.mesh.network == "series":
+            s = self.mesh.segment_matrix(self.system, weights)
+            matrix = rows.T @ s @ rows + self.bearings
+            modification = rows.T @ (s @ self.system.offset_m)
+        else:
+            k = weighted_stiffness(self.system.length_m, weights, self.mesh.k_c, self.mesh.k_b)
+            weighted_rows = rows * k[:, None]
+            matrix = weighted_rows.T @ rows + self.bearings
+            modification = weighted_rows.T @ self.system.offset_m
+        rhs = self.f_t - modification - matrix @ self.q_fixed
         free = self.free
         d = self.scale[free]
         a = matrix[np.ix_(free, free)] * d[:, None] * d[None, :]
@@ -75,15 +95,18 @@ class _Problem:
         if self.twist_rad is not None:
             i_p, i_g = list(free).index(THETA_P), list(free).index(THETA_G)
             n = free.shape[0]
+            # The multiplier column and constraint row are scaled to the matrix so that lstsq
+            # does not truncate the bordered system's smallest singular value.
+            kappa = float(np.abs(a).max()) / d[i_p]
             bordered = np.zeros((n + 1, n + 1))
             bordered[:n, :n] = a
-            bordered[i_p, n] = -d[i_p]
-            bordered[n, i_p], bordered[n, i_g] = d[i_p], -d[i_g]
+            bordered[i_p, n] = -d[i_p] * kappa
+            bordered[n, i_p], bordered[n, i_g] = d[i_p] * kappa, -d[i_g] * kappa
             target = self.twist_rad - (self.q_fixed[THETA_P] - self.q_fixed[THETA_G])
-            solution = np.linalg.lstsq(bordered, np.append(r, target), rcond=1e-13)[0]
-            x, moment = solution[:n], float(solution[n])
+            solution = _solve(bordered, np.append(r, target * kappa))
+            x, moment = solution[:n], float(solution[n]) * kappa
         else:
-            x, moment = np.linalg.lstsq(a, r, rcond=1e-13)[0], 0.0
+            x, moment = _solve(a, r), 0.0
         q = self.q_fixed.copy()
         q[free] += x * d
         return q, moment
@@ -102,34 +125,70 @@ class _Problem:
         return float(np.abs(r).max() / reference)
 
     def gaps(self, q: np.ndarray, weights: np.ndarray) -> np.ndarray:
-        """Local deflections ε_i = δ_i − δ_b (m) for the given weights (Eq. 2.27)."""
-        s = self.mesh.segment_matrix(self.system, weights)
+        """Local deflections ε_i = δ_i − δ_b (m) for the given weights (Eq. 2.27).
+
+        δ_b = F / k_b, and F = Σ k_i δ_i for both laws (the series matrix has row sums k_i).
+        """
+        k = weighted_stiffness(self.system.length_m, weights, self.mesh.k_c, self.mesh.k_b)
         delta = self.system.rows @ q + self.system.offset_m
-        return delta - float((s @ delta).sum()) / self.mesh.k_b
+        return delta - float(k @ delta) / self.mesh.k_b
+
+
+def _root_in_unit_interval(func, f0: float, f1: float, tolerance: float) -> float:  # type: ignore[no-untyped-def]
+    """Root of a function with f(0) > 0 > f(1) by the Illinois variant of regula falsi."""
+    lo, hi, f_lo, f_hi = 0.0, 1.0, f0, f1
+    x = 0.5
+    for _ in range(60):
+        x = (lo * f_hi - hi * f_lo) / (f_hi - f_lo)
+        fx = func(x)
+        if abs(fx) < tolerance or hi - lo < 1e-15:
+            break
+        if fx > 0:
+            lo, f_lo = x, fx
+            f_hi *= 0.5
+        else:
+            hi, f_hi = x, fx
+            f_lo *= 0.5
+    return x
 
 
 def _resolve_cycle(
-    problem: _Problem, base: np.ndarray, toggling: np.ndarray
-) -> tuple[np.ndarray, np.ndarray, float]:
-    """Contact weights for the toggling segments by the complementarity of the module doc."""
-    q_ref, _ = problem.solve(base)
+    problem: _Problem, base: np.ndarray, toggling: np.ndarray, max_sweeps: int = 60
+) -> tuple[np.ndarray, np.ndarray, float, float]:
+    """Contact weights η of the toggling segments from the complementarity conditions
+    (η = 0, ε ≤ 0) or (η = 1, ε ≥ 0) or (0 < η < 1, ε = 0), by projected Gauss–Seidel with an
+    exact 1-D solve per segment; returns (weights, q, λ, max violation / ε_ref)."""
+    weights = base.copy()
+    weights[toggling] = 0.5
+    q_ref, _ = problem.solve(weights)
     reference = max(float(np.abs(problem.system.rows @ q_ref).max()), 1e-12)
+    tolerance = 1e-13 * reference
 
-    def weights_of(eta: np.ndarray) -> np.ndarray:
-        weights = base.copy()
-        weights[toggling] = eta
-        return weights
-
-    def complementarity(eta: np.ndarray) -> np.ndarray:
-        weights = weights_of(np.clip(eta, 0.0, 1.0))
+    def gap(t: int, eta: float) -> float:
+        weights[t] = eta
         q, _ = problem.solve(weights)
-        eps = problem.gaps(q, weights)[toggling] / reference
-        return eta - np.clip(eta + 10.0 * eps, 0.0, 1.0)
+        return float(problem.gaps(q, weights)[t])
 
-    fit = least_squares(complementarity, np.full(toggling.shape[0], 0.5), xtol=1e-15, ftol=1e-15, gtol=1e-15)
-    weights = weights_of(np.clip(fit.x, 0.0, 1.0))
+    for _ in range(max_sweeps):
+        change = 0.0
+        for t in toggling:
+            old = weights[t]
+            f0, f1 = gap(t, 0.0), gap(t, 1.0)
+            if f0 <= 0.0:
+                new = 0.0
+            elif f1 >= 0.0:
+                new = 1.0
+            else:
+                new = _root_in_unit_interval(lambda eta, t=t: gap(t, eta), f0, f1, tolerance)
+            weights[t] = new
+            change = max(change, abs(new - old))
+        if change < 1e-12:
+            break
     q, moment = problem.solve(weights)
-    return weights, q, moment
+    eps = problem.gaps(q, weights)[toggling]
+    eta = weights[toggling]
+    violation = np.where(eta <= 0.0, np.maximum(eps, 0.0), np.where(eta >= 1.0, np.maximum(-eps, 0.0), np.abs(eps)))
+    return weights, q, moment, float(violation.max() / reference)
 
 
 def solve_static(
@@ -161,6 +220,7 @@ def solve_static(
     weights = slots.astype(float) if initial_weights is None else np.asarray(initial_weights, float) * slots
     history: list[bytes] = []
     fractional = np.zeros(0, dtype=int)
+    complementarity = 0.0
     message = "iteration cap reached"
     consistent = False
     iterations = 0
@@ -180,7 +240,7 @@ def solve_static(
             toggling = np.flatnonzero(np.any(np.array(cycle) != cycle[0], axis=0))
             fractional = np.union1d(fractional, toggling)
             base = exact.copy()
-            weights, q, moment = _resolve_cycle(problem, base, fractional)
+            weights, q, moment, complementarity = _resolve_cycle(problem, base, fractional)
             history.clear()
             continue
         history.append(key)
@@ -190,7 +250,7 @@ def solve_static(
     n_fractional = int(np.sum((weights > 0) & (weights < 1)))
     return StaticSolution(
         q=q,
-        converged=consistent and residual < tolerance,
+        converged=consistent and residual < tolerance and complementarity < 1e-9,
         iterations=iterations,
         residual=residual,
         state=state,
