@@ -159,15 +159,18 @@ class LoadedSystem:
     f_ext: np.ndarray
     force_row: np.ndarray
     length_scale: np.ndarray
+    free_projector: np.ndarray
+    """Projector removing free rigid-body motion (its drift is not a lack of periodicity)."""
 
 
-def _residual(ends: np.ndarray, lag: int, scale: float, omega: float, lengths: np.ndarray) -> float:
+def _residual(ends: np.ndarray, lag: int, scale: float, omega: float, loaded: LoadedSystem) -> float:
     if ends.shape[0] <= lag:
         return np.inf
+    lengths = loaded.length_scale
     n = lengths.size
     change = ends[-1] - ends[-1 - lag]
-    q_part = np.abs(change[:n]) * lengths / scale
-    v_part = np.abs(change[n:]) * lengths / (scale * omega)
+    q_part = np.abs(loaded.free_projector @ change[:n]) * lengths / scale
+    v_part = np.abs(loaded.free_projector @ change[n:]) * lengths / (scale * omega)
     return float(max(q_part.max(), v_part.max()))
 
 
@@ -201,11 +204,11 @@ def run_to_steady_state(
         cycles += BLOCK_CYCLES
         ends.extend(block_ends)
         blocks = (blocks + [(q_s, f_s, lost)])[-keep:]
-        spread = np.ptp(q_s * loaded.length_scale, axis=0).max()
+        spread = np.ptp(q_s @ loaded.free_projector.T * loaded.length_scale, axis=0).max()
         scale = max(spread, floor_m)
         stacked = np.array(ends[-3:])
-        residual = _residual(stacked, 2, scale, omega, loaded.length_scale)
-        lag_one = _residual(stacked, 1, scale, omega, loaded.length_scale)
+        residual = _residual(stacked, 2, scale, omega, loaded)
+        lag_one = _residual(stacked, 1, scale, omega, loaded)
         if cycles >= settings.min_cycles and residual < settings.tolerance:
             break
     converged = residual < settings.tolerance

@@ -61,6 +61,15 @@ def _rotation_is_free(system: PairSystem) -> bool:
     return bool(rotation @ system.bearings @ rotation <= 1e-9 * np.trace(system.bearings))
 
 
+def free_motion_projector(system: PairSystem) -> np.ndarray:
+    """P = I − u uᵀM / (uᵀMu) removing the driveline rotation u when the bearings leave it free."""
+    if not _rotation_is_free(system):
+        return np.eye(12)
+    rotation = driveline_rotation(system)
+    weights = system.mass @ rotation
+    return np.eye(12) - np.outer(rotation, weights) / (weights @ rotation)
+
+
 def natural_modes(
     stiffness: np.ndarray, mass: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -114,15 +123,14 @@ def _energies(
     return tuple(bearing), float(k_m_energy / total), float(k_t_energy / total)
 
 
-def pair_modes(
-    system: PairSystem, stiffness: Stiffness = "secant", remove_driveline_rotation: bool = True
+def modes_of_matrix(
+    system: PairSystem, mesh_matrix: np.ndarray, remove_driveline_rotation: bool = True
 ) -> list[PairMode]:
-    """Natural modes of (K_m + B, M), ascending, with energies and roles.
+    """Natural modes of (mesh_matrix + B, M), ascending, with energies and roles.
 
     Rigid-body modes are dropped when ``remove_driveline_rotation`` (the only rigid-body mode a
     valid design may have is the driveline rotation; see :func:`unconstrained_modes`).
     """
-    mesh_matrix = system.cycle.mean_stiffness(stiffness)
     frequencies, shapes, rigid = natural_modes(mesh_matrix + system.bearings, system.mass)
     keep = ~rigid if remove_driveline_rotation else np.ones_like(rigid)
     found = []
@@ -133,6 +141,13 @@ def pair_modes(
         )
         found.append(PairMode(float(frequency), shape, bearing, k_m_share, k_t_share, None))
     return _with_roles(found)
+
+
+def pair_modes(
+    system: PairSystem, stiffness: Stiffness = "secant", remove_driveline_rotation: bool = True
+) -> list[PairMode]:
+    """Modes of (K_m + B, M) with K_m the cycle-mean secant or tangent mesh matrix."""
+    return modes_of_matrix(system, system.cycle.mean_stiffness(stiffness), remove_driveline_rotation)
 
 
 def _with_roles(modes: list[PairMode]) -> list[PairMode]:

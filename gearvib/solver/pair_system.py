@@ -72,6 +72,8 @@ class PairSystem:
     force_row: np.ndarray
     bearing_rows: tuple[BearingRows, ...]
     teeth_pinion: int
+    base_radius_pinion_m: float
+    face_width_m: float
 
     def pinion_speed_rad_s(self, mesh_frequency_Hz: float) -> float:
         """Ω_p for a mesh frequency: one mesh period per tooth."""
@@ -169,6 +171,7 @@ def assemble_pair_system(
     cycle: MeshCycle,
 ) -> PairSystem:
     """A :class:`PairSystem` from its parts (the mesh and its static cycle already prepared)."""
+    geometry = pair_geometry(design)
     return PairSystem(
         mesh=mesh,
         kernel=kernel,
@@ -182,4 +185,6 @@ def assemble_pair_system(
         force_row=mesh_force_row(design),
         bearing_rows=bearing_rows(design),
         teeth_pinion=design.pinion.teeth,
+        base_radius_pinion_m=geometry.base_radius_pinion_m,
+        face_width_m=geometry.face_width_m,
     )

@@ -17,7 +17,7 @@ from gearvib.solver.pair_integration import (
     integrate_cycles,
     run_to_steady_state,
 )
-from gearvib.solver.pair_modes import natural_modes
+from gearvib.solver.pair_modes import free_motion_projector, natural_modes
 
 LENGTHS = np.array([0.04] * 3 + [1.0] * 3 + [0.04] * 3 + [1.0] * 3)
 
@@ -32,7 +32,7 @@ def _linear_time_invariant(separation_m: float) -> object:
 def _loaded(system, damping: np.ndarray) -> LoadedSystem:  # type: ignore[no-untyped-def]
     return LoadedSystem(
         system.kernel, system.mesh.kernel_args, 1 / np.diag(system.mass), damping,
-        system.bearings, system.torque_vector, system.force_row, LENGTHS,
+        system.bearings, system.torque_vector, system.force_row, LENGTHS, free_motion_projector(system),
     )
 
 

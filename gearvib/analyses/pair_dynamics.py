@@ -1,0 +1,262 @@
+"""Analyses ``pair-modes`` and ``pair-response``: gear-pair dynamics of Chapter 3.
+
+``pair-response`` fans out: one chunk for the linear solution and, per nonlinear sweep, bands of
+``points_per_band`` frequencies. A band starts at the static solution ``overlap_points`` grid
+points before its first point (in its sweep direction) and carries its state from there, so its
+first reported point has the history of a continuous sweep. Bands are balanced by the
+integration work (steps per mesh cycle grow as 1/f).
+"""
+
+from functools import lru_cache
+from itertools import pairwise
+from math import ceil, degrees
+from typing import Any
+
+import numpy as np
+
+from gearvib.analyses.base import Analysis, InputRuleError, JSONDict, Progress, whole_analysis
+from gearvib.analyses.geometry import check_pair
+from gearvib.schemas.gear_pair import GearPairDesign
+from gearvib.schemas.pair_dynamics_analysis import (
+    PairModesOptions,
+    PairModesResult,
+    PairResponseOptions,
+    PairResponseResult,
+)
+from gearvib.solver.involute import pair_geometry
+from gearvib.solver.pair_integration import DEFAULT_STEPS_PER_PERIOD, MIN_STEPS_PER_MESH_CYCLE
+from gearvib.solver.pair_model import build_pair_system
+from gearvib.solver.pair_modes import (
+    PairMode,
+    pair_modes,
+    role_frequency,
+    twist_spring,
+    unconstrained_modes,
+)
+from gearvib.solver.pair_response import linear_point, prepare_response, sweep_band
+from gearvib.solver.pair_system import DOF_NAMES, PairSystem
+from gearvib.solver.twist_model import twist_model_of
+
+_DOF_FIELD = {0: "kappa_tilt_Nm_per_rad", 1: "kappa_tilt_Nm_per_rad", 2: "kappa_rotation_Nm_per_rad",
+              3: "k_radial_N_per_m", 4: "k_radial_N_per_m", 5: "k_axial_N_per_m"}
+
+
+@lru_cache(maxsize=4)
+def _system(design_json: str, segments: int, positions: int) -> PairSystem:
+    return build_pair_system(GearPairDesign.model_validate_json(design_json), segments, positions)
+
+
+def pair_system(design: GearPairDesign, options: PairModesOptions | PairResponseOptions) -> PairSystem:
+    """The (per-process cached) equations of motion of ``design``."""
+    return _system(design.model_dump_json(), options.segments_per_line, options.positions_per_mesh_cycle)
+
+
+def check_dynamics(design: GearPairDesign, options: PairModesOptions | PairResponseOptions) -> None:
+    """Geometry rules, then no rigid-body mode except a removed driveline rotation."""
+    check_pair(design)
+    system = pair_system(design, options)
+    free = unconstrained_modes(system, options.remove_rigid_body_rotation)
+    if free.shape[1] == 0:
+        return
+    dof = int(np.argmax(np.abs(free[:, 0])))
+    body = "pinion" if dof < 6 else "gear"
+    if dof % 6 == 2 and not options.remove_rigid_body_rotation:
+        raise InputRuleError(
+            ("options", "remove_rigid_body_rotation"),
+            "the driveline rotation is unconstrained (no rotational bearing stiffness): set "
+            "remove_rigid_body_rotation or give kappa_rotation_Nm_per_rad",
+        )
+    raise InputRuleError(
+        ("design", body, "bearings", 0, _DOF_FIELD[dof % 6]),
+        f"the {body} has an unconstrained rigid-body mode in {DOF_NAMES[dof]}: the bearings and "
+        "the mesh do not hold it",
+    )
+
+
+def _mode_json(index: int, mode: PairMode, system: PairSystem) -> JSONDict:
+    rows = np.vstack([system.dte_row] + [b.rows[:3] for b in system.bearing_rows])
+    scale = 1e-3 / np.abs(rows @ mode.shape).max()
+    return {
+        "index": index,
+        "frequency_Hz": mode.frequency_Hz,
+        "role": mode.role,
+        "k_m_energy_share": mode.k_m_share,
+        "k_t_energy_share": mode.k_t_share,
+        "bearing_energy": [
+            {"body": b.body, "index": b.index, "position_mm": b.position_mm,
+             **dict(zip(("x", "y", "z", "tilt", "twist", "rotation"), b.shares.tolist()))}
+            for b in mode.bearing_energy
+        ],
+        "shape": (mode.shape * scale).tolist(),
+    }
+
+
+def run_modes(design: GearPairDesign, options: PairModesOptions, progress: Progress) -> PairModesResult:
+    """Modes, energies, roles and the twist model at the operating torque."""
+    system = pair_system(design, options)
+    progress(0.5, "static mesh cycle solved")
+    remove = options.remove_rigid_body_rotation
+    modes = pair_modes(system, options.stiffness, remove)
+    by_kind = {kind: [m.frequency_Hz for m in pair_modes(system, kind, remove)] for kind in ("secant", "tangent")}
+    mesh_matrix = system.cycle.mean_stiffness(options.stiffness)
+    twist = twist_model_of(system.mass, mesh_matrix, system.bearings)
+    g = pair_geometry(design)
+    return PairModesResult(
+        stiffness=options.stiffness,
+        dof_names=list(DOF_NAMES),
+        modes=[_mode_json(i + 1, m, system) for i, m in enumerate(modes)],
+        frequencies_secant_Hz=by_kind["secant"],
+        frequencies_tangent_Hz=by_kind["tangent"],
+        twist_model={
+            "frequencies_Hz": twist.frequencies_Hz.tolist(),
+            "twist_frequency_Hz": twist.twist_frequency_Hz,
+            "full_model_twist_frequency_Hz": role_frequency(modes, "mesh-twist"),
+        },
+        mean_stiffness={
+            "k_m_N_per_m": float(mesh_matrix[2, 2] / system.dte_row[2] ** 2),
+            "k_t_Nm_per_rad": twist_spring(mesh_matrix),
+            "k_pt_Nm_per_rad": float(mesh_matrix[1, 1]),
+            "k_gt_Nm_per_rad": float(mesh_matrix[7, 7]),
+            "k_ct_Nm_per_rad": float(mesh_matrix[1, 7]),
+        },
+        removed_rigid_body_modes=12 - len(modes),
+        static_converged=bool(system.cycle.converged.all()),
+        bodies={
+            "center_distance_mm": g.center_distance_m * 1e3,
+            "base_radius_pinion_mm": g.base_radius_pinion_m * 1e3,
+            "base_radius_gear_mm": g.base_radius_gear_m * 1e3,
+            "tip_radius_pinion_mm": g.tip_radius_pinion_m * 1e3,
+            "tip_radius_gear_mm": g.tip_radius_gear_m * 1e3,
+            "face_width_mm": g.face_width_m * 1e3,
+            "operating_pressure_angle_deg": degrees(g.operating_pressure_angle_rad),
+            "base_helix_angle_deg": degrees(g.base_helix_angle_rad),
+        },
+    )
+
+
+def sweep_frequencies(options: PairResponseOptions) -> np.ndarray:
+    """The ascending mesh-frequency grid, Hz."""
+    start, stop, n = options.mesh_frequency_start_Hz, options.mesh_frequency_stop_Hz, options.points
+    if n == 1:
+        return np.array([start])
+    return np.geomspace(start, stop, n) if options.spacing == "log" else np.linspace(start, stop, n)
+
+
+def check_response(design: GearPairDesign, options: PairResponseOptions) -> None:
+    """Dynamics rules plus detail frequencies inside the sweep."""
+    check_dynamics(design, options)
+    low, high = options.mesh_frequency_start_Hz, options.mesh_frequency_stop_Hz
+    for index, f in enumerate(options.detail_frequencies_Hz):
+        if not low <= f <= max(low, high):
+            raise InputRuleError(("options", "detail_frequencies_Hz", index), f"{f} Hz is outside the sweep")
+
+
+def _bands(frequencies: np.ndarray, options: PairResponseOptions) -> list[tuple[int, int]]:
+    """Contiguous index ranges of about equal integration work (∝ steps per cycle ∝ 1/f)."""
+    count = ceil(frequencies.size / options.points_per_band)
+    work = np.maximum(1.0 / frequencies, 0.0)
+    edges = np.searchsorted(np.cumsum(work) / work.sum(), np.arange(1, count) / count, side="right") + 1
+    bounds = np.unique(np.concatenate([[0], np.clip(edges, 1, frequencies.size - 1), [frequencies.size]]))
+    return [(int(a), int(b)) for a, b in pairwise(bounds)]
+
+
+def plan_response(design: GearPairDesign, options: PairResponseOptions) -> list[JSONDict]:
+    """One linear chunk and the bands of every nonlinear sweep."""
+    frequencies = sweep_frequencies(options)
+    chunks: list[JSONDict] = []
+    if "linear" in options.sweeps:
+        chunks.append({"sweep": "linear"})
+    for sweep in ("up", "down"):
+        if sweep in options.sweeps:
+            chunks += [{"sweep": sweep, "start": a, "stop": b} for a, b in _bands(frequencies, options)]
+    return chunks
+
+
+def _detail_indices(frequencies: np.ndarray, options: PairResponseOptions) -> set[int]:
+    return {int(np.argmin(np.abs(frequencies - f))) for f in options.detail_frequencies_Hz}
+
+
+def run_response_chunk(design: GearPairDesign, options: PairResponseOptions, chunk: JSONDict, progress: Progress) -> JSONDict:
+    """A linear chunk or one band of a nonlinear sweep."""
+    frequencies = sweep_frequencies(options)
+    setup = prepare_response(
+        pair_system(design, options), options.stiffness, options.damping_ratio,
+        options.include_speed_terms, steps_per_period=options.steps_per_period,
+        tolerance=options.steady_state_tolerance, max_cycles=options.max_cycles,
+    )
+    if chunk["sweep"] == "linear":
+        points = []
+        for index, f in enumerate(frequencies):
+            points.append(linear_point(setup, float(f)).__dict__)
+            progress((index + 1) / frequencies.size, f"linear {f:.1f} Hz")
+        return {"points": points, "details": [], "modes": _summary(setup)}
+    start, stop, sweep = chunk["start"], chunk["stop"], chunk["sweep"]
+    details = _detail_indices(frequencies, options)
+    if sweep == "up":
+        first = max(0, start - options.overlap_points)
+        order = list(range(first, stop))
+    else:
+        first = min(frequencies.size, stop + options.overlap_points)
+        order = list(range(first - 1, start - 1, -1))
+    warm_up = start - first if sweep == "up" else first - stop
+    wanted = {order.index(i) for i in details if i in order[warm_up:]}
+    points, detail = sweep_band(
+        setup, [float(frequencies[i]) for i in order], sweep, warm_up, wanted, options.start, progress
+    )
+    return {"points": [p.__dict__ for p in points], "details": detail, "modes": _summary(setup)}
+
+
+def _summary(setup: Any) -> JSONDict:
+    return {
+        "frequencies_Hz": [m.frequency_Hz for m in setup.modes],
+        "mesh_twist_Hz": role_frequency(setup.modes, "mesh-twist"),
+        "mesh_deflection_Hz": role_frequency(setup.modes, "mesh-deflection"),
+        "highest_Hz": setup.settings.highest_frequency_Hz,
+    }
+
+
+def assemble_response(design: GearPairDesign, options: PairResponseOptions, results: list[JSONDict]) -> PairResponseResult:
+    """All points, linear first, then speed-up ascending and speed-down descending."""
+    rank = {"linear": 0, "up": 1, "down": 2}
+    points = [p for r in results for p in r["points"]]
+    points.sort(key=lambda p: (rank[p["sweep"]], p["mesh_frequency_Hz"] * (-1 if p["sweep"] == "down" else 1)))
+    details = [d for r in results for d in r["details"]]
+    return PairResponseResult(
+        points=points,
+        details=details,
+        modes=results[0]["modes"],
+        damping_ratio=options.damping_ratio,
+        stiffness=options.stiffness,
+        integration=(
+            f"fixed-step RK4, ≥ {options.steps_per_period} steps per period of the highest natural "
+            f"frequency ({results[0]['modes']['highest_Hz']:.0f} Hz incl. 10 % margin) and ≥ "
+            f"{MIN_STEPS_PER_MESH_CYCLE} per mesh cycle; steady state when the state repeats over two "
+            f"mesh cycles within {options.steady_state_tolerance:g} of the response amplitude "
+            f"(default {DEFAULT_STEPS_PER_PERIOD} steps: per-period frequency error ≈ 1e-5)"
+        ),
+        unsteady_points=sum(not p["steady_state"] for p in points),
+    )
+
+
+ANALYSES = [
+    whole_analysis(
+        "pair-modes",
+        "Natural modes of a gear pair with modal strain energy, mesh-deflection and twist modes (Ch. 3)",
+        GearPairDesign,
+        PairModesOptions,
+        PairModesResult,
+        run_modes,
+        check_dynamics,
+    ),
+    Analysis(
+        name="pair-response",
+        summary="Linear and nonlinear (speed-up/down) frequency response of a gear pair (Ch. 3)",
+        design_type=GearPairDesign,
+        options_model=PairResponseOptions,
+        result_model=PairResponseResult,
+        run_chunk=run_response_chunk,
+        assemble=assemble_response,
+        plan=plan_response,
+        check=check_response,
+    ),
+]
