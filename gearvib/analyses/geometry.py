@@ -1,7 +1,6 @@
 """Analysis ``geometry``: derived geometry of a gear pair or of a planetary set."""
 
 from math import degrees
-
 from typing import Annotated
 
 from pydantic import BaseModel, Field, RootModel
@@ -10,7 +9,11 @@ from gearvib.analyses.base import InputRuleError, Progress, whole_analysis
 from gearvib.analyses.planetary_geometry import planetary_geometry_result
 from gearvib.schemas.design_union import design_union
 from gearvib.schemas.gear_pair import GearPairDesign
-from gearvib.schemas.geometry_analysis import GeometryOptions, PairGeometryResult, PlanetaryGeometryResult
+from gearvib.schemas.geometry_analysis import (
+    GeometryOptions,
+    PairGeometryResult,
+    PlanetaryGeometryResult,
+)
 from gearvib.schemas.planetary import PlanetaryDesign
 from gearvib.solver.involute import meshing_violations, pair_geometry
 

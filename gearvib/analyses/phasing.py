@@ -6,8 +6,8 @@ from typing import Any
 import numpy as np
 
 from gearvib.analyses.base import Analysis, InputRuleError, JSONDict, Progress, whole_analysis
+from gearvib.analyses.planetary_geometry import assembly_result, planet_phase_results
 from gearvib.schemas.phasing_analysis import (
-    AssemblyResult,
     HarmonicResult,
     Member,
     MemberSpectrumResult,
@@ -19,8 +19,6 @@ from gearvib.schemas.phasing_analysis import (
     PhasingSearchOptions,
     PhasingSearchResult,
     PhasingSearchSpace,
-    PlacementResult,
-    PlanetPhaseResult,
     VerificationHarmonic,
     VerificationResult,
 )
@@ -173,14 +171,8 @@ def run_phasing(
         planet_count=design.planet_count,
         planet_spacing=design.planet_spacing,
         spacing_pattern=rules.spacing,
-        planets=[PlanetPhaseResult(**vars(p)) for p in rules.planets],
-        assembly=AssemblyResult(
-            assemblable=assembly.assemblable,
-            tooth_sum=assembly.tooth_sum,
-            angle_step_deg=assembly.angle_step_deg,
-            condition="(Z_s + Z_r)(α_i − α_1)/360° is an integer for every planet",
-            planets=[PlacementResult(**vars(p)) for p in assembly.planets],
-        ),
+        planets=planet_phase_results(rules),
+        assembly=assembly_result(assembly),
         harmonics=[HarmonicResult.model_validate(asdict(h)) for h in rules.harmonics],
         verification=verification,
         warnings=_warnings(design, rules, assembly.assemblable),

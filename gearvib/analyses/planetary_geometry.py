@@ -4,10 +4,32 @@ from math import cos, pi, radians, sin
 
 import numpy as np
 
-from gearvib.schemas.geometry_analysis import PlanetaryGeometryResult, PlanetPosition
+from gearvib.schemas.geometry_analysis import PlanetaryGeometryResult
+from gearvib.schemas.planet_layout import AssemblyResult, PlacementResult, PlanetPhaseResult
 from gearvib.schemas.planetary import PlanetaryDesign
-from gearvib.solver.phasing_rules import phasing_rules
-from gearvib.solver.planet_assembly import assembly_condition, design_planet_angles, spacing_pattern
+from gearvib.solver.phasing_rules import PhasingRules, phasing_rules
+from gearvib.solver.planet_assembly import (
+    Assembly,
+    assembly_condition,
+    design_planet_angles,
+    spacing_pattern,
+)
+
+
+def assembly_result(assembly: Assembly) -> AssemblyResult:
+    """The result form of an assembly check."""
+    return AssemblyResult(
+        assemblable=assembly.assemblable,
+        tooth_sum=assembly.tooth_sum,
+        angle_step_deg=assembly.angle_step_deg,
+        condition="(Z_s + Z_r)(α_i − α_1)/360° is an integer for every planet",
+        planets=[PlacementResult(**vars(p)) for p in assembly.planets],
+    )
+
+
+def planet_phase_results(rules: PhasingRules) -> list[PlanetPhaseResult]:
+    """Planet positions and fundamental mesh phases, result form."""
+    return [PlanetPhaseResult(**vars(p)) for p in rules.planets]
 
 
 def planetary_geometry_result(design: PlanetaryDesign) -> PlanetaryGeometryResult:
@@ -18,8 +40,7 @@ def planetary_geometry_result(design: PlanetaryDesign) -> PlanetaryGeometryResul
     carrier = (design.sun.base_radius_mm + design.planet.base_radius_mm) / cos(phi_sp)
     tip = design.planet_tip_diameter_mm or module * (design.planet_teeth + 2)
     angles = design_planet_angles(design)
-    assembly = assembly_condition(design.sun_teeth, design.ring_teeth, angles)
-    phases = phasing_rules(design.sun_teeth, design.ring_teeth, angles, 1).planets
+    rules = phasing_rules(design.sun_teeth, design.ring_teeth, angles, 1)
     return PlanetaryGeometryResult(
         ratio_ring_fixed=1 + design.ring_teeth / design.sun_teeth,
         module_mm=module,
@@ -27,24 +48,13 @@ def planetary_geometry_result(design: PlanetaryDesign) -> PlanetaryGeometryResul
         planet_pitch_radius_mm=module * design.planet_teeth / 2,
         ring_pitch_radius_mm=module * design.ring_teeth / 2,
         carrier_radius_mm=carrier,
-        ring_side_center_distance_mm=(design.ring.base_radius_mm - design.planet.base_radius_mm) / cos(phi_rp),
+        ring_side_center_distance_mm=(design.ring.base_radius_mm - design.planet.base_radius_mm)
+        / cos(phi_rp),
         planet_tip_diameter_mm=tip,
         min_planet_tip_clearance_mm=_tip_clearance(angles, carrier, tip),
         spacing_pattern=spacing_pattern(angles),
-        assemblable=assembly.assemblable,
-        tooth_sum=assembly.tooth_sum,
-        assembly_angle_step_deg=assembly.angle_step_deg,
-        planets=[
-            PlanetPosition(
-                planet=placement.planet,
-                angle_deg=placement.angle_deg,
-                assemblable=placement.assemblable,
-                nearest_assemblable_angle_deg=placement.nearest_angle_deg,
-                sun_planet_phase_cycles=phase.sun_planet_phase_cycles,
-                ring_planet_phase_cycles=phase.ring_planet_phase_cycles,
-            )
-            for placement, phase in zip(assembly.planets, phases, strict=True)
-        ],
+        assembly=assembly_result(assembly_condition(design.sun_teeth, design.ring_teeth, angles)),
+        planets=planet_phase_results(rules),
     )
 
 

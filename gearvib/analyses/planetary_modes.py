@@ -99,14 +99,14 @@ def _check_geometry(design: PlanetaryDesign, at: Loc) -> None:
             ("design", "ring", "base_radius_mm"),
             "rule: (r_r - r_p)/cos(Φ_rp) must equal the sun-side centre distance (r_s + r_p)/cos(Φ_sp)",
         )
-    for planet in geometry.planets:
+    for planet in geometry.assembly.planets:
         if not planet.assemblable:
             field = _ASSEMBLY_FIELD.get(design.planet_spacing, ("design", "planet_angles_deg", planet.planet - 1))
             _fail(
                 at,
                 field,
                 f"rule: (Z_s + Z_r)·(ψ_i − ψ_1)/360° must be an integer; planet {planet.planet} at "
-                f"{planet.angle_deg:.3f}° cannot be assembled (nearest {planet.nearest_assemblable_angle_deg:.3f}°)",
+                f"{planet.angle_deg:.3f}° cannot be assembled (nearest {planet.nearest_angle_deg:.3f}°)",
             )
     if geometry.min_planet_tip_clearance_mm <= 0:
         field = ("design", "planet_tip_diameter_mm") if design.planet_tip_diameter_mm else ("design", "planet_count")

@@ -5,6 +5,7 @@ from typing import Literal
 from pydantic import Field
 
 from gearvib.schemas.common import ResultSchema, Schema
+from gearvib.schemas.planet_layout import AssemblyResult, PlanetPhaseResult
 
 
 class GeometryOptions(Schema):
@@ -42,17 +43,6 @@ class PairGeometryResult(ResultSchema):
     form_diameter_gear_mm: float
 
 
-class PlanetPosition(ResultSchema):
-    """One planet's position, assembly and fundamental mesh phases (relative to planet 1)."""
-
-    planet: int
-    angle_deg: float
-    assemblable: bool
-    nearest_assemblable_angle_deg: float
-    sun_planet_phase_cycles: float = Field(description="Fundamental sun-planet mesh phase, cycles in [0, 1).")
-    ring_planet_phase_cycles: float = Field(description="Fundamental ring-planet mesh phase, cycles in [0, 1).")
-
-
 class PlanetaryGeometryResult(ResultSchema):
     """Derived geometry of a single-stage planetary set."""
 
@@ -67,7 +57,5 @@ class PlanetaryGeometryResult(ResultSchema):
     planet_tip_diameter_mm: float
     min_planet_tip_clearance_mm: float = Field(description="Smallest gap between adjacent planets' tip circles.")
     spacing_pattern: str = Field(description="equal, diametrically-opposed or general.")
-    assemblable: bool = Field(description="(Z_s + Z_r)(ψ_i − ψ_1)/360° is an integer for every planet.")
-    tooth_sum: int
-    assembly_angle_step_deg: float
-    planets: list[PlanetPosition]
+    assembly: AssemblyResult
+    planets: list[PlanetPhaseResult] = Field(description="Positions and fundamental mesh phases.")

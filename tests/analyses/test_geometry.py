@@ -26,7 +26,8 @@ def test_non_meshing_pair_is_rejected_with_its_field() -> None:
 def test_planetary_geometry_assembly_and_phases() -> None:
     """Z_s = 30, Z_r = 70: (Z_s + Z_r)/N integer for N = 4, 5; k = Z_s mod N sets the phases."""
     four = run_job_inline(load_example("geometry--table5.1-p4"))
-    assert four["assemblable"] and four["spacing_pattern"] == "equal" and four["tooth_sum"] == 100
+    assert four["assembly"]["assemblable"] and four["spacing_pattern"] == "equal"
+    assert four["assembly"]["tooth_sum"] == 100
     assert [p["sun_planet_phase_cycles"] for p in four["planets"]] == pytest.approx([0, 0.5, 0, 0.5])
     assert four["carrier_radius_mm"] == pytest.approx(four["ring_side_center_distance_mm"], rel=1e-9)
     assert four["ratio_ring_fixed"] == pytest.approx(1 + 70 / 30)
@@ -38,6 +39,6 @@ def test_unassemblable_planet_angles_are_reported_with_nearest() -> None:
     document = load_example("geometry--table5.1-p4")
     document["design"] |= {"planet_spacing": "custom", "planet_angles_deg": [0, 91, 180, 270]}
     result = run_job_inline(document)
-    assert not result["assemblable"]
-    second = result["planets"][1]
-    assert not second["assemblable"] and second["nearest_assemblable_angle_deg"] == pytest.approx(90.0)
+    assert not result["assembly"]["assemblable"]
+    second = result["assembly"]["planets"][1]
+    assert not second["assemblable"] and second["nearest_angle_deg"] == pytest.approx(90.0)
