@@ -9,6 +9,7 @@ _KEY_HINTS = (
     ("pinion", "gear-pair"),
     ("alpha_0_0", "nondimensional"),
     ("force_N", "force-table"),
+    ("excitation_amplitude", "hertz-contact"),
 )
 
 
