@@ -113,7 +113,9 @@ def fit_surrogate(
         twist_range_rad=(float(data["twist"].min()), float(data["twist"].max())),
     )
     matrix = basis.matrix(data["deflection"], data["twist"], data["phase"])
-    coefficients, rms_error, max_error = {}, {}, {}
+    coefficients: dict[str, np.ndarray] = {}
+    rms_error: dict[str, float] = {}
+    max_error: dict[str, float] = {}
     for name in FITTED:
         target = data[name]
         c = np.linalg.lstsq(matrix, target, rcond=None)[0]
