@@ -89,8 +89,8 @@ def fit_surrogate(
     for twist in twists_deg:
         varied = design.model_copy(update={"relative_twist_deg": twist})
         settings = SweepSettings(positions=positions, segments_per_line=segments_per_line, support="rotation")
-        for target in deflections_um:
-            torque, _ = torque_for_deflection(varied, target * 1e-6, settings)
+        for target_um in deflections_um:
+            torque, _ = torque_for_deflection(varied, target_um * 1e-6, settings)
             cycle = run_mesh_cycle(
                 varied, positions=positions, segments_per_line=segments_per_line, support="rotation",
                 torque_Nm=torque, pattern_cells=None,
