@@ -143,12 +143,12 @@ class PairResponseOptions(_MeshModelOptions):
         default=4, ge=0, le=50, description="Warm-up points a band runs before its first point."
     )
     steps_per_period: int = Field(
-        default=32, ge=8, le=512, description="RK4 steps per period of the highest natural frequency."
+        default=20, ge=8, le=512, description="RK4 steps per period of the highest natural frequency."
     )
     steady_state_tolerance: float = Field(
-        default=1e-3, gt=0, lt=0.5, description="Periodicity residual (relative) for steady state."
+        default=1e-2, gt=0, lt=0.5, description="Periodicity residual (relative) for steady state."
     )
-    max_cycles: int = Field(default=400, ge=4, le=20000, description="Mesh cycles before giving up.")
+    max_cycles: int = Field(default=200, ge=4, le=20000, description="Mesh cycles before giving up.")
     start: Literal["static", "linear"] = Field(
         default="static",
         description="Initial state of each band: the static solution (Section 3.3.1) or the "

@@ -6,15 +6,17 @@ advances one mesh period per 1/f_mesh seconds.
 
 Error control: classical fourth-order Runge–Kutta at a fixed step with at least
 ``steps_per_period`` steps in the period of the highest natural frequency of the model (default
-32: per period the frequency error is (ωh)⁴/120 ≈ 1.2·10⁻⁵ and the amplitude error
-(ωh)⁶/144 ≈ 3·10⁻⁷ of ω) and at least ``MIN_STEPS_PER_MESH_CYCLE`` per mesh cycle, so that the
+20: per period the relative frequency error is (ωh)⁴/120 ≈ 8·10⁻⁵ and the amplitude error
+(ωh)⁶/144 ≈ 7·10⁻⁶) and at least ``MIN_STEPS_PER_MESH_CYCLE`` per mesh cycle, so that the
 stepwise-varying contact-line lengths are resolved. A fixed step keeps every point's time grid
 aligned to the mesh period, which the periodicity check needs; the contact kinks make the order
 locally lower, which the step-refinement test bounds.
 
 Steady state: the integration runs in blocks of two mesh cycles (a period-2 response, the
 subharmonic of Fig. 3.11, is steady too) until the state at the end of a block matches the
-state two cycles before within ``tolerance`` relative to the response amplitude.
+state two cycles before within ``tolerance`` (default 1 %) relative to the response amplitude.
+The Eq. (2.30) force jumps when an edge segment enters or leaves contact, which leaves a small
+non-periodic floor; a point that does not get below the tolerance is flagged, not hidden.
 """
 
 from dataclasses import dataclass
@@ -25,8 +27,8 @@ import numpy as np
 from numba import njit
 
 MIN_STEPS_PER_MESH_CYCLE = 64
-DEFAULT_STEPS_PER_PERIOD = 32
-DEFAULT_TOLERANCE = 1e-3
+DEFAULT_STEPS_PER_PERIOD = 20
+DEFAULT_TOLERANCE = 1e-2
 BLOCK_CYCLES = 2
 PERIOD_ONE_FACTOR = 10.0
 """A steady response is period-1 when it also repeats over one cycle within 10× the tolerance."""
@@ -114,7 +116,7 @@ class IntegrationSettings:
     samples_per_cycle: int = 64
     tolerance: float = DEFAULT_TOLERANCE
     min_cycles: int = 6
-    max_cycles: int = 400
+    max_cycles: int = 200
     record_cycles: int = 4
 
     def steps_per_cycle(self, mesh_frequency_Hz: float) -> int:

@@ -74,7 +74,7 @@ def _free_decay_frequency(system, shape: np.ndarray, frequency_Hz: float, highes
 def test_free_decay_gives_the_modal_frequencies() -> None:
     """Integrating the frozen mean-stiffness system reproduces the eigen-solution (0.1 %)."""
     system = _linear_time_invariant(0.0)
-    frequencies, shapes, rigid = natural_modes(system.cycle.secant + system.bearings, system.mass)
+    frequencies, shapes, _ = natural_modes(system.cycle.secant + system.bearings, system.mass)
     for index in (int(np.argmax(frequencies)), 6, 1):
         measured = _free_decay_frequency(system, shapes[:, index], frequencies[index], frequencies.max())
         assert abs(measured - frequencies[index]) / frequencies[index] < 1e-3

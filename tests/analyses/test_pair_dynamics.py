@@ -1,0 +1,132 @@
+"""Analyses pair-modes and pair-response on the Table 2.1/2.2 pair (k_c, k_b of ERRATA.md)."""
+
+from itertools import pairwise
+from typing import Any
+
+import numpy as np
+import pytest
+from pair_standin import table_2_1_design
+from pydantic import ValidationError
+from support import load_example
+
+from gearvib.analyses.base import InputRuleError, no_progress
+from gearvib.analyses.pair_dynamics import ANALYSES, check_dynamics, plan_response
+from gearvib.jobs.inline import run_job_inline
+from gearvib.schemas.gear_pair import GearPairDesign
+from gearvib.schemas.pair_dynamics_analysis import PairModesOptions, PairResponseOptions
+
+RESPONSE = next(a for a in ANALYSES if a.name == "pair-response")
+
+
+def test_pair_modes_example_reproduces_the_chapter_3_modes() -> None:
+    """ERRATA: twist mode 425 Hz, mode 8 ≈ 888 Hz, mesh-deflection mode 6750 Hz (2 %)."""
+    result = run_job_inline(load_example("pair-modes--table2.1-modified-helical"))
+    modes = result["modes"]
+    roles = {m["role"]: m for m in modes if m["role"]}
+    assert abs(roles["mesh-twist"]["frequency_Hz"] - 425) / 425 < 0.02
+    assert abs(roles["mesh-deflection"]["frequency_Hz"] - 6750) / 6750 < 0.02
+    assert abs(modes[6]["frequency_Hz"] - 888) / 888 < 0.01
+    assert roles["mesh-twist"] is modes[5] and roles["mesh-deflection"] is modes[-1]
+    assert result["removed_rigid_body_modes"] == 1 and len(result["dof_names"]) == 12
+    twist = result["twist_model"]
+    assert abs(twist["twist_frequency_Hz"] - twist["full_model_twist_frequency_Hz"]) / 425 < 0.05
+    assert result["frequencies_tangent_Hz"][5] > result["frequencies_secant_Hz"][5]
+
+
+def _spur_without_axial_bearings() -> GearPairDesign:
+    design = table_2_1_design(helix_deg=0.0)
+    free = [b.model_copy(update={"k_axial_N_per_m": 0.0}) for b in design.pinion.bearings]
+    return design.model_copy(update={"pinion": design.pinion.model_copy(update={"bearings": free})})
+
+
+def test_unconstrained_rigid_body_modes_are_rejected_naming_the_field() -> None:
+    with pytest.raises(InputRuleError) as error:
+        check_dynamics(_spur_without_axial_bearings(), PairModesOptions())
+    assert error.value.loc == ("design", "pinion", "bearings", 0, "k_axial_N_per_m")
+    with pytest.raises(InputRuleError) as error:
+        check_dynamics(table_2_1_design(), PairModesOptions(remove_rigid_body_rotation=False))
+    assert error.value.loc == ("options", "remove_rigid_body_rotation")
+    check_dynamics(table_2_1_design(), PairModesOptions())
+
+
+@pytest.mark.parametrize(
+    ("changes", "field"),
+    [
+        ({"damping_ratio": 1.0}, "damping_ratio"),
+        ({"damping_ratio": 0.0}, "damping_ratio"),
+        ({"mesh_frequency_stop_Hz": 300.0}, "mesh_frequency_stop_Hz"),
+        ({"points": 5000}, "points"),
+        ({"mesh_frequency_stop_Hz": 1e7}, "mesh_frequency_stop_Hz"),
+    ],
+)
+def test_bad_response_options_name_the_field(changes: dict[str, Any], field: str) -> None:
+    options = {"mesh_frequency_start_Hz": 400.0, "mesh_frequency_stop_Hz": 600.0, **changes}
+    with pytest.raises(ValidationError) as error:
+        PairResponseOptions.model_validate(options)
+    assert field in str(error.value)
+
+
+def test_bands_cover_the_sweep_once_with_balanced_work() -> None:
+    options = PairResponseOptions(
+        mesh_frequency_start_Hz=300, mesh_frequency_stop_Hz=7500, points=200, spacing="log", points_per_band=25
+    )
+    chunks = plan_response(table_2_1_design(), options)
+    assert chunks[0] == {"sweep": "linear"}
+    for sweep in ("up", "down"):
+        bands = [(c["start"], c["stop"]) for c in chunks if c["sweep"] == sweep]
+        assert bands[0][0] == 0 and bands[-1][1] == 200
+        assert all(a[1] == b[0] for a, b in pairwise(bands))
+        work = [np.sum(1 / np.geomspace(300, 7500, 200)[a:b]) for a, b in bands]
+        assert max(work) / min(work) < 2.0
+
+
+def _run(design: GearPairDesign, options: PairResponseOptions) -> list[dict[str, Any]]:
+    results = [RESPONSE.run_chunk(design, options, c, no_progress) for c in RESPONSE.plan(design, options)]
+    return [p.model_dump() for p in RESPONSE.assemble(design, options, results).points]
+
+
+def test_band_seams_are_invisible() -> None:
+    """A 4-point speed-up sweep in 2 bands with 2 warm-up points equals one band (1 %)."""
+    design = GearPairDesign.model_validate(load_example("pair-response--table2.1-modified-helical")["design"])
+    base = {"mesh_frequency_start_Hz": 2600.0, "mesh_frequency_stop_Hz": 2900.0, "points": 4,
+            "sweeps": ["up"], "start": "linear"}
+    whole = _run(design, PairResponseOptions(**base, points_per_band=4))
+    split = _run(design, PairResponseOptions(**base, points_per_band=2, overlap_points=2))
+    assert [p["mesh_frequency_Hz"] for p in whole] == [p["mesh_frequency_Hz"] for p in split]
+    for a, b in zip(whole, split, strict=True):
+        assert a["steady_state"] and b["steady_state"]
+        assert abs(a["rms_dte_um"] - b["rms_dte_um"]) / a["rms_dte_um"] < 1e-2
+
+
+def test_nonlinear_equals_linear_far_from_resonance_at_small_excitation() -> None:
+    """Modified helical pair between the 1.3 kHz and 6.8 kHz modes (DTE ≈ 0.5 µm, no contact
+    loss), 2.6–2.9 kHz: RMS DTE of the integration and of Eq. (3.19) within 2 %."""
+    design = GearPairDesign.model_validate(load_example("pair-response--table2.1-modified-helical")["design"])
+    options = PairResponseOptions(
+        mesh_frequency_start_Hz=2600.0, mesh_frequency_stop_Hz=2900.0, points=4,
+        sweeps=["linear", "up"], start="linear",
+    )
+    points = _run(design, options)
+    linear = [p for p in points if p["sweep"] == "linear"]
+    nonlinear = [p for p in points if p["sweep"] == "up"]
+    for a, b in zip(linear, nonlinear, strict=True):
+        assert b["steady_state"] and not b["total_contact_loss"]
+        assert abs(a["rms_dte_um"] - b["rms_dte_um"]) / a["rms_dte_um"] < 0.02
+
+
+def test_modified_helical_twist_resonance_with_partial_contact_loss() -> None:
+    """Table 3.1: the twist mode resonates without total contact loss, away from the linear peak
+    (Section 3.3.4: nonlinear 490 Hz above the 425 Hz natural frequency), in both sweeps; the
+    detail shows the dynamic twist natural frequency above the static one (Fig. 3.7a)."""
+    result = run_job_inline(load_example("pair-response--table2.1-modified-helical"))
+    points = result["points"]
+    by_sweep = {s: [p for p in points if p["sweep"] == s] for s in ("linear", "up", "down")}
+    linear_peak = max(by_sweep["linear"], key=lambda p: p["rms_twist_deg"])["mesh_frequency_Hz"]
+    for sweep in ("up", "down"):
+        peak = max(by_sweep[sweep], key=lambda p: p["rms_twist_deg"])
+        assert not peak["total_contact_loss"] and peak["steady_state"]
+        assert 470 < peak["mesh_frequency_Hz"] < 530 and peak["mesh_frequency_Hz"] > linear_peak * 1.05
+    detail = result["details"][0]
+    assert detail["dynamic_twist_frequency_Hz"] > detail["natural_twist_frequency_Hz"]
+    dynamic_k_m = np.array(detail["dynamic"]["k_m_N_per_m"])
+    assert np.all(dynamic_k_m > 0) and len(detail["contact_pattern"]["load_N_per_mm"]) == 24
