@@ -1,8 +1,8 @@
 """Analysis `multiple-scales`: closed-form nonlinear response of a contact oscillator (Chapter 4).
 
-Designs: the non-dimensional parameters of Table 4.1, a force-deflection table, or Hertz
-sphere/half-space contact. (Gear-pair designs need the Chapter 2 force-deflection table, which
-is not available yet; they are not accepted.) Chunks: one for the closed form and, when
+Designs: the non-dimensional parameters of Table 4.1, a force-deflection table, Hertz
+sphere/half-space contact, or a gear pair (its f(x, t) from the Chapter 2 mesh model, m and
+F = T_p/r_p from Section 4.2.1, damping ratio ``options.damping_ratio``). Chunks: one for the closed form and, when
 ``options.numerical`` is true, frequency bands of the speed-up and speed-down sweeps; each band
 starts ``numerical_overlap_Omega`` outside its range from the closed-form state of its sweep.
 """
@@ -13,12 +13,14 @@ from typing import Any
 import numpy as np
 
 from gearvib.analyses.base import Analysis, InputRuleError, JSONDict, Progress
+from gearvib.analyses.geometry import check_pair
 from gearvib.schemas.contact_oscillator import (
     ForceTableInput,
     HertzContactInput,
     NondimensionalInput,
 )
 from gearvib.schemas.design_union import design_union
+from gearvib.schemas.gear_pair import GearPairDesign
 from gearvib.schemas.multiple_scales_analysis import (
     AmplitudePoint,
     CurvePoint,
@@ -34,7 +36,8 @@ from gearvib.schemas.multiple_scales_analysis import (
     ValidityWarning,
 )
 from gearvib.solver.contact_oscillator_integration import sweep
-from gearvib.solver.force_expansion import ExpansionError, expand_force_table
+from gearvib.solver.force_expansion import ExpansionError, ForceExpansion, expand_force_table
+from gearvib.solver.gear_force_table import gear_oscillator
 from gearvib.solver.multiple_scales import (
     REGION_LABELS,
     FrequencyResponse,
@@ -55,7 +58,7 @@ from gearvib.solver.response_continuation import (
 )
 from gearvib.solver.separation_function import separation_numerical
 
-MultipleScalesDesign = design_union(NondimensionalInput, ForceTableInput, HertzContactInput)
+MultipleScalesDesign = design_union(NondimensionalInput, ForceTableInput, HertzContactInput, GearPairDesign)
 
 _STATUS = {
     STATUS_LEFT_RANGE: "left the frequency range",
@@ -81,25 +84,27 @@ def _oscillator(design: Any, options: MultipleScalesOptions) -> tuple:
     if isinstance(design, NondimensionalInput):
         values = design.model_dump(include=set(OscillatorParameters.__dataclass_fields__))
         return OscillatorParameters(**values), design.d_um, design.natural_frequency_Hz, None, []
-    expansion = expand_force_table(
-        np.asarray(design.deflection_um) * 1e-6, np.asarray(design.phase),
-        np.asarray(design.force_N), np.asarray(design.applied_force_N, dtype=float),
-        design.mass_kg, design.damping_N_s_per_m,
-        window_fraction=options.expansion_window_fraction, fit_degree=options.fit_degree,
-    )
+    if isinstance(design, GearPairDesign):
+        gear = gear_oscillator(
+            design, options.damping_ratio, phase_samples=options.gear_phase_samples,
+            deflection_samples=options.gear_deflection_samples,
+            window_fraction=options.expansion_window_fraction, fit_degree=options.fit_degree,
+        )
+        expansion, load, mass, damping, period = (
+            gear.expansion, gear.applied_force_N, gear.table.equivalent_mass_kg,
+            gear.damping_N_s_per_m, None,
+        )
+    else:
+        expansion = expand_force_table(
+            np.asarray(design.deflection_um) * 1e-6, np.asarray(design.phase),
+            np.asarray(design.force_N), np.asarray(design.applied_force_N, dtype=float),
+            design.mass_kg, design.damping_N_s_per_m,
+            window_fraction=options.expansion_window_fraction, fit_degree=options.fit_degree,
+        )
+        load = float(np.mean(design.applied_force_N))
+        mass, damping, period = design.mass_kg, design.damping_N_s_per_m, design.period_s
     fn = expansion.omega_n_rad_per_s / (2 * math.pi)
-    report = ExpansionReport(
-        x_m_um=expansion.x_m_m * 1e6, g_0_um=(expansion.x_m_m - expansion.d_m) * 1e6,
-        d_um=expansion.d_m * 1e6, natural_frequency_Hz=fn,
-        window_um=(expansion.window_m[0] * 1e6, expansion.window_m[1] * 1e6),
-        points_in_window=expansion.points_in_window, fit_degree=options.fit_degree,
-        fit_rms_relative=expansion.fit_rms_relative,
-        higher_harmonic_fraction=expansion.higher_harmonic_fraction,
-        mean_load_mismatch=expansion.mean_load_mismatch,
-        alpha=expansion.alpha.tolist(), alpha_phase_rad=expansion.alpha_phase_rad.tolist(),
-        Omega_at_table_period=(2 * math.pi / design.period_s / expansion.omega_n_rad_per_s
-                               if design.period_s else None),
-    )
+    report = _expansion_report(expansion, options, load, mass, damping, period)
     warnings = []
     if abs(expansion.alpha[1, 1]) > 0.1:
         warnings.append(_warning("neglected-terms", f"α₁,₁ = {expansion.alpha[1, 1]:.3g}: the "
@@ -110,6 +115,24 @@ def _oscillator(design: Any, options: MultipleScalesOptions) -> tuple:
     return expansion.parameters, expansion.d_m * 1e6, fn, report, warnings
 
 
+def _expansion_report(
+    expansion: ForceExpansion, options: MultipleScalesOptions, load: float, mass: float,
+    damping: float, period: float | None,
+) -> ExpansionReport:
+    return ExpansionReport(
+        x_m_um=expansion.x_m_m * 1e6, g_0_um=(expansion.x_m_m - expansion.d_m) * 1e6,
+        d_um=expansion.d_m * 1e6, natural_frequency_Hz=expansion.omega_n_rad_per_s / (2 * math.pi),
+        window_um=(expansion.window_m[0] * 1e6, expansion.window_m[1] * 1e6),
+        points_in_window=expansion.points_in_window, fit_degree=options.fit_degree,
+        fit_rms_relative=expansion.fit_rms_relative,
+        higher_harmonic_fraction=expansion.higher_harmonic_fraction,
+        mean_load_mismatch=expansion.mean_load_mismatch,
+        alpha=expansion.alpha.tolist(), alpha_phase_rad=expansion.alpha_phase_rad.tolist(),
+        Omega_at_table_period=2 * math.pi / period / expansion.omega_n_rad_per_s if period else None,
+        applied_force_N=load, mass_kg=mass, damping_N_s_per_m=damping,
+    )
+
+
 def _warning(kind: str, message: str, omegas: np.ndarray | None = None) -> ValidityWarning:
     lo = float(np.min(omegas)) if omegas is not None and omegas.size else None
     hi = float(np.max(omegas)) if omegas is not None and omegas.size else None
@@ -117,12 +140,20 @@ def _warning(kind: str, message: str, omegas: np.ndarray | None = None) -> Valid
 
 
 def check(design: Any, options: MultipleScalesOptions) -> None:
-    """Force tables must expand (monotone at the mean load, window covered, periodic F)."""
-    if isinstance(design, ForceTableInput):
+    """Gear pairs must mesh; force tables and gear meshes must expand (monotone at the mean load,
+    window covered, periodic F)."""
+    if isinstance(design, GearPairDesign):
+        check_pair(design)
+    if isinstance(design, ForceTableInput | GearPairDesign):
         try:
             _oscillator(design, options)
         except ExpansionError as error:
-            raise InputRuleError(("design", error.field), error.message) from error
+            if isinstance(design, ForceTableInput):
+                raise InputRuleError(("design", error.field), error.message) from error
+            raise InputRuleError(
+                ("options", "expansion_window_fraction"),
+                f"the Chapter 2 force-deflection table of this pair cannot be expanded: {error.message}",
+            ) from error
 
 
 def _curve(parameters: OscillatorParameters, options: MultipleScalesOptions, order: int) -> FrequencyResponse:

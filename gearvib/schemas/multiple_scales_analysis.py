@@ -39,10 +39,24 @@ class MultipleScalesOptions(Schema):
     )
     expansion_window_fraction: float = Field(
         default=0.5, gt=0, le=1,
-        description="Force tables: Taylor fit window x_m ± fraction·d.",
+        description="Force tables and gear pairs: Taylor fit window x_m ± fraction·d.",
     )
     fit_degree: int = Field(
-        default=5, ge=3, le=8, description="Force tables: degree of the least-squares polynomial."
+        default=5, ge=3, le=8, description="Force tables and gear pairs: degree of the least-squares polynomial."
+    )
+    damping_ratio: float = Field(
+        default=0.03, gt=0, lt=1,
+        description="Gear pairs: damping ratio μ (c = 2μmω_n after the expansion); the default is "
+        "Table 4.2's Figure 4.7 value.",
+    )
+    gear_phase_samples: int = Field(
+        default=32, ge=16, le=256,
+        description="Gear pairs: mesh phases per period of the force-deflection table.",
+    )
+    gear_deflection_samples: int = Field(
+        default=161, ge=41, le=2001,
+        description="Gear pairs: deflections of the table, from just below the smallest unloaded "
+        "deflection to where the mean mesh force is 3F (and at least x_m + 1.2d).",
     )
     numerical: bool = Field(
         default=False,
@@ -206,6 +220,9 @@ class ExpansionReport(ResultSchema):
     Omega_at_table_period: float | None = Field(
         description="Ω of the table's period_s, if given."
     )
+    applied_force_N: float = Field(description="Mean applied load F₀, N (gear pairs: T_p/r_p).")
+    mass_kg: float = Field(description="Equivalent mass m, kg (gear pairs: I_pI_g/(I_pr_g² + I_gr_p²)).")
+    damping_N_s_per_m: float = Field(description="Viscous damping c, N·s/m (gear pairs: 2μmω_n).")
 
 
 class MultipleScalesResult(ResultSchema):
@@ -231,7 +248,9 @@ class MultipleScalesResult(ResultSchema):
     warnings: list[ValidityWarning] = Field(description="Where the perturbation assumptions fail.")
     separation_check: SeparationCheck | None = Field(description="Closed form vs Eqs. (4.34)–(4.37).")
     jumps: list[Jump] = Field(description="Jumps of the sweeps, closed form and numerical.")
-    expansion: ExpansionReport | None = Field(description="Force-table expansion, if used.")
+    expansion: ExpansionReport | None = Field(
+        description="Force-table expansion (force tables and gear pairs), if used."
+    )
     numerical: list[NumericalPoint] | None = Field(description="Numerical sweeps, if requested.")
     deviation_by_region: list[RegionDeviation] | None = Field(
         description="Largest closed-form deviation from the numerical sweeps per region."

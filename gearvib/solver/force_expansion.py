@@ -3,8 +3,9 @@
 Given f(x, t) on a grid of deflection × phase (SI units), the applied load F(t), mass m and
 damping c (Eqs. (4.1)–(4.2)):
 
-1. g(t), the unloaded deflection with f(g(t), t) = 0, per phase (linear interpolation at the
-   last upward zero crossing of f along x);
+1. g(t), the unloaded deflection with f(g(t), t) = 0, per phase: given by the caller when the
+   force model knows it (a gear mesh does), otherwise the secant through the first two positive
+   samples above the last f ≤ 0 along x;
 2. x_m from Eq. (4.4): the mean over the period of f(x_m, t) equals the mean of F(t);
 3. d = x_m − g₀ (Eq. (4.10)) and the expansion window x_m ± w·d, w = ``window_fraction``;
 4. B_i(t), Eq. (4.3): least-squares polynomial of degree ``fit_degree`` in (x − x_m)/d through
@@ -104,8 +105,12 @@ def expand_force_table(
     *,
     window_fraction: float = 0.5,
     fit_degree: int = 5,
+    unloaded_deflection_m: np.ndarray | None = None,
 ) -> ForceExpansion:
-    """Expand f(x, t) (rows: deflection, columns: phase in [0, 1)) into Eq. (4.11) parameters."""
+    """Expand f(x, t) (rows: deflection, columns: phase in [0, 1)) into Eq. (4.11) parameters.
+
+    ``unloaded_deflection_m``: g(t) at each phase, m, if the force model provides it.
+    """
     x = np.asarray(deflection_m, dtype=float)
     t = np.asarray(phase, dtype=float)
     f = np.asarray(force_N, dtype=float)
@@ -117,7 +122,7 @@ def expand_force_table(
     f0 = float(np.mean(load))
     if f0 <= 0.0:
         raise ExpansionError("applied_force_N", "the mean applied load F₀ must be positive")
-    g = _unloaded_deflection(x, f)
+    g = _unloaded_deflection(x, f) if unloaded_deflection_m is None else np.asarray(unloaded_deflection_m, float)
     mean_force = f.mean(axis=1)
     if not (mean_force[0] < f0 < mean_force[-1]):
         raise ExpansionError("deflection_um", "the table does not reach the mean applied load F₀")
@@ -179,7 +184,7 @@ def expand_force_table(
         psi_1=_wrap(g_phase[0] - reference),
         mu=damping_N_s_per_m / (2.0 * mass_kg * omega_n),
         q_1=float(load_r[0] / (d * beta_1_0)),
-        rho_1=_wrap(load_phase[0] - reference),
+        rho_1=_wrap(load_phase[0] - reference) if load_r[0] > 1e-9 * f0 else 0.0,
     )
     return ForceExpansion(
         parameters=parameters,
