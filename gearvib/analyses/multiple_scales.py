@@ -175,7 +175,8 @@ def _points(curve: FrequencyResponse, d_um: float | None, fn: float | None) -> l
             Delta_0=float(curve.delta[i, 0]), Delta_1=float(curve.delta[i, 1]),
             Delta_2=float(curve.delta[i, 2]), nu_1_rad=float(curve.delta[i, 3]),
             nu_2_rad=float(curve.delta[i, 4]), region=int(curve.region[i]),
-            branch=int(curve.branch[i]), onset=bool(curve.onset[i]), valid=bool(valid[i]),
+            branch=int(curve.branch[i]), onset=bool(curve.onset[i]),
+            stability_artefact=bool(curve.stability_artefact[i]), valid=bool(valid[i]),
             amplitude_um=float(curve.amplitude[i] * d_um) if d_um else None,
             frequency_Hz=float(curve.omega[i] * fn) if fn else None,
         )
@@ -196,6 +197,20 @@ def _regions(curve: FrequencyResponse) -> list[RegionSpan]:
                                     Omega_to=float(curve.omega[i - 1])))
             start = i
     return spans
+
+
+def _artefact_warnings(curve: FrequencyResponse) -> list[ValidityWarning]:
+    """One warning per contiguous run of artefact points along the curve."""
+    flags = np.concatenate([[False], curve.stability_artefact, [False]])
+    starts = np.nonzero(flags[1:] & ~flags[:-1])[0]
+    ends = np.nonzero(flags[:-1] & ~flags[1:])[0]
+    return [
+        _warning("stability-artefact", "oscillatory instability just past the onset of total "
+                 "contact loss: an artefact of ∂Δ/∂γ growing without bound as τ → π (numerical "
+                 "integration stays on this branch); read these points as stable",
+                 curve.omega[i:j])
+        for i, j in zip(starts, ends)
+    ]
 
 
 def _separation_check(
@@ -246,6 +261,7 @@ def closed_form(design: Any, options: MultipleScalesOptions) -> MultipleScalesRe
     if np.any(loss > _LONG_LOSS):
         warnings.append(_warning("long-contact-loss", f"contact lost for more than {_LONG_LOSS:.0%}"
                                  " of the period (Δ₀ is assumed small)", curve.omega[loss > _LONG_LOSS]))
+    warnings += _artefact_warnings(curve)
     separation, more = _separation_check(parameters, curve, options.separation_check_points)
     warnings += more
     grid = _grid(options)

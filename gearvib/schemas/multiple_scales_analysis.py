@@ -107,6 +107,12 @@ class CurvePoint(ResultSchema):
     region: int = Field(description="Region 1–4 of Fig. 4.4.")
     branch: int = Field(description="Branch number; points are ordered along each branch.")
     onset: bool = Field(description="Onset (or end) of total contact loss: a kink of the curve.")
+    stability_artefact: bool = Field(
+        description="Unstable with complex eigenvalues just past the onset of total contact loss "
+        "(contact lost for at most `onset_band` of the period): an artefact of ∂Δ/∂γ of the "
+        "closed-form separation growing without bound as τ → π, not seen by numerical "
+        "integration (ERRATA). `stable` keeps the Jacobian's verdict."
+    )
     valid: bool = Field(description="Perturbation assumptions hold here (see `warnings`).")
     amplitude_um: float | None = Field(description="a·d, µm, where d is known.")
     frequency_Hz: float | None = Field(description="Ω·ω_n/2π, Hz, where ω_n is known.")
@@ -174,7 +180,7 @@ class ValidityWarning(ResultSchema):
     """Where the perturbation assumptions fail."""
 
     kind: Literal["strong-nonlinearity", "long-contact-loss", "multiple-contact-losses",
-                  "neglected-terms"] = Field(description="Which assumption.")
+                  "neglected-terms", "stability-artefact"] = Field(description="Which assumption.")
     message: str = Field(description="What is wrong.")
     Omega_min: float | None = Field(description="Lowest Ω affected.")
     Omega_max: float | None = Field(description="Highest Ω affected.")

@@ -39,6 +39,11 @@ class FrequencyResponse:
 
     Arrays have one entry per point; ``branch`` numbers the branches (0 starts at Ω_min);
     ``onset`` marks the points where total contact loss starts or ends (the kinks).
+    ``stability_artefact`` marks unstable points with complex Jacobian eigenvalues that lose
+    contact during at most ``onset_band`` of the period: next to the onset, where ∂Δ/∂(a, γ) of
+    the closed form (4.38)–(4.39) grows without bound as τ → π. Numerical integration does not
+    show this oscillatory instability (ERRATA, Section 4.3.2); real-eigenvalue (saddle)
+    instabilities are not marked.
     """
 
     order: int
@@ -53,6 +58,7 @@ class FrequencyResponse:
     branch: np.ndarray
     onset: np.ndarray
     second_order_ratio: np.ndarray
+    stability_artefact: np.ndarray
     statuses: tuple[int, ...]
 
     @property
@@ -134,10 +140,13 @@ def _assemble(
         np.where(loss > 0.0, 3, np.where(np.abs(a - linear) <= linear_tolerance * linear, 1, 2)),
     )
     region[onset] = 3
+    stable = growth <= 0.0
     return FrequencyResponse(
-        order=order, omega=omega, amplitude=a, gamma=gamma, stable=growth <= 0.0,
+        order=order, omega=omega, amplitude=a, gamma=gamma, stable=stable,
         growth_rate=growth, oscillatory=oscillatory, delta=delta, region=region, branch=branch,
-        onset=onset, second_order_ratio=ratio, statuses=statuses,
+        onset=onset, second_order_ratio=ratio,
+        stability_artefact=~stable & oscillatory & (loss > 0.0) & (loss <= onset_band),
+        statuses=statuses,
     )
 
 

@@ -72,3 +72,35 @@ def test_bad_input() -> None:
     with pytest.raises(InputRuleError) as info:
         check(table, MultipleScalesOptions())
     assert info.value.loc[0] == "design"
+
+
+def test_gear_pair_design_end_to_end() -> None:
+    # Input (c): the Table 2.1/2.2 pair at 200 N·m, f(x, t) from the Chapter 2 mesh. Reports d,
+    # ω_n and the expansion; α₁,₁ and the r ≥ 2 harmonics it neglects are flagged.
+    spec = json.loads((EXAMPLES / "multiple-scales--table2.1-modified-helical.json").read_text())
+    spec["options"].update(points=300, separation_check_points=5)
+    result = run_job_inline(spec)
+    expansion = result["expansion"]
+    assert result["d_um"] == expansion["d_um"] and 4.0 < result["d_um"] < 6.0
+    assert result["natural_frequency_Hz"] == pytest.approx(expansion["natural_frequency_Hz"])
+    assert expansion["mass_kg"] == pytest.approx(4.82, rel=0.01)
+    assert expansion["applied_force_N"] == pytest.approx(200 / 0.0352, rel=1e-3)
+    assert result["parameters"]["mu"] == 0.03 and result["parameters"]["alpha_0_0"] == pytest.approx(0.727, rel=0.01)
+    assert {w["kind"] for w in result["warnings"]} >= {"neglected-terms"}
+    assert any(p["region"] == 4 for p in result["curve"]) and result["onset_total_contact_loss"]
+    assert result["curve"][0]["frequency_Hz"] == pytest.approx(0.7 * result["natural_frequency_Hz"])
+
+
+def test_gear_pair_design_bad_input() -> None:
+    spec = json.loads((EXAMPLES / "multiple-scales--table2.1-modified-helical.json").read_text())
+    spec["design"]["pinion"]["tip_diameter_mm"] = 72.0  # meshing rules of the geometry analysis
+    with pytest.raises(InputRuleError) as info:
+        run_job_inline(spec)
+    assert info.value.loc[:2] == ("design", "pinion")
+    spec = json.loads((EXAMPLES / "multiple-scales--table2.1-modified-helical.json").read_text())
+    spec["options"]["expansion_window_fraction"] = 1.0  # window reaches below first contact
+    with pytest.raises(InputRuleError) as info:
+        run_job_inline(spec)
+    assert info.value.loc == ("options", "expansion_window_fraction")
+    with pytest.raises(ValidationError, match="damping_ratio"):
+        run_job_inline({**spec, "options": {"damping_ratio": 0.0}})

@@ -9,6 +9,7 @@ from gearvib.solver.contact_oscillator_integration import sweep
 from gearvib.solver.multiple_scales import (
     first_order_onset,
     frequency_response,
+    initial_state,
     onset_amplitude_printed,
     predicted_sweep,
 )
@@ -97,6 +98,24 @@ def test_fig44_kink_unstable_branch_and_jumps(fig44: dict) -> None:
     assert abs(up_jumps[0]["Omega"] - numerical_up) <= 0.006
     # ERRATA: the jump-down frequency is the least accurate (numerical about 0.83).
     assert abs(down_jumps[0]["Omega"] - numerical_down) <= 0.015
+
+
+def test_fig44_stability_artefact_is_labelled_and_integration_stays(fig44: dict) -> None:
+    # ERRATA (Section 4.3.2): just past the onset of total contact loss the full Jacobian shows a
+    # narrow oscillatory instability that numerical integration does not. It is labelled on the
+    # points (complex eigenvalues, contact lost for ≤ onset_band of the period), near Ω = 0.97 only,
+    # saddle points of the middle branch are not; started on the labelled branch, 300 periods of
+    # Eqs. (4.11)–(4.12) stay within 5 % of the closed-form amplitude.
+    curve = fig44["curve"]
+    marked = np.nonzero(curve.stability_artefact)[0]
+    assert marked.size > 0 and np.all(~curve.stable[marked] & curve.oscillatory[marked])
+    assert np.all(np.abs(curve.omega[marked] - 0.97) < 0.01) and np.all(-curve.delta[marked, 0] <= 0.05)
+    assert not np.any(curve.stability_artefact & ~curve.oscillatory) and np.any(~curve.stable & ~curve.oscillatory)
+    i = marked[marked.size // 2]
+    state = initial_state(FIG_4_4, curve.omega[i], curve.amplitude[i], curve.gamma[i], curve.delta[i, 0])
+    settled = sweep(FIG_4_4, curve.omega[i:i + 1], state, min_periods=300, max_periods=300)
+    assert curve.growth_rate[i] * 300 * 2 * math.pi / curve.omega[i] > 10
+    assert abs(settled.amplitude[0] / curve.amplitude[i] - 1) < 0.05
 
 
 def test_sphere_second_order_close_first_order_not() -> None:
