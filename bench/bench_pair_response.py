@@ -34,7 +34,7 @@ def _spec(points: int) -> tuple[GearPairDesign, Any]:
             "spacing": "log",
             "sweeps": ["up", "down"],
             "damping_ratio": 0.02,
-            "points_per_band": 25,
+            "points_per_band": 20,
             "overlap_points": 4,
         }
     )

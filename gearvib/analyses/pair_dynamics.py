@@ -166,10 +166,14 @@ def plan_response(design: GearPairDesign, options: PairResponseOptions) -> list[
     chunks: list[JSONDict] = []
     if "linear" in options.sweeps:
         chunks.append({"sweep": "linear"})
-    for sweep in ("up", "down"):
-        if sweep in options.sweeps:
-            chunks += [{"sweep": sweep, "start": a, "stop": b} for a, b in _bands(frequencies, options)]
-    return chunks
+    bands = [
+        {"sweep": sweep, "start": a, "stop": b}
+        for sweep in ("up", "down") if sweep in options.sweeps
+        for a, b in _bands(frequencies, options)
+    ]
+    # Heaviest bands first, so that a pool's workers finish together.
+    bands.sort(key=lambda c: -float(np.sum(1 / frequencies[c["start"]:c["stop"]])))
+    return chunks + bands
 
 
 def _detail_indices(frequencies: np.ndarray, options: PairResponseOptions) -> set[int]:

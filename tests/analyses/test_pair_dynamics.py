@@ -73,7 +73,7 @@ def test_bands_cover_the_sweep_once_with_balanced_work() -> None:
     chunks = plan_response(table_2_1_design(), options)
     assert chunks[0] == {"sweep": "linear"}
     for sweep in ("up", "down"):
-        bands = [(c["start"], c["stop"]) for c in chunks if c["sweep"] == sweep]
+        bands = sorted((c["start"], c["stop"]) for c in chunks if c["sweep"] == sweep)
         assert bands[0][0] == 0 and bands[-1][1] == 200
         assert all(a[1] == b[0] for a, b in pairwise(bands))
         work = [np.sum(1 / np.geomspace(300, 7500, 200)[a:b]) for a, b in bands]
