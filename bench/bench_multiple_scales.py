@@ -1,16 +1,26 @@
-"""Benchmark: second-order multiple-scales curve vs numerical-integration sweep (issue 5).
+"""Benchmark: second-order multiple-scales curve vs numerical-integration sweeps (issue 5).
 
-Fig. 4.4 parameter set, Ω ∈ [0.75, 1.1]. Times a 2000-point second-order curve with stability on
-all branches (after one warm-up call that compiles the numba kernels) and the speed-up plus
-speed-down numerical sweeps of Eqs. (4.11)–(4.12) at ΔΩ = 0.005, in one run, on one core.
+Fig. 4.4 parameter set, Ω ∈ [0.75, 1.1], pinned to one core, everything measured in this run
+(after one warm-up call that loads the compiled numba kernels):
+
+* closed form: a 2000-point second-order curve, all branches, with stability (Jacobian
+  eigenvalues), separation quantities and regions at every point — best and median of 5;
+* numerical: speed-up and speed-down sweeps of Eqs. (4.11)–(4.12) at the same frequency
+  resolution, 2000 frequencies per direction over the same range (ΔΩ = 0.35/1999), each
+  frequency integrated to steady state with the analysis defaults (RK4, 128 steps per period,
+  windows of 10 periods, at least 40 and at most 600 periods, amplitude settled to 1e-3), the
+  state carried on from the previous frequency. Run once, in full (no subset, no extrapolation);
+* for reference, the same sweeps at the analysis's default step ΔΩ = 0.005 (71 frequencies),
+  which resolves the curve far more coarsely.
 """
 
+import os
+import statistics
 import time
 
 import numpy as np
-from scipy.integrate import solve_ivp
 
-from gearvib.solver.contact_oscillator_integration import rhs, sweep
+from gearvib.solver.contact_oscillator_integration import sweep
 from gearvib.solver.multiple_scales import frequency_response
 from gearvib.solver.oscillator_parameters import OscillatorParameters
 
@@ -18,43 +28,48 @@ FIG_4_4 = OscillatorParameters(
     alpha_0_0=2 / 3, alpha_0_1=2 / 75, alpha_2_0=0.25, alpha_3_0=-1 / 24, alpha_2_1=0.0,
     phi_2_1=0.0, e_1=0.1, psi_1=0.0, mu=0.0082, q_1=0.0, rho_1=0.0,
 )
+OMEGA_MIN, OMEGA_MAX, POINTS = 0.75, 1.1, 2000
 
 
-def main() -> None:
-    omegas = np.arange(0.75, 1.1 + 1e-9, 0.005)
-    frequency_response(FIG_4_4, 0.75, 1.1, points=200)
-    sweep(FIG_4_4, omegas[:2])
-    runs = []
-    for _ in range(5):
-        start = time.perf_counter()
-        curve = frequency_response(FIG_4_4, 0.75, 1.1, points=2000)
-        runs.append(time.perf_counter() - start)
-    closed = min(runs)
+def _sweeps(omegas: np.ndarray) -> tuple[float, int, int, tuple[float, float]]:
+    """Wall time, periods integrated, unconverged frequencies and the (up, down) jump Ω."""
     start = time.perf_counter()
     up = sweep(FIG_4_4, omegas)
     down = sweep(FIG_4_4, omegas[::-1])
-    numerical = time.perf_counter() - start
-    print(f"second-order curve: {curve.omega.size} points, {int((~curve.stable).sum())} unstable, "
+    seconds = time.perf_counter() - start
+    jump_up = omegas[int(np.argmax(np.diff(up.amplitude))) + 1]
+    jump_down = omegas[::-1][int(np.argmin(np.diff(down.amplitude))) + 1]
+    periods = int(up.periods.sum() + down.periods.sum())
+    unconverged = int((~up.converged).sum() + (~down.converged).sum())
+    return seconds, periods, unconverged, (float(jump_up), float(jump_down))
+
+
+def main() -> None:
+    if hasattr(os, "sched_setaffinity"):
+        os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})
+    frequency_response(FIG_4_4, OMEGA_MIN, OMEGA_MAX, points=200)
+    sweep(FIG_4_4, np.array([0.8, 0.81]))
+    runs = []
+    for _ in range(5):
+        start = time.perf_counter()
+        curve = frequency_response(FIG_4_4, OMEGA_MIN, OMEGA_MAX, points=POINTS)
+        runs.append(time.perf_counter() - start)
+    best, median = min(runs), statistics.median(runs)
+    print(f"second-order curve: {curve.omega.size} points, {int((~curve.stable).sum())} unstable "
+          f"({int(curve.stability_artefact.sum())} labelled artefact), "
           f"{int(curve.branch.max()) + 1} branch(es), {curve.fold_indices.size} folds")
-    print(f"closed form (best of 5): {closed * 1e3:.1f} ms   (target < 200 ms)")
-    print(f"numerical sweeps up+down: {omegas.size} frequencies each, "
-          f"{int(up.periods.sum() + down.periods.sum())} periods, {numerical:.2f} s")
-    print(f"speed-up closed form vs numba sweep: {numerical / closed:.0f}x   (target >= 100x)")
-    reference = _scipy_seconds_per_period(omegas[::14])
-    estimate = reference * float(up.periods.sum() + down.periods.sum())
-    print(f"plain scipy solve_ivp (DOP853, rtol 1e-8): {reference * 1e3:.2f} ms per period, so "
-          f"about {estimate:.1f} s for the same sweeps: {estimate / closed:.0f}x the closed form")
-
-
-def _scipy_seconds_per_period(omegas: np.ndarray, periods: int = 20) -> float:
-    """Wall time per forcing period of solve_ivp on the same right-hand side."""
-    vector = FIG_4_4.as_array()
-    start = time.perf_counter()
-    for omega in omegas:
-        solve_ivp(lambda t, y, w=omega: [y[1], rhs(w * t, y[0], y[1], vector)],
-                  (0.0, periods * 2 * np.pi / omega), [0.0, 0.0], method="DOP853", rtol=1e-8,
-                  atol=1e-10, max_step=2 * np.pi / omega / 64)
-    return (time.perf_counter() - start) / (periods * omegas.size)
+    print(f"closed form: best {best * 1e3:.1f} ms, median {median * 1e3:.1f} ms of 5   (target < 200 ms)")
+    fine = np.linspace(OMEGA_MIN, OMEGA_MAX, POINTS)
+    seconds, periods, unconverged, jumps = _sweeps(fine)
+    print(f"numerical sweeps up+down at the curve's resolution: {fine.size} frequencies each "
+          f"(ΔΩ = {fine[1] - fine[0]:.2e}), {periods} periods, {unconverged} not settled, "
+          f"jumps up {jumps[0]:.4f} / down {jumps[1]:.4f}: {seconds:.2f} s")
+    print(f"speed-up, same resolution: {seconds / best:.0f}x (best), {seconds / median:.0f}x (median)"
+          "   (target >= 100x)")
+    coarse = OMEGA_MIN + 0.005 * np.arange(round((OMEGA_MAX - OMEGA_MIN) / 0.005) + 1)
+    seconds, periods, unconverged, jumps = _sweeps(coarse)
+    print(f"reference, analysis default ΔΩ = 0.005: {coarse.size} frequencies each, {periods} periods, "
+          f"jumps up {jumps[0]:.3f} / down {jumps[1]:.3f}: {seconds:.2f} s, {seconds / best:.0f}x (best)")
 
 
 if __name__ == "__main__":
