@@ -1,5 +1,6 @@
 """Helpers for browser tests: open an example, run its analysis through the UI, read plots."""
 
+import base64
 from typing import Any
 
 
@@ -53,17 +54,26 @@ def missing_panels(page: Any, root: str = "#result-view") -> list[str]:
 
 
 def canvas_not_blank(page: Any, plot_id: str) -> int:
-    """Number of distinct colours in the WebGL canvas of a 3-D plot (1 means blank)."""
-    return page.eval_on_selector(
-        f"#result-view .plot[data-plot-id='{plot_id}'] canvas",
-        """canvas => {
+    """Distinct colours in a screenshot of the WebGL canvas of a 3-D plot (1 means blank).
+
+    The pixels are read from what the browser composited (a screenshot of the canvas element),
+    decoded by the page's own image decoder.
+    """
+    canvas = page.locator(f"#result-view .plot[data-plot-id='{plot_id}'] .gl-container canvas").first
+    png = base64.b64encode(canvas.screenshot()).decode()
+    return page.evaluate(
+        """async (png) => {
+            const image = new Image();
+            image.src = 'data:image/png;base64,' + png;
+            await image.decode();
             const copy = document.createElement('canvas');
-            copy.width = canvas.width; copy.height = canvas.height;
+            copy.width = image.width; copy.height = image.height;
             const ctx = copy.getContext('2d');
-            ctx.drawImage(canvas, 0, 0);
+            ctx.drawImage(image, 0, 0);
             const pixels = ctx.getImageData(0, 0, copy.width, copy.height).data;
             const colours = new Set();
-            for (let i = 0; i < pixels.length; i += 4 * 97) colours.add(pixels[i] + ',' + pixels[i + 1] + ',' + pixels[i + 2] + ',' + pixels[i + 3]);
+            for (let i = 0; i < pixels.length; i += 4 * 7) colours.add(pixels[i] + ',' + pixels[i + 1] + ',' + pixels[i + 2]);
             return colours.size;
         }""",
+        png,
     )

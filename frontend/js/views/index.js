@@ -2,9 +2,22 @@
 
 import * as generic from "./generic.js";
 import * as geometry from "./geometry.js";
+import * as mesh from "./mesh.js";
+import * as multipleScales from "./multiple_scales.js";
+import * as pairModes from "./pair_modes.js";
+import * as pairResponse from "./pair_response.js";
+import * as phasing from "./phasing.js";
+import * as planetaryModes from "./planetary_modes.js";
 
 const VIEWS = {
   geometry,
+  mesh,
+  "mesh-sweep": { panels: mesh.sweepPanels },
+  "multiple-scales": multipleScales,
+  "pair-modes": pairModes,
+  "pair-response": pairResponse,
+  phasing,
+  "planetary-modes": planetaryModes,
 };
 
 export function viewFor(analysis) {

@@ -1,0 +1,82 @@
+// View of ``multiple-scales``: frequency-amplitude curves with stable and unstable branches,
+// numerical integration points, linear solution, regions 1–4 and onset of total contact loss.
+
+import { COLORS, axis, missing, need } from "../plot_helpers.js";
+
+const REGION_COLORS = ["rgba(31,119,180,0.07)", "rgba(44,160,44,0.09)", "rgba(255,127,14,0.10)", "rgba(214,39,40,0.08)"];
+
+/** Split a curve into runs of equal (branch, stable); NaN gaps keep runs apart in one trace. */
+function branchTrace(curve, stable, yKey) {
+  const x = [];
+  const y = [];
+  let last = null;
+  for (const point of curve) {
+    const keep = point.stable === stable;
+    const key = `${point.branch}`;
+    if (keep) {
+      if (last !== null && last !== key) {
+        x.push(NaN);
+        y.push(NaN);
+      }
+      x.push(point.Omega);
+      y.push(point[yKey]);
+      last = key;
+    } else if (last !== null) {
+      x.push(NaN);
+      y.push(NaN);
+      last = null;
+    }
+  }
+  return { x, y };
+}
+
+export function panels(result) {
+  const absent = need(result, ["curve"]);
+  if (absent) return [missing("frequency-amplitude", "Frequency-amplitude curve", absent)];
+  const curve = result.curve;
+  const useUm = curve.every((p) => typeof p.amplitude_um === "number");
+  const yKey = useUm ? "amplitude_um" : "amplitude";
+  const yTitle = useUm ? "amplitude a·d [µm]" : "amplitude a [units of d]";
+  const data = [
+    { type: "scatter", mode: "lines", name: "stable", ...branchTrace(curve, true, yKey), line: { color: COLORS.stable, width: 2.5 } },
+    { type: "scatter", mode: "lines", name: "unstable", ...branchTrace(curve, false, yKey), line: { color: COLORS.unstable, dash: "dot", width: 2 } },
+  ];
+  if (Array.isArray(result.linear) && result.linear.length) {
+    data.push({ type: "scatter", mode: "lines", name: "linear", x: result.linear.map((p) => p.Omega), y: result.linear.map((p) => p[yKey] ?? p.amplitude), line: { color: COLORS.linear, dash: "dash", width: 1 } });
+  }
+  for (const sweep of ["up", "down"]) {
+    const chosen = (result.numerical ?? []).filter((p) => p.sweep === sweep);
+    if (chosen.length) {
+      data.push({
+        type: "scatter", mode: "markers", name: `numerical, speed-${sweep}`,
+        x: chosen.map((p) => p.Omega), y: chosen.map((p) => (useUm && result.d_um ? p.amplitude * result.d_um : p.amplitude)),
+        marker: { symbol: sweep === "up" ? "triangle-up" : "triangle-down", size: 7, color: sweep === "up" ? COLORS.up : COLORS.down, line: { width: 0 } },
+      });
+    }
+  }
+  if (Array.isArray(result.onset_total_contact_loss) && result.onset_total_contact_loss.length) {
+    data.push({ type: "scatter", mode: "markers", name: "onset of total contact loss", x: result.onset_total_contact_loss.map((p) => p.Omega), y: result.onset_total_contact_loss.map((p) => p[yKey] ?? p.amplitude), marker: { symbol: "x", size: 11, color: COLORS.onset } });
+  }
+  const shapes = [];
+  const annotations = [];
+  for (const span of result.regions ?? []) {
+    shapes.push({ type: "rect", xref: "x", yref: "paper", x0: Math.min(span.Omega_from, span.Omega_to), x1: Math.max(span.Omega_from, span.Omega_to), y0: 0, y1: 1, fillcolor: REGION_COLORS[(span.region - 1) % 4], line: { width: 0 }, layer: "below" });
+    annotations.push({ x: (span.Omega_from + span.Omega_to) / 2, y: 1, yref: "paper", yanchor: "bottom", text: String(span.region), showarrow: false, font: { size: 10 }, hovertext: span.label });
+  }
+  const out = [{
+    type: "plot",
+    id: "frequency-amplitude",
+    title: `Frequency-amplitude curve (order ${result.order ?? "?"}); shaded: regions 1–4 of Fig. 4.4`,
+    tall: true,
+    data,
+    layout: { xaxis: axis("frequency ratio Ω = ω/ω_n [–]"), yaxis: axis(yTitle, { rangemode: "tozero" }), shapes, annotations },
+  }];
+  if (!result.numerical) out.push(missing("numerical", "Numerical integration", "no numerical sweeps in this result (option numerical off)"));
+  if (result.warnings?.length) {
+    out.push({ type: "table", id: "warnings", title: "Validity warnings", columns: [{ key: "kind", label: "Kind" }, { key: "message", label: "Message" }, { key: "Omega_min", label: "Ω from" }, { key: "Omega_max", label: "Ω to" }], rows: result.warnings });
+  }
+  if (result.regions?.length) {
+    out.push({ type: "table", id: "regions", title: "Regions", columns: [{ key: "region", label: "Region" }, { key: "label", label: "Meaning" }, { key: "branch", label: "Branch" }, { key: "Omega_from", label: "Ω from" }, { key: "Omega_to", label: "Ω to" }], rows: result.regions });
+  }
+  return out;
+}

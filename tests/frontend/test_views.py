@@ -1,0 +1,124 @@
+"""Every result view: open an example, run it through the UI (short options), wait until the
+plots report they rendered, and check the plotted data against the API's result."""
+
+import httpx
+import pytest
+from frontend.browser_support import canvas_not_blank, missing_panels, plot, run_through_ui, wait_for_view
+
+
+def result_of(url: str, job_id: str) -> dict:
+    return httpx.get(f"{url}/api/v1/jobs/{job_id}/result").json()
+
+
+def check_geometry(page, result) -> None:
+    ratios = plot(page, "contact-ratios")
+    assert ratios["traces"][0]["y"][:2] == [result["contact_ratio_transverse"], result["contact_ratio_overlap"]]
+    path = plot(page, "path-of-contact")
+    assert len(path["traces"]) >= 6
+    names = [t["name"] for t in path["traces"]]
+    assert any(name.startswith("path of contact") for name in names)
+
+
+def check_planetary_geometry(page, result) -> None:
+    layout = plot(page, "planet-layout")
+    centres = next(t for t in layout["traces"] if t["name"] == "planet centres")
+    assert len(centres["x"]) == len(result["planets"]) == 4
+
+
+def check_mesh(page, result) -> None:
+    ste = plot(page, "ste")
+    assert ste["traces"][0]["y"] == result["mesh_cycle"]["ste_um"]
+    assert len(ste["traces"][0]["x"]) == 16
+    moments = plot(page, "moments")
+    assert moments["traces"][0]["y"] == result["mesh_cycle"]["pinion_twist_moment_Nm"]
+    pattern = plot(page, "pattern-instantaneous")
+    assert pattern["traces"][0]["type"] == "heatmap"
+    assert len(pattern["traces"][0]["z"]) == len(result["contact_pattern"]["face_position_mm"])
+    assert any(t["name"] == "contact lines" for t in pattern["traces"])
+
+
+def check_mesh_sweep(page, result) -> None:
+    k_m = plot(page, "sweep-mean_k_m_N_per_m")
+    assert k_m["traces"][0]["y"] == [p["mean_k_m_N_per_m"] for p in result["points"]]
+
+
+def check_pair_modes(page, result) -> None:
+    energy = plot(page, "energy")
+    assert len(energy["traces"]) == 3 and len(energy["traces"][0]["y"]) == len(result["modes"])
+    shape = plot(page, "mode-shape")
+    assert [t["name"] for t in shape["traces"]] == ["pinion", "gear"]
+    assert shape["scene"]["z"] == "z (axial) [mm]"
+    assert canvas_not_blank(page, "mode-shape") > 3
+
+
+def check_pair_response(page, result) -> None:
+    dte = plot(page, "rms-dte")
+    sweeps = {p["sweep"] for p in result["points"]}
+    assert len(dte["traces"]) == len(sweeps)
+    linear = next(t for t in dte["traces"] if t["name"].startswith("linear"))
+    assert len(linear["x"]) == sum(p["sweep"] == "linear" for p in result["points"]) == 12
+    assert linear["dash"] == "dash"
+    detail = result["details"][0]
+    force = plot(page, f"detail-{detail['sweep']}-{round(detail['mesh_frequency_Hz'])}-F_N")
+    assert force["traces"][1]["y"] == detail["dynamic"]["F_N"]
+
+
+def check_multiple_scales(page, result) -> None:
+    curve = plot(page, "frequency-amplitude")
+    names = [t["name"] for t in curve["traces"]]
+    assert names[:2] == ["stable", "unstable"]
+    up = next(t for t in curve["traces"] if t["name"] == "numerical, speed-up")
+    assert len(up["x"]) == sum(p["sweep"] == "up" for p in result["numerical"])
+    assert "onset of total contact loss" in names
+
+
+def check_planetary_modes(page, result) -> None:
+    energy = plot(page, "energy")
+    assert len(energy["traces"][0]["y"]) == len(result["modes"])
+    shape = plot(page, "mode-shape")
+    assert len(shape["traces"]) == len(result["geometry"]["bodies"])
+    assert canvas_not_blank(page, "mode-shape") > 3
+    page.click("#result-view .play-pause")
+    assert page.get_attribute("#result-view .plot[data-plot-id='mode-shape']", "data-playing") == "false"
+
+
+def check_phasing(page, result) -> None:
+    rows = page.locator("#result-view table[data-table=harmonics] tbody tr").count()
+    assert rows == len(result["harmonics"])
+    sun = plot(page, "net-sun")
+    assert len(sun["traces"]) == 4 and len(sun["traces"][0]["x"]) == len(result["verification"]["harmonics"])
+    layout = plot(page, "planet-layout")
+    assert len(next(t for t in layout["traces"] if t["name"] == "planet centres")["x"]) == 4
+
+
+CASES = [
+    ("geometry-pair", "geometry--table2.1-modified-helical", {}, check_geometry),
+    ("geometry-planetary", "geometry--table5.1-p4", {}, check_planetary_geometry),
+    ("mesh", "mesh--table2.1-modified-helical", {"positions": "16"}, check_mesh),
+    ("mesh-sweep", "mesh-sweep--table2.1-unmodified-helical-twist", {"positions": "8"}, check_mesh_sweep),
+    ("pair-modes", "pair-modes--table2.1-modified-helical", {"positions_per_mesh_cycle": "12"}, check_pair_modes),
+    ("pair-response", "pair-response--table2.1-unmodified-spur", {"points": "12", "points_per_band": "6"}, check_pair_response),
+    ("multiple-scales", "multiple-scales--fig4.4", {"numerical_Omega_step": "0.02", "points": "300"}, check_multiple_scales),
+    ("planetary-modes", "planetary-modes--table5.1-p4", {}, check_planetary_modes),
+    ("phasing", "phasing--table5.1-p4", {}, check_phasing),
+]
+
+
+@pytest.mark.parametrize(("view", "example", "options", "check"), CASES, ids=[case[0] for case in CASES])
+def test_view(dashboard, view, example, options, check) -> None:
+    page = dashboard.page
+    analyses = {a["name"] for a in httpx.get(f"{dashboard.url}/api/v1/analyses").json()}
+    if example.split("--")[0] not in analyses:
+        pytest.skip(f"analysis of {example} is not registered")
+    job_id = run_through_ui(page, example, options)
+    wait_for_view(page, job_id, timeout_ms=180_000)
+    result = result_of(dashboard.url, job_id)
+    for plot_id in page.eval_on_selector_all("#result-view .plot", "ps => ps.map(p => p.dataset.plotId)"):
+        drawn = plot(page, plot_id)
+        assert drawn["traces"], plot_id
+        assert all((t["x"] and len(t["x"])) or (t["z"] and len(t["z"])) or (t["y"] and len(t["y"])) for t in drawn["traces"]), plot_id
+        titles = [drawn["scene"]["x"], drawn["scene"]["z"]] if drawn["scene"] else [drawn["xtitle"], drawn["ytitle"]]
+        assert all(titles), (plot_id, titles)
+    check(page, result)
+    assert not [m for m in missing_panels(page) if "option" not in m], missing_panels(page)
+    dashboard.screenshot(f"view-{view}")
