@@ -8,7 +8,7 @@ starts ``numerical_overlap_Omega`` outside its range from the closed-form state 
 """
 
 import math
-from typing import Any
+from typing import Any, Literal
 
 import numpy as np
 
@@ -34,6 +34,7 @@ from gearvib.schemas.multiple_scales_analysis import (
     RegionSpan,
     SeparationCheck,
     ValidityWarning,
+    WarningKind,
 )
 from gearvib.solver.contact_oscillator_integration import sweep
 from gearvib.solver.force_expansion import ExpansionError, ForceExpansion, expand_force_table
@@ -133,7 +134,7 @@ def _expansion_report(
     )
 
 
-def _warning(kind: str, message: str, omegas: np.ndarray | None = None) -> ValidityWarning:
+def _warning(kind: WarningKind, message: str, omegas: np.ndarray | None = None) -> ValidityWarning:
     lo = float(np.min(omegas)) if omegas is not None and omegas.size else None
     hi = float(np.max(omegas)) if omegas is not None and omegas.size else None
     return ValidityWarning(kind=kind, message=message, Omega_min=lo, Omega_max=hi)
@@ -220,7 +221,7 @@ def _separation_check(
         return None, []
     indices = np.unique(np.linspace(0, curve.omega.size - 1, count).astype(int))
     if curve.order == 2:
-        geometry = {"alpha_0_0": parameters.alpha_0_0, "alpha_2_0": parameters.alpha_2_0,
+        geometry: dict[str, Any] = {"alpha_0_0": parameters.alpha_0_0, "alpha_2_0": parameters.alpha_2_0,
                         "alpha_3_0": parameters.alpha_3_0, "e_1": parameters.e_1, "psi_1": parameters.psi_1}
     else:
         geometry = {"alpha_0_0": 0.0, "alpha_2_0": 0.0, "alpha_3_0": 0.0, "e_1": 0.0, "psi_1": 0.0}
@@ -266,7 +267,8 @@ def closed_form(design: Any, options: MultipleScalesOptions) -> MultipleScalesRe
     warnings += more
     grid = _grid(options)
     jumps = []
-    for name, omegas in (("up", grid), ("down", grid[::-1])):
+    sweeps: tuple[tuple[Literal["up", "down"], np.ndarray], ...] = (("up", grid), ("down", grid[::-1]))
+    for name, omegas in sweeps:
         for jump in predicted_sweep(curve, omegas)[2]:
             jumps.append(Jump(sweep=name, source="closed-form", **jump))
     printed = options.separation_threshold == "printed"

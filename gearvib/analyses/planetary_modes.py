@@ -270,11 +270,12 @@ def run_chunk(
     design: PlanetaryDesign, options: PlanetaryModesOptions, chunk: JSONDict, progress: Progress
 ) -> JSONDict:
     """Modes at one sweep value (or of the design itself)."""
+    sweep = options.sweep
     point = (
         design
-        if chunk["value"] is None
-        else swept_design(design, options.sweep.parameter, chunk["value"])
-    )  # type: ignore[union-attr]
+        if chunk["value"] is None or sweep is None
+        else swept_design(design, sweep.parameter, chunk["value"])
+    )
     model = planetary_model(point)
     progress(0.1, "eigen-solution")
     if options.carrier_speed_rpm:

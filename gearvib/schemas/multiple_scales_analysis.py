@@ -6,6 +6,9 @@ from pydantic import Field, model_validator
 
 from gearvib.schemas.common import ResultSchema, Schema
 
+WarningKind = Literal["strong-nonlinearity", "long-contact-loss", "multiple-contact-losses",
+                  "neglected-terms", "stability-artefact"]
+
 
 class MultipleScalesOptions(Schema):
     """What to compute: the frequency range, the order, the references."""
@@ -179,8 +182,7 @@ class RegionSpan(ResultSchema):
 class ValidityWarning(ResultSchema):
     """Where the perturbation assumptions fail."""
 
-    kind: Literal["strong-nonlinearity", "long-contact-loss", "multiple-contact-losses",
-                  "neglected-terms", "stability-artefact"] = Field(description="Which assumption.")
+    kind: WarningKind = Field(description="Which assumption.")
     message: str = Field(description="What is wrong.")
     Omega_min: float | None = Field(description="Lowest Ω affected.")
     Omega_max: float | None = Field(description="Highest Ω affected.")

@@ -30,7 +30,7 @@ class OscillatorParameters:
         """The parameters in field order, for the compiled kernels."""
         return np.array([getattr(self, f.name) for f in fields(self)], dtype=np.float64)
 
-    def linear_amplitude(self, omega: np.ndarray) -> np.ndarray:
+    def linear_amplitude(self, omega: np.ndarray | float) -> np.ndarray:
         """First-harmonic amplitude of the linear time-invariant oscillator u'' + 2μu' + u = forcing."""
         forcing = abs(-self.alpha_0_1 + self.q_1 * np.exp(-1j * self.rho_1))
         omega = np.asarray(omega, dtype=float)

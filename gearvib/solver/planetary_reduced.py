@@ -163,7 +163,9 @@ def reduced_modes(model: PlanetaryModel) -> tuple[ModalSolution, ClassifiedModes
     eigenvalues = np.asarray(eigen)[order]
     shapes = np.column_stack(columns)[:, order]
     rigid = rigid_mask(eigenvalues)
-    types = tuple("rigid-body" if rigid[j] else kinds[i] for j, i in enumerate(order))
+    types: tuple[ModeType, ...] = tuple(
+        "rigid-body" if rigid[j] else kinds[i] for j, i in enumerate(order)
+    )
     group = np.cumsum(np.r_[1, np.diff(eigenvalues) != 0]) - 1
     multiplicity = np.bincount(group)[group]
     solution = ModalSolution(eigenvalues=eigenvalues, shapes=shapes, rigid=rigid)

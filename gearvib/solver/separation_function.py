@@ -137,8 +137,8 @@ def _loss_intervals(gap: np.ndarray, step: float) -> list[tuple[float, float]]:
     n = gap.size
     first_kept = int(np.argmax(~lost))
     order = np.roll(np.arange(n), -first_kept)
-    intervals = []
-    start = None
+    intervals: list[tuple[float, float]] = []
+    start = 0.0
     for position in range(1, n + 1):
         i_prev, i = order[position - 1], order[position % n]
         if lost[i] != lost[i_prev]:
