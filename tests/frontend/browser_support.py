@@ -38,6 +38,7 @@ def plot(page: Any, plot_id: str, root: str = "#result-view") -> dict[str, Any]:
     return page.eval_on_selector(
         selector,
         """gd => ({
+            id: gd.dataset.plotId,
             traces: gd.data.map(t => ({type: t.type || 'scatter', name: t.name, x: t.x ? Array.from(t.x) : null,
                                        y: t.y ? Array.from(t.y) : null, z: t.z ? Array.from(t.z) : null,
                                        dash: t.line ? t.line.dash : null, color: t.line ? t.line.color : null})),

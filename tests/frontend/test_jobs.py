@@ -4,6 +4,7 @@ cancel, results that reopen after a reload, JSON and CSV downloads."""
 import csv
 import io
 import json
+from pathlib import Path
 
 import httpx
 from frontend.browser_support import open_example, plot, run_through_ui, wait_for_view
@@ -17,12 +18,12 @@ def test_run_open_download_and_reopen_after_reload(dashboard) -> None:
 
     with page.expect_download() as download:
         page.click("#download-json")
-    assert json.loads(open(download.value.path()).read()) == result
+    assert json.loads(Path(download.value.path()).read_text()) == result
 
     page.select_option("#csv-table", label=page.eval_on_selector("#csv-table", "s => [...s.options].find(o => o.text.startsWith('scalars')).text"))
     with page.expect_download() as download:
         page.click("#download-csv")
-    rows = list(csv.reader(io.StringIO(open(download.value.path()).read())))
+    rows = list(csv.reader(io.StringIO(Path(download.value.path()).read_text())))
     assert rows[0] == ["quantity", "value"]
     values = {row[0]: row[1] for row in rows[1:]}
     assert float(values["contact_ratio_transverse"]) == result["contact_ratio_transverse"]
@@ -71,3 +72,24 @@ def test_rejected_job_is_shown_at_the_design_field(dashboard) -> None:
     assert "interference" in page.inner_text("#launch-errors")
     page.click("nav.tabs button[data-tab=design]")
     assert "interference" in page.inner_text(".field[data-path='pinion.tip_diameter_mm'] .field-error")
+
+
+def test_compare_overlays_two_jobs(dashboard) -> None:
+    page = dashboard.page
+    first = run_through_ui(page, "geometry--table2.1-modified-helical")
+    wait_for_view(page, first)
+    second = run_through_ui(page, "geometry--table2.1-unmodified-spur")
+    wait_for_view(page, second)
+    page.click("nav.tabs button[data-tab=jobs]")
+    for job_id in (first, second):
+        page.check(f"#jobs-table tr[data-job-id='{job_id}'] input.compare-select")
+    page.click("nav.tabs button[data-tab=compare]")
+    page.click("#compare-run")
+    page.wait_for_selector("#compare-view[data-state=rendered]")
+    ratios = plot(page, "contact-ratios", root="#compare-view")
+    assert len(ratios["traces"]) == 2
+    overlaps = sorted(trace["y"][1] for trace in ratios["traces"])
+    assert overlaps[0] == 0.0 and overlaps[1] > 1
+    assert ratios["traces"][0]["name"] != ratios["traces"][1]["name"]
+    assert page.locator("#compare-view table[data-table=values] th").count() == 3
+    dashboard.screenshot("compare-geometry")

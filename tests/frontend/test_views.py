@@ -3,7 +3,13 @@ plots report they rendered, and check the plotted data against the API's result.
 
 import httpx
 import pytest
-from frontend.browser_support import canvas_not_blank, missing_panels, plot, run_through_ui, wait_for_view
+from frontend.browser_support import (
+    canvas_not_blank,
+    missing_panels,
+    plot,
+    run_through_ui,
+    wait_for_view,
+)
 
 
 def result_of(url: str, job_id: str) -> dict:

@@ -41,7 +41,7 @@ export function panels(result) {
       const chosen = modes.filter((m) => m.type === type);
       return { type: "scatter", mode: "markers", name: type, x: chosen.map((m) => m.frequency_Hz), y: chosen.map((m) => m.multiplicity), marker: { color: TYPE_COLORS[type], size: 10 } };
     }),
-    layout: { xaxis: axis("natural frequency [Hz]"), yaxis: axis("multiplicity [–]", { dtick: 1, rangemode: "tozero" }) },
+    layout: { xaxis: axis("natural frequency [Hz]", { type: "log" }), yaxis: axis("multiplicity [–]", { dtick: 1, rangemode: "tozero" }) },
   });
   const geometry = result.geometry;
   const animated = modes.filter((m) => Array.isArray(m.motion));
