@@ -34,7 +34,9 @@ PERIOD_ONE_FACTOR = 10.0
 """A steady response is period-1 when it also repeats over one cycle within 10× the tolerance."""
 
 
-@njit(cache=True)
+# Not cached on disk: numba cannot reliably pickle a signature that holds a dispatcher (the mesh
+# kernel passed in), so each process compiles these once (about 2 s).
+@njit
 def _acceleration(kernel, kernel_args, inv_mass, damping, stiffness, f_ext, q, v, position):  # type: ignore[no-untyped-def]
     g = kernel(*kernel_args, q, position)
     a = np.empty(q.size)
@@ -46,7 +48,7 @@ def _acceleration(kernel, kernel_args, inv_mass, damping, stiffness, f_ext, q, v
     return a, g
 
 
-@njit(cache=True)
+@njit
 def integrate_cycles(  # type: ignore[no-untyped-def]
     kernel,
     kernel_args,
