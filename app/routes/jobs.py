@@ -54,15 +54,15 @@ def get_job_spec(job_id: str, store: StoreDep) -> dict[str, Any]:
     "/{job_id}/result",
     responses={200: {"description": "The result of the job's analysis (see the *Result schemas)."}},
 )
-def get_job_result(job_id: str, store: StoreDep) -> dict[str, Any]:
-    """The result of a succeeded job; 409 while it has not succeeded."""
+def get_job_result(job_id: str, store: StoreDep) -> Response:
+    """The result of a succeeded job (non-finite numbers as null); 409 until it has succeeded."""
     job = store.get_job(job_id)
     if job is None:
         raise not_found("job", job_id)
-    result = store.job_result(job_id) if job.status == "succeeded" else None
-    if result is None:
+    text = store.job_result_text(job_id) if job.status == "succeeded" else None
+    if text is None:
         raise HTTPException(409, detail=f"job {job_id} is {job.public_status}, it has no result")
-    return result
+    return Response(content=text, media_type="application/json")
 
 
 @router.post("/{job_id}/cancel", response_model=JobStatus)

@@ -6,6 +6,7 @@ one conditional UPDATE (:meth:`JobStore.claim_assembly`).
 """
 
 import json
+import math
 import uuid
 from dataclasses import dataclass
 from datetime import UTC, datetime
@@ -76,6 +77,17 @@ chunks = Table(
     Column("message", Text, nullable=False, default=""),
     Column("result", Text),
 )
+
+
+def finite_json(value: Any) -> Any:
+    """``value`` with NaN and ±infinity replaced by null, so that any JSON parser reads it."""
+    if isinstance(value, float):
+        return value if math.isfinite(value) else None
+    if isinstance(value, dict):
+        return {key: finite_json(item) for key, item in value.items()}
+    if isinstance(value, list | tuple):
+        return [finite_json(item) for item in value]
+    return value
 
 
 def _now() -> datetime:
@@ -222,9 +234,14 @@ class JobStore:
 
     def job_result(self, job_id: str) -> dict[str, Any] | None:
         """The result document of a succeeded job."""
+        text = self.job_result_text(job_id)
+        return json.loads(text) if text else None
+
+    def job_result_text(self, job_id: str) -> str | None:
+        """The result document of a succeeded job as stored JSON text."""
         with self.engine.connect() as connection:
             text = connection.execute(select(jobs.c.result).where(jobs.c.id == job_id)).scalar()
-        return json.loads(text) if text else None
+        return str(text) if text else None
 
     def chunk_descriptor(self, job_id: str, idx: int) -> dict[str, Any]:
         """What chunk ``idx`` of ``job_id`` computes."""
@@ -308,7 +325,7 @@ class JobStore:
         with self.engine.begin() as connection:
             connection.execute(
                 update(jobs).where(jobs.c.id == job_id).values(
-                    status="succeeded", result=json.dumps(result, allow_nan=True),
+                    status="succeeded", result=json.dumps(finite_json(result), allow_nan=False),
                     message="done", finished_at=_now(),
                 )
             )

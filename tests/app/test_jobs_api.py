@@ -1,11 +1,14 @@
 """Jobs over HTTP against a live ``gearvib serve`` on the embedded default."""
 
+import uuid
+
 import httpx
 from support import load_example, wait_for_job
 
 
 def test_submit_poll_result_and_dedup(client: httpx.Client) -> None:
     spec = load_example("geometry--table2.1-modified-helical")
+    spec["design"]["torque_Nm"] = 200 + uuid.uuid4().int % 10_000 / 100
     created = client.post("/api/v1/jobs", json=spec)
     assert created.status_code == 202
     job = created.json()

@@ -62,3 +62,11 @@ def test_cancel_and_failure_are_final(store: JobStore) -> None:
     failed = store.get_job(other.id)
     assert failed.status == "failed" and failed.error == "ValueError: boom"
     assert store.unfinished_jobs() == []
+
+
+def test_results_are_stored_as_strict_json(store: JobStore) -> None:
+    job = store.create_job("geometry", {}, "n" * 64, [{}])
+    store.complete_chunk(job.id, 0, {"x": float("nan")})
+    assert store.claim_assembly(job.id)
+    store.finish_job(job.id, {"clearance": float("inf"), "values": [1.0, float("nan")]})
+    assert store.job_result_text(job.id) == '{"clearance": null, "values": [1.0, null]}'
