@@ -17,7 +17,7 @@ function cyclePlot(cycle, id, title, fields, yTitle) {
 }
 
 function heatmap(id, title, x, y, grid, lines) {
-  const data = [{ type: "heatmap", x, y, z: grid[0]?.length === y.length ? transpose(grid) : grid, colorscale: "YlOrRd", reversescale: false, colorbar: { title: { text: "N/mm" } }, name: "line load" }];
+  const data = [{ type: "heatmap", x, y, z: grid[0]?.length === y.length ? transpose(grid) : grid, colorscale: "YlOrRd", reversescale: true, colorbar: { title: { text: "N/mm" } }, name: "line load" }];
   (lines ?? []).forEach((line, i) => data.push({
     type: "scatter", mode: "lines", x: line.roll_angle_pinion_deg, y: line.face_position_mm ?? line.face_mm, name: "contact lines", showlegend: i === 0, legendgroup: "lines", line: { color: "#1f3b73", width: 2 },
   }));
