@@ -52,6 +52,8 @@ def pair_geometry_result(design: GearPairDesign) -> PairGeometryResult:
         reference_radius_gear_mm=g.reference_radius_gear_m * MM_PER_M,
         operating_pressure_angle_deg=degrees(g.operating_pressure_angle_rad),
         reference_pressure_angle_deg=degrees(g.reference_pressure_angle_rad),
+        normal_operating_pressure_angle_deg=degrees(g.normal_operating_pressure_angle_rad),
+        operating_helix_angle_deg=degrees(g.operating_helix_angle_rad),
         base_helix_angle_deg=degrees(g.base_helix_angle_rad),
         reference_helix_angle_deg=degrees(g.reference_helix_angle_rad),
         base_pitch_mm=g.base_pitch_m * MM_PER_M,

@@ -23,6 +23,8 @@ class PairGeometryResult(ResultSchema):
     reference_radius_gear_mm: float
     operating_pressure_angle_deg: float = Field(description="Transverse operating pressure angle Φ.")
     reference_pressure_angle_deg: float = Field(description="Transverse reference pressure angle.")
+    normal_operating_pressure_angle_deg: float = Field(description="tan α_wn = tan Φ cos β_w.")
+    operating_helix_angle_deg: float = Field(description="Helix angle at the operating pitch circles, tan β_w = tan ψ_b / cos Φ.")
     base_helix_angle_deg: float
     reference_helix_angle_deg: float
     base_pitch_mm: float = Field(description="Transverse base pitch p_bt.")

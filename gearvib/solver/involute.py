@@ -57,6 +57,16 @@ class PairGeometry:
         return self.face_width_m * tan(self.base_helix_angle_rad) / self.base_pitch_m
 
     @property
+    def operating_helix_angle_rad(self) -> float:
+        """Helix angle at the operating pitch circles, tan β_w = tan ψ_b / cos Φ."""
+        return atan(tan(self.base_helix_angle_rad) / cos(self.operating_pressure_angle_rad))
+
+    @property
+    def normal_operating_pressure_angle_rad(self) -> float:
+        """Normal operating pressure angle, tan α_wn = tan Φ cos β_w."""
+        return atan(tan(self.operating_pressure_angle_rad) * cos(self.operating_helix_angle_rad))
+
+    @property
     def gear_ratio(self) -> float:
         """z_g / z_p."""
         return self.teeth_gear / self.teeth_pinion

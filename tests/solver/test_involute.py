@@ -43,3 +43,14 @@ def test_interference_and_low_contact_ratio_are_reported() -> None:
     })
     location, message = meshing_violations(pair_geometry(stubby))[0]
     assert "contact ratio" in message
+
+
+def test_operating_helix_and_normal_pressure_angles() -> None:
+    """sin ψ_b = sin β_w cos α_wn holds for any involute helicoid (independent identity)."""
+    from math import cos, sin
+
+    g = pair_geometry(table21())
+    assert sin(g.base_helix_angle_rad) == pytest.approx(
+        sin(g.operating_helix_angle_rad) * cos(g.normal_operating_pressure_angle_rad), rel=1e-12
+    )
+    assert g.normal_operating_pressure_angle_rad < g.operating_pressure_angle_rad
