@@ -130,3 +130,27 @@ def test_modified_helical_twist_resonance_with_partial_contact_loss() -> None:
     assert detail["dynamic_twist_frequency_Hz"] > detail["natural_twist_frequency_Hz"]
     dynamic_k_m = np.array(detail["dynamic"]["k_m_N_per_m"])
     assert np.all(dynamic_k_m > 0) and len(detail["contact_pattern"]["load_N_per_mm"]) == 24
+
+
+def test_unmodified_spur_departs_sharply_at_total_contact_loss() -> None:
+    """Table 3.1 / Section 3.3.5: no twist excitation; linear and nonlinear agree (2 %) until total
+    contact loss starts, then the speed-up response jumps well above the linear one (the peak
+    bends to lower frequency) and the speed-down sweep stays on the contact-loss branch."""
+    design = GearPairDesign.model_validate(load_example("pair-response--table2.1-unmodified-spur")["design"])
+    options = PairResponseOptions(
+        mesh_frequency_start_Hz=6900.0, mesh_frequency_stop_Hz=7400.0, points=6, start="linear"
+    )
+    points = _run(design, options)
+    linear = {round(p["mesh_frequency_Hz"]): p for p in points if p["sweep"] == "linear"}
+    up = [p for p in points if p["sweep"] == "up"]
+    down = {round(p["mesh_frequency_Hz"]): p for p in points if p["sweep"] == "down"}
+    assert all(p["rms_twist_deg"] < 1e-6 for p in points)
+    onset = next(i for i, p in enumerate(up) if p["total_contact_loss"])
+    assert onset >= 2
+    for p in up[:onset]:
+        reference = linear[round(p["mesh_frequency_Hz"])]["rms_dte_um"]
+        assert abs(p["rms_dte_um"] - reference) / reference < 0.02
+    jump = up[onset]
+    assert jump["rms_dte_um"] > 1.3 * linear[round(jump["mesh_frequency_Hz"])]["rms_dte_um"]
+    first = round(up[0]["mesh_frequency_Hz"])
+    assert down[first]["total_contact_loss"] and down[first]["rms_dte_um"] > 1.5 * up[0]["rms_dte_um"]
