@@ -9,6 +9,7 @@ from gearvib.analyses.geometry import check_pair
 from gearvib.schemas.gear_pair import GearPairDesign
 from gearvib.schemas.mesh_analysis import (
     ContactLineEnds,
+    ContactPatternFrame,
     ContactPatternResult,
     MeshCycleArrays,
     MeshCycleSummary,
@@ -132,6 +133,10 @@ def _summary(cycle: MeshCycle) -> MeshCycleSummary:
     )
 
 
+def _lines(roll_deg: np.ndarray, face_mm: np.ndarray) -> list[ContactLineEnds]:
+    return [ContactLineEnds(roll_angle_pinion_deg=r.tolist(), face_position_mm=f.tolist()) for r, f in zip(roll_deg, face_mm)]
+
+
 def _pattern(cycle: MeshCycle) -> ContactPatternResult:
     p = cycle.pattern
     assert p is not None
@@ -142,9 +147,16 @@ def _pattern(cycle: MeshCycle) -> ContactPatternResult:
         mean_load_N_per_mm=p.mean_load_N_per_mm.tolist(),
         instantaneous_load_N_per_mm=p.instantaneous_load_N_per_mm.tolist(),
         instantaneous_position=p.instantaneous_position,
-        contact_lines=[
-            ContactLineEnds(roll_angle_pinion_deg=roll.tolist(), face_position_mm=face.tolist())
-            for roll, face in zip(p.line_roll_angle_pinion_deg, p.line_face_position_mm)
+        contact_lines=_lines(p.line_roll_angle_pinion_deg, p.line_face_position_mm),
+        frames=[
+            ContactPatternFrame(
+                position=frame.position,
+                roll_angle_pinion_deg=frame.roll_angle_pinion_deg.tolist(),
+                face_position_mm=frame.face_position_mm.tolist(),
+                load_N_per_mm=frame.load_N_per_mm.tolist(),
+                contact_lines=_lines(frame.line_roll_angle_pinion_deg, frame.line_face_position_mm),
+            )
+            for frame in p.frames
         ],
     )
 

@@ -106,6 +106,17 @@ class ContactLineEnds(ResultSchema):
     face_position_mm: list[float]
 
 
+class ContactPatternFrame(ResultSchema):
+    """The instantaneous pattern at one position, unbinned: one entry per in-contact segment
+    centre (the lists of one frame have equal length) plus the nominal contact lines."""
+
+    position: float = Field(description="Mesh phase, mesh periods.")
+    roll_angle_pinion_deg: list[float] = Field(description="Segment centres, pinion roll angle, deg.")
+    face_position_mm: list[float] = Field(description="Segment centres along the face from the mesh mid plane, mm.")
+    load_N_per_mm: list[float] = Field(description="Line load f_i / l_i of each in-contact segment, N/mm.")
+    contact_lines: list[ContactLineEnds] = Field(description="Nominal contact lines at this position.")
+
+
 class ContactPatternResult(ResultSchema):
     """Line load on the tooth surface (Figs. 2.5, 2.8, 2.10, 2.12): rows are roll-angle cells,
     columns face cells."""
@@ -117,6 +128,9 @@ class ContactPatternResult(ResultSchema):
     instantaneous_load_N_per_mm: list[list[float]] = Field(description="Line load at the instantaneous position.")
     instantaneous_position: float = Field(description="Mesh phase of the instantaneous pattern, mesh periods.")
     contact_lines: list[ContactLineEnds] = Field(description="Nominal contact lines at the instantaneous position.")
+    frames: list[ContactPatternFrame] = Field(
+        description="Instantaneous pattern at every position of mesh_cycle (same order), for a mesh-position slider."
+    )
 
 
 class MeshResult(ResultSchema):

@@ -13,7 +13,10 @@ pinion, Sections 2.3.3–2.3.4; with ``rotation`` θ_p is set to γ) or a ``moun
 
 The contact pattern is the line load f_i / l_i (N/mm) binned on a pinion roll angle × face grid:
 the mean over all positions of the samples falling in each cell (Figs. 2.5, 2.8, 2.10, 2.12) and
-the instantaneous load at one position.
+the instantaneous load at one position. Every position also gets a :class:`PatternFrame`: the
+in-contact segment centres with their line loads and the nominal contact-line end points, unbinned
+(about 3 numbers per loaded segment, smaller than a load grid per position and exact where the
+lines run obliquely across the cells).
 """
 
 from collections.abc import Callable
@@ -41,6 +44,22 @@ CYCLE_QUANTITIES = (
 
 
 @dataclass(frozen=True)
+class PatternFrame:
+    """The instantaneous pattern at one position: in-contact segments and nominal contact lines.
+
+    ``roll_angle_pinion_deg``, ``face_position_mm``, ``load_N_per_mm``: one entry per in-contact
+    segment centre (line load f_i / l_i). ``line_*``: (lines, 2) end points of the nominal lines.
+    """
+
+    position: float
+    roll_angle_pinion_deg: np.ndarray
+    face_position_mm: np.ndarray
+    load_N_per_mm: np.ndarray
+    line_roll_angle_pinion_deg: np.ndarray
+    line_face_position_mm: np.ndarray
+
+
+@dataclass(frozen=True)
 class ContactPatternGrid:
     """Line load (N/mm) on cells of pinion roll angle (deg) × face position (mm)."""
 
@@ -52,6 +71,7 @@ class ContactPatternGrid:
     instantaneous_position: float
     line_roll_angle_pinion_deg: np.ndarray
     line_face_position_mm: np.ndarray
+    frames: tuple[PatternFrame, ...]
 
 
 @dataclass(frozen=True)
@@ -186,7 +206,7 @@ def contact_pattern(
     roll_centres = 0.5 * (roll_edges[1:] + roll_edges[:-1])
     b_centres = roll_centres * g.base_radius_pinion_m
     state = states[instant]
-    lines_b, lines_c = _line_ends(mesh, state.position)
+    frames = tuple(pattern_frame(mesh, s) for s in states)
     return ContactPatternGrid(
         roll_angle_pinion_deg=np.degrees(roll_centres),
         roll_angle_gear_deg=np.degrees((g.line_of_action_length_m - b_centres) / g.base_radius_gear_m),
@@ -194,13 +214,24 @@ def contact_pattern(
         mean_load_N_per_mm=binned(states),
         instantaneous_load_N_per_mm=binned([state]),
         instantaneous_position=float(state.position),
-        line_roll_angle_pinion_deg=np.degrees(lines_b / g.base_radius_pinion_m),
-        line_face_position_mm=lines_c * 1e3,
+        line_roll_angle_pinion_deg=frames[instant].line_roll_angle_pinion_deg,
+        line_face_position_mm=frames[instant].line_face_position_mm,
+        frames=frames,
     )
 
 
-def _line_ends(mesh: PairMesh, position: float) -> tuple[np.ndarray, np.ndarray]:
-    lines = contact_lines(mesh.field, mesh.geometry, position)
+def pattern_frame(mesh: PairMesh, state: MeshState) -> PatternFrame:
+    """The unbinned instantaneous pattern of ``state`` (segments carrying load, nominal lines)."""
+    r_p = mesh.geometry.base_radius_pinion_m
+    loaded = (state.length_m > 0) & (state.force_N > 0)
+    lines = contact_lines(mesh.field, mesh.geometry, state.position)
     keep = np.all(np.isfinite(lines.line_ends_b_m), axis=1)
-    return lines.line_ends_b_m[keep], lines.line_ends_c_m[keep]
+    return PatternFrame(
+        position=float(state.position),
+        roll_angle_pinion_deg=np.degrees(state.b_m[loaded] / r_p),
+        face_position_mm=state.c_m[loaded] * 1e3,
+        load_N_per_mm=state.force_N[loaded] / state.length_m[loaded] * 1e-3,
+        line_roll_angle_pinion_deg=np.degrees(lines.line_ends_b_m[keep] / r_p),
+        line_face_position_mm=lines.line_ends_c_m[keep] * 1e3,
+    )
 

@@ -1,5 +1,7 @@
 """Analyses ``mesh`` and ``mesh-sweep`` end to end in-process: contract names, bad input."""
 
+import json
+
 import pytest
 from support import load_example
 
@@ -24,6 +26,12 @@ def test_mesh_examples_carry_the_contract(name: str) -> None:
     assert len(pattern["mean_load_N_per_mm"]) == len(pattern["roll_angle_pinion_deg"])
     assert len(pattern["mean_load_N_per_mm"][0]) == len(pattern["face_position_mm"])
     assert pattern["contact_lines"] and all(len(line["face_position_mm"]) == 2 for line in pattern["contact_lines"])
+    frames = pattern["frames"]
+    assert [frame["position"] for frame in frames] == cycle["position"]
+    assert all(len(f["roll_angle_pinion_deg"]) == len(f["face_position_mm"]) == len(f["load_N_per_mm"]) > 0 for f in frames)
+    assert frames[0]["contact_lines"] == pattern["contact_lines"]
+    # 64 positions × 40 segments: the slider frames keep the result small.
+    assert len(json.dumps(result)) < 1_000_000
 
 
 def test_mesh_sweep_examples_run_chunked() -> None:

@@ -37,10 +37,33 @@ def check_mesh(page, result) -> None:
     assert len(ste["traces"][0]["x"]) == 16
     moments = plot(page, "moments")
     assert moments["traces"][0]["y"] == result["mesh_cycle"]["pinion_twist_moment_Nm"]
-    pattern = plot(page, "pattern-instantaneous")
-    assert pattern["traces"][0]["type"] == "heatmap"
-    assert len(pattern["traces"][0]["z"]) == len(result["contact_pattern"]["face_position_mm"])
-    assert any(t["name"] == "contact lines" for t in pattern["traces"])
+    pattern = result["contact_pattern"]
+    mean = plot(page, "pattern-mean")
+    assert mean["traces"][0]["type"] == "heatmap" and len(mean["traces"][0]["z"]) == len(pattern["face_position_mm"])
+    frames = pattern["frames"]
+    assert len(frames) == 16
+    for index in (0, 5, 11):
+        if index:
+            page.eval_on_selector(
+                "#result-view .panel[data-panel=pattern-instantaneous] input.position-slider",
+                "(slider, index) => { slider.value = String(index); slider.dispatchEvent(new Event('input')); }",
+                index,
+            )
+        page.wait_for_selector(f"#result-view .plot[data-plot-id=pattern-instantaneous][data-frame='{index}']")
+        drawn = plot(page, "pattern-instantaneous")
+        frame = frames[index]
+        segments = next(t for t in drawn["traces"] if t["name"] == "segment line load")
+        assert segments["x"] == frame["roll_angle_pinion_deg"]
+        assert segments["y"] == frame["face_position_mm"]
+        colours = page.eval_on_selector(
+            "#result-view .plot[data-plot-id=pattern-instantaneous]",
+            "gd => Array.from(gd.data.find(t => t.name === 'segment line load').marker.color)",
+        )
+        assert colours == frame["load_N_per_mm"]
+        lines = [t for t in drawn["traces"] if t["name"] == "contact lines"]
+        assert [t["x"] for t in lines] == [line["roll_angle_pinion_deg"] for line in frame["contact_lines"]]
+    assert frames[5]["roll_angle_pinion_deg"] != frames[11]["roll_angle_pinion_deg"]
+    assert "position 12 of 16" in page.inner_text("#result-view .panel[data-panel=pattern-instantaneous] .position-label")
 
 
 def check_mesh_sweep(page, result) -> None:

@@ -78,3 +78,25 @@ def test_contact_pattern_grid() -> None:
     assert pattern.instantaneous_load_N_per_mm.max() <= peak + 1e-9
     assert pattern.line_roll_angle_pinion_deg.shape[1] == 2
     assert np.all(np.diff(pattern.roll_angle_gear_deg) < 0)
+
+
+def test_pattern_frames_follow_the_contact_lines() -> None:
+    cycle = run_mesh_cycle(_design("table2.1-modified-helical"), positions=12, pattern_cells=(24, 16), pattern_position_index=5)
+    pattern = cycle.pattern
+    assert pattern is not None
+    assert [frame.position for frame in pattern.frames] == pytest.approx(cycle.positions.tolist())
+    instant = pattern.frames[5]
+    assert np.array_equal(instant.line_roll_angle_pinion_deg, pattern.line_roll_angle_pinion_deg)
+    for frame, state in zip(pattern.frames, cycle.states):
+        assert frame.load_N_per_mm.size > 0 and np.all(frame.load_N_per_mm > 0)
+        # Segment loads times lengths give back the mesh force of the position (Eq. 2.5).
+        loaded = (state.length_m > 0) & (state.force_N > 0)
+        assert np.sum(frame.load_N_per_mm * 1e3 * state.length_m[loaded]) == pytest.approx(state.F_N, rel=1e-12)
+        # Every segment centre lies on one of the nominal contact lines (roll angle × face plane).
+        ends = np.stack([frame.line_roll_angle_pinion_deg, frame.line_face_position_mm], axis=-1)
+        points = np.stack([frame.roll_angle_pinion_deg, frame.face_position_mm], axis=-1)
+        start, direction = ends[:, 0], ends[:, 1] - ends[:, 0]
+        relative = points[:, None, :] - start[None, :, :]
+        cross = relative[..., 0] * direction[None, :, 1] - relative[..., 1] * direction[None, :, 0]
+        distance = np.abs(cross) / np.linalg.norm(direction, axis=1)[None, :]
+        assert np.all(distance.min(axis=1) < 1e-9 * np.abs(ends).max())

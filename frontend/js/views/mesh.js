@@ -17,10 +17,7 @@ function cyclePlot(cycle, id, title, fields, yTitle) {
 }
 
 function heatmap(id, title, x, y, grid, lines) {
-  const data = [{ type: "heatmap", x, y, z: grid[0]?.length === y.length ? transpose(grid) : grid, colorscale: "YlOrRd", reversescale: true, colorbar: { title: { text: "N/mm" } }, name: "line load" }];
-  (lines ?? []).forEach((line, i) => data.push({
-    type: "scatter", mode: "lines", x: line.roll_angle_pinion_deg, y: line.face_position_mm ?? line.face_mm, name: "contact lines", showlegend: i === 0, legendgroup: "lines", line: { color: "#1f3b73", width: 2 },
-  }));
+  const data = [{ type: "heatmap", x, y, z: grid[0]?.length === y.length ? transpose(grid) : grid, colorscale: "YlOrRd", reversescale: true, colorbar: { title: { text: "N/mm" } }, name: "line load" }, ...lineTraces(lines)];
   return { type: "plot", id, title, compare: false, data, layout: { xaxis: axis("pinion roll angle [deg]"), yaxis: axis("face position [mm]") } };
 }
 
@@ -29,12 +26,87 @@ function transpose(grid) {
   return grid[0].map((_, j) => grid.map((row) => row[j]));
 }
 
+function lineTraces(lines) {
+  return (lines ?? []).map((line, i) => ({
+    type: "scatter", mode: "lines", x: line.roll_angle_pinion_deg, y: line.face_position_mm ?? line.face_mm, name: "contact lines", showlegend: i === 0, legendgroup: "lines", line: { color: "#1f3b73", width: 2 },
+  }));
+}
+
+/** The range of cell centres widened by half a cell, so frames share the heatmap's extent. */
+function cellRange(centres) {
+  const half = centres.length > 1 ? Math.abs(centres[1] - centres[0]) / 2 : 1;
+  return [Math.min(...centres) - half, Math.max(...centres) + half];
+}
+
+/**
+ * The instantaneous pattern with a mesh-position slider: per position the in-contact segment
+ * centres coloured by line load (one colour scale for all frames) and the nominal contact lines.
+ */
+function framesPanel(id, pattern) {
+  const frames = pattern.frames;
+  const peak = Math.max(...frames.flatMap((f) => f.load_N_per_mm), 1e-12);
+  const start = Math.max(0, frames.findIndex((f) => f.position === pattern.instantaneous_position));
+  const traces = (frame) => [
+    ...lineTraces(frame.contact_lines),
+    {
+      type: "scatter", mode: "markers", name: "segment line load", x: frame.roll_angle_pinion_deg, y: frame.face_position_mm,
+      marker: { symbol: "square", size: 9, color: frame.load_N_per_mm, cmin: 0, cmax: peak, colorscale: "YlOrRd", reversescale: true, colorbar: { title: { text: "N/mm" } } },
+      hovertemplate: "roll %{x:.2f}°<br>face %{y:.2f} mm<br>%{marker.color:.1f} N/mm<extra></extra>",
+    },
+  ];
+  const layout = {
+    xaxis: axis("pinion roll angle [deg]", { range: cellRange(pattern.roll_angle_pinion_deg) }),
+    yaxis: axis("face position [mm]", { range: cellRange(pattern.face_position_mm ?? pattern.face_mm) }),
+    plot_bgcolor: "#fbfbf8",
+    uirevision: "pattern",
+  };
+  const controls = document.createElement("div");
+  controls.className = "controls";
+  const slider = document.createElement("input");
+  slider.type = "range";
+  slider.min = "0";
+  slider.max = String(frames.length - 1);
+  slider.step = "1";
+  slider.value = String(start);
+  slider.className = "position-slider";
+  slider.setAttribute("aria-label", "mesh position");
+  const label = document.createElement("span");
+  label.className = "position-label";
+  const describe = (index) => `position ${index + 1} of ${frames.length}: ${frames[index].position.toFixed(3)} mesh periods`;
+  label.textContent = describe(start);
+  const sliderLabel = document.createElement("label");
+  sliderLabel.append("mesh position ", slider);
+  controls.append(sliderLabel, label);
+  return {
+    type: "plot",
+    id,
+    title: "Contact pattern, instantaneous line load on the contact lines (mesh-position slider)",
+    compare: false,
+    controls,
+    data: traces(frames[start]),
+    layout,
+    after(div) {
+      div.dataset.frame = String(start);
+      slider.addEventListener("input", async () => {
+        const index = Number(slider.value);
+        label.textContent = describe(index);
+        await window.Plotly.react(div, traces(frames[index]), { ...div.layout });
+        div.dataset.frame = String(index);
+      });
+    },
+  };
+}
+
 export function contactPatternPanels(pattern, prefix = "") {
   if (!pattern) return [missing(`${prefix}pattern`, "Contact pattern", "the result has no contact pattern")];
   const x = pattern.roll_angle_pinion_deg;
   const y = pattern.face_position_mm ?? pattern.face_mm;
   const out = [];
   if (pattern.mean_load_N_per_mm) out.push(heatmap(`${prefix}pattern-mean`, "Contact pattern, mesh-cycle mean line load", x, y, pattern.mean_load_N_per_mm));
+  if (Array.isArray(pattern.frames) && pattern.frames.length) {
+    out.push(framesPanel(`${prefix}pattern-instantaneous`, pattern));
+    return out;
+  }
   const instantaneous = pattern.instantaneous_load_N_per_mm ?? pattern.load_N_per_mm;
   if (instantaneous) {
     const at = pattern.instantaneous_position !== undefined ? ` at mesh position ${pattern.instantaneous_position.toFixed(3)} (option pattern_position_index)` : "";
