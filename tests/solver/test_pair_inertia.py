@@ -3,7 +3,12 @@
 import numpy as np
 from pair_standin import table_2_1_design
 
-from gearvib.solver.pair_inertia import centripetal_matrix, gyroscopic_matrix, mass_matrix, speed_ratio
+from gearvib.solver.pair_inertia import (
+    centripetal_matrix,
+    gyroscopic_matrix,
+    mass_matrix,
+    speed_ratio,
+)
 
 
 def test_mass_matrix_is_eq_3_8() -> None:
