@@ -1,6 +1,8 @@
 """Every result view: open an example, run it through the UI (short options), wait until the
 plots report they rendered, and check the plotted data against the API's result."""
 
+import math
+
 import httpx
 import pytest
 from frontend.browser_support import (
@@ -71,13 +73,44 @@ def check_mesh_sweep(page, result) -> None:
     assert k_m["traces"][0]["y"] == [p["mean_k_m_N_per_m"] for p in result["points"]]
 
 
+def _shape_traces(page) -> list[dict]:
+    return page.eval_on_selector(
+        "#result-view .plot[data-plot-id='mode-shape']",
+        "gd => gd.data.map(t => ({name: t.name, x: Array.from(t.x), y: Array.from(t.y), z: Array.from(t.z)}))",
+    )
+
+
 def check_pair_modes(page, result) -> None:
     energy = plot(page, "energy")
     assert len(energy["traces"]) == 3 and len(energy["traces"][0]["y"]) == len(result["modes"])
     shape = plot(page, "mode-shape")
-    assert [t["name"] for t in shape["traces"]] == ["pinion", "gear"]
+    assert [t["name"] for t in shape["traces"]] == ["pinion", "gear", "line of action (E1)"]
     assert shape["scene"]["z"] == "z (axial) [mm]"
     assert canvas_not_blank(page, "mode-shape") > 3
+    # The animation moves the bodies between frames and leaves the line of action at rest.
+    first = _shape_traces(page)
+    page.wait_for_timeout(300)
+    second = _shape_traces(page)
+    assert first[0]["x"] != second[0]["x"] and first[1]["y"] != second[1]["y"]
+    assert first[2] == second[2]
+    # At rest (amplitude 0) the bodies sit in the frame of Fig. 2.1: the line of action at E2 = r_p
+    # from the pinion centre, the gear centre at (B, r_p + r_g), B = (r_p + r_g) tan Φ.
+    page.eval_on_selector("#result-view input.amplitude", "a => { a.value = '0'; a.dispatchEvent(new Event('input')); }")
+    page.click("#result-view .play-pause")
+    page.wait_for_timeout(200)
+    rest = _shape_traces(page)
+    bodies = result["bodies"]
+    r_p, r_g = bodies["base_radius_pinion_mm"], bodies["base_radius_gear_mm"]
+    big_b = (r_p + r_g) * math.tan(math.radians(bodies["operating_pressure_angle_deg"]))
+    spoke = 2 * 50  # two rims of 49 points, each closed by a gap, then the axis from -w/2 to +w/2
+    pinion, gear, line = rest
+    assert (pinion["x"][spoke], pinion["y"][spoke]) == pytest.approx((0.0, 0.0), abs=1e-9)
+    assert (gear["x"][spoke], gear["y"][spoke]) == pytest.approx((big_b, r_p + r_g), rel=1e-12)
+    assert math.hypot(big_b, r_p + r_g) == pytest.approx(bodies["center_distance_mm"], rel=1e-9)
+    assert (line["x"], line["y"]) == (pytest.approx([0.0, big_b]), pytest.approx([r_p, r_p]))
+    assert [gear["z"][spoke], gear["z"][spoke + 1]] == pytest.approx([-bodies["face_width_mm"] / 2, bodies["face_width_mm"] / 2])
+    # The rim of the gear touches the line of action (tangent at its base circle).
+    assert min(y for y in gear["y"] if not math.isnan(y)) == pytest.approx(r_p, rel=1e-3)
 
 
 def check_pair_response(page, result) -> None:

@@ -50,8 +50,9 @@ function largestDisplacement(bodies, motions) {
  * A 3-D panel.
  * @param bodies [{name, center: [x, y, z] mm, radius mm, halfWidth mm, color}]
  * @param modes [{label, motions: {bodyName: {x, y, z, phi, theta, beta}}}]
+ * @param fixed [{name, x, y, z, color}] lines drawn at rest (reference geometry), after the bodies
  */
-export function modeShapePanel(id, title, bodies, modes) {
+export function modeShapePanel(id, title, bodies, modes, fixed = []) {
   const shaped = bodies.map((body) => ({ ...body, points: rimPoints(body) }));
   const size = Math.max(...bodies.map((body) => Math.hypot(...body.center) + body.radius));
   const state = { mode: 0, amplitude: 1, playing: true, phase: 0 };
@@ -59,7 +60,7 @@ export function modeShapePanel(id, title, bodies, modes) {
     const largest = largestDisplacement(shaped, modes[state.mode].motions);
     return largest > 0 ? (0.15 * size * state.amplitude) / largest : 0;
   };
-  const traces = (factor) =>
+  const moving = (factor) =>
     shaped.map((body) => ({
       type: "scatter3d",
       mode: "lines",
@@ -67,6 +68,8 @@ export function modeShapePanel(id, title, bodies, modes) {
       line: { color: body.color, width: 5 },
       ...displaced(body, modes[state.mode].motions[body.name], factor),
     }));
+  const still = fixed.map((line) => ({ type: "scatter3d", mode: "lines", name: line.name, x: line.x, y: line.y, z: line.z, line: { color: line.color, width: 3, dash: "dash" } }));
+  const moved = shaped.map((_, i) => i);
   const controls = document.createElement("div");
   controls.className = "controls";
   const select = document.createElement("select");
@@ -100,7 +103,7 @@ export function modeShapePanel(id, title, bodies, modes) {
     tall: true,
     controls,
     compare: false,
-    data: traces(scaleOf()),
+    data: [...moving(scaleOf()), ...still],
     layout: {
       scene: {
         aspectmode: "data",
@@ -115,8 +118,8 @@ export function modeShapePanel(id, title, bodies, modes) {
     after(div) {
       const draw = () => {
         const factor = scaleOf() * Math.sin(state.phase);
-        const next = traces(factor);
-        window.Plotly.restyle(div, { x: next.map((t) => t.x), y: next.map((t) => t.y), z: next.map((t) => t.z) });
+        const next = moving(factor);
+        window.Plotly.restyle(div, { x: next.map((t) => t.x), y: next.map((t) => t.y), z: next.map((t) => t.z) }, moved);
       };
       const tick = () => {
         if (!div.isConnected) return;

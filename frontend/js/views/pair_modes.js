@@ -8,6 +8,24 @@ function bearingShare(mode) {
   return (mode.bearing_energy ?? []).reduce((sum, b) => sum + Math.abs(b.x) + Math.abs(b.y) + Math.abs(b.z) + Math.abs(b.tilt) + Math.abs(b.twist) + Math.abs(b.rotation), 0);
 }
 
+/**
+ * Body centres in the mesh frame of Section 2.2.1 (Fig. 2.1, Eqs. 2.1–2.2), mm: the pinion centre
+ * at the origin, E1 along the line of action, which touches the pinion base circle at (0, r_p)
+ * (contact positions b are measured along E1 from there, Eq. 2.2) and the gear base circle at
+ * (B, r_p), B = (r_p + r_g) tan Φ; the gear centre lies r_g beyond the line, at (B, r_p + r_g),
+ * a distance (r_p + r_g)/cos Φ = the centre distance from the pinion. This is the side for which
+ * the x, z, φ and β coefficients of the mesh deflection row w (Eq. 2.1;
+ * gearvib/solver/equivalent_stiffness.py) are the rigid-body kinematics of the two contact points:
+ * +β_p and +β_g both compress the mesh, so R = −r_p/r_g (pair_inertia.speed_ratio).
+ */
+export function meshFrame(bodies) {
+  const rp = bodies.base_radius_pinion_mm;
+  const rg = bodies.base_radius_gear_mm;
+  const big = (rp + rg) * Math.tan((bodies.operating_pressure_angle_deg * Math.PI) / 180);
+  return { pinion: [0, 0, 0], gear: [big, rp + rg, 0], lineOfAction: { x: [0, big], y: [rp, rp] } };
+}
+
+/** Mode-shape entries by q order (φ, θ, β, x, y, z per body; rad and m) → motions in rad and mm. */
 function motionsOf(names, shape) {
   const motions = {};
   names.forEach((name, i) => {
@@ -52,16 +70,17 @@ export function panels(result) {
     out.push(missing("mode-shape", "Mode shapes", "the result has no “dof_names”, “bodies” or mode “shape” to animate"));
     return out;
   }
-  const phi = (bodies.operating_pressure_angle_deg * Math.PI) / 180;
-  const c = bodies.center_distance_mm;
+  const frame = meshFrame(bodies);
+  const half = bodies.face_width_mm / 2;
   out.push(modeShapePanel(
     "mode-shape",
-    "Mode shape (animated; E1 along the line of action, E3 axial)",
+    "Mode shape (animated; mesh frame of Fig. 2.1: E1 along the line of action, E3 axial, pinion centre at the origin)",
     [
-      { name: "pinion", center: [0, 0, 0], radius: bodies.base_radius_pinion_mm, halfWidth: bodies.face_width_mm / 2, color: COLORS.pinion },
-      { name: "gear", center: [c * Math.sin(phi), c * Math.cos(phi), 0], radius: bodies.base_radius_gear_mm, halfWidth: bodies.face_width_mm / 2, color: COLORS.gear },
+      { name: "pinion", center: frame.pinion, radius: bodies.base_radius_pinion_mm, halfWidth: half, color: COLORS.pinion },
+      { name: "gear", center: frame.gear, radius: bodies.base_radius_gear_mm, halfWidth: half, color: COLORS.gear },
     ],
     modes.map((m) => ({ label: `mode ${m.index}: ${m.frequency_Hz.toFixed(1)} Hz${m.role ? ` (${m.role})` : ""}`, motions: motionsOf(result.dof_names, m.shape) })),
+    [{ name: "line of action (E1)", x: frame.lineOfAction.x, y: frame.lineOfAction.y, z: [0, 0], color: "#444" }],
   ));
   return out;
 }
