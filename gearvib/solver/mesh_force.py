@@ -237,10 +237,15 @@ class PairMesh:
         return self.constants.k_b_N_per_m
 
     def torque_vector(self, torque_Nm: float) -> np.ndarray:
-        """f_T: T_p on β_p, T_g = −T_p r_g / r_p on β_g."""
+        """f_T: T_p on β_p and T_g = T_p r_g / r_p on β_g.
+
+        In Eq. (2.1) both β_p r_p and β_g r_g compress the mesh, so the mesh loads both rotations
+        in the same sense and the load torque on the gear has the sign of T_p: the driveline
+        rotation r_p β_p = −r_g β_g then carries no net torque.
+        """
         f = np.zeros(12)
         f[2] = torque_Nm
-        f[8] = -torque_Nm * self.frame.base_radius_gear_m / self.frame.base_radius_pinion_m
+        f[8] = torque_Nm * self.frame.base_radius_gear_m / self.frame.base_radius_pinion_m
         return f
 
     def generalized_force(self, q: np.ndarray, position: float) -> np.ndarray:

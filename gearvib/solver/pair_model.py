@@ -4,10 +4,6 @@ The mesh is :class:`~gearvib.solver.mesh_force.PairMesh` with its numba force ke
 solution over one mesh cycle (Eq. 3.18) is solved position by position with continuation, and
 the cycle means of the secant (Eq. 2.9) and tangent (∂g/∂q) mesh matrices give K_m
 (Section 3.3.2).
-
-The torque vector is the mesh model's f_T with the gear torque set so that the driveline
-rotation r_p βp = −r_g βg carries no net torque (g of the mesh does no work on it): the static
-solver fixes βg, so only that balance matters to it, but free dynamics would otherwise spin up.
 """
 
 import numpy as np
@@ -56,7 +52,4 @@ def build_pair_system(
     mesh = PairMesh.from_design(design, segments_per_line=segments_per_line)
     bearings = bearing_matrix(design)
     cycle = solve_mesh_cycle(mesh, bearings, design.torque_Nm, positions)
-    system = assemble_pair_system(design, mesh, generalized_force_kernel, bearings, cycle)
-    torque = system.torque_vector.copy()
-    torque[8] = torque[2] * system.dte_row[8] / system.dte_row[2]
-    return PairSystem(**{**system.__dict__, "torque_vector": torque})
+    return assemble_pair_system(design, mesh, generalized_force_kernel, bearings, cycle)

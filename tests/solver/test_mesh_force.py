@@ -113,7 +113,10 @@ def test_rigid_body_motion_of_the_pair_does_not_load_the_mesh() -> None:
 def test_torque_vector_and_tangent_inside_a_contact_set() -> None:
     mesh = _mesh("table2.1-unmodified-helical")
     f = mesh.torque_vector(200.0)
-    assert f[2] == 200.0 and f[8] == pytest.approx(-200.0 * 35 / 27, rel=1e-3)
+    assert f[2] == 200.0 and f[8] == pytest.approx(200.0 * 35 / 27, rel=1e-3)
+    driveline = np.zeros(12)
+    driveline[2], driveline[8] = 1 / mesh.frame.base_radius_pinion_m, -1 / mesh.frame.base_radius_gear_m
+    assert f @ driveline == pytest.approx(0, abs=1e-9), "the rigid driveline rotation does no work"
     q = np.zeros(12)
     q[2] = 5e-6 / mesh.frame.base_radius_pinion_m
     np.testing.assert_allclose(
