@@ -153,6 +153,26 @@ def check_phasing(page, result) -> None:
     assert len(next(t for t in layout["traces"] if t["name"] == "planet centres")["x"]) == 4
 
 
+def check_phasing_search(page, result) -> None:
+    matches = result["matches"]
+    table = "#result-view table[data-table=matches] tbody tr"
+    assert page.locator(table).count() == len(matches) > 1
+    first = page.locator(table).first.locator("td").all_inner_texts()
+    best = matches[0]
+    assert first[:6] == ["1", str(best["sun_teeth"]), str(best["planet_teeth"]), str(best["ring_teeth"]), str(best["planet_count"]), best["planet_spacing"]]
+    assert first[9] == "radial force at p = 1"
+    assert len(first[10]) == result["score_harmonics"]
+    teeth = plot(page, "teeth")
+    counts = sorted({m["planet_count"] for m in matches})
+    assert [t["name"] for t in teeth["traces"]] == [f"N = {n}" for n in counts]
+    for trace, count in zip(teeth["traces"], counts):
+        chosen = [m for m in matches if m["planet_count"] == count]
+        assert trace["x"] == [m["sun_teeth"] for m in chosen] and trace["y"] == [m["ring_teeth"] for m in chosen]
+    ratio = plot(page, "ratio-rank")
+    assert ratio["traces"][0]["y"] == [m["gear_ratio"] for m in matches]
+    assert ratio["traces"][1]["y"] == [6.0, 6.0]
+
+
 CASES = [
     ("geometry-pair", "geometry--table2.1-modified-helical", {}, check_geometry),
     ("geometry-planetary", "geometry--table5.1-p4", {}, check_planetary_geometry),
@@ -163,6 +183,7 @@ CASES = [
     ("multiple-scales", "multiple-scales--fig4.4", {"numerical_Omega_step": "0.02", "points": "300"}, check_multiple_scales),
     ("planetary-modes", "planetary-modes--table5.1-p4", {}, check_planetary_modes),
     ("phasing", "phasing--table5.1-p4", {}, check_phasing),
+    ("phasing-search", "phasing-search--ratio6-no-radial-h1", {}, check_phasing_search),
 ]
 
 

@@ -7,6 +7,7 @@ import * as multipleScales from "./multiple_scales.js";
 import * as pairModes from "./pair_modes.js";
 import * as pairResponse from "./pair_response.js";
 import * as phasing from "./phasing.js";
+import * as phasingSearch from "./phasing_search.js";
 import * as planetaryModes from "./planetary_modes.js";
 
 const VIEWS = {
@@ -17,6 +18,7 @@ const VIEWS = {
   "pair-modes": pairModes,
   "pair-response": pairResponse,
   phasing,
+  "phasing-search": phasingSearch,
   "planetary-modes": planetaryModes,
 };
 
