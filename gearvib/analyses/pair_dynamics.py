@@ -18,10 +18,14 @@ from gearvib.analyses.base import Analysis, InputRuleError, JSONDict, Progress, 
 from gearvib.analyses.geometry import check_pair
 from gearvib.schemas.gear_pair import GearPairDesign
 from gearvib.schemas.pair_dynamics_analysis import (
+    MeanMeshStiffness,
+    ModeResult,
+    PairBodies,
     PairModesOptions,
     PairModesResult,
     PairResponseOptions,
     PairResponseResult,
+    TwistModelResult,
 )
 from gearvib.solver.involute import pair_geometry
 from gearvib.solver.pair_integration import DEFAULT_STEPS_PER_PERIOD, MIN_STEPS_PER_MESH_CYCLE
@@ -104,24 +108,24 @@ def run_modes(design: GearPairDesign, options: PairModesOptions, progress: Progr
     return PairModesResult(
         stiffness=options.stiffness,
         dof_names=list(DOF_NAMES),
-        modes=[_mode_json(i + 1, m, system) for i, m in enumerate(modes)],
+        modes=[ModeResult.model_validate(_mode_json(i + 1, m, system)) for i, m in enumerate(modes)],
         frequencies_secant_Hz=by_kind["secant"],
         frequencies_tangent_Hz=by_kind["tangent"],
-        twist_model={
-            "frequencies_Hz": twist.frequencies_Hz.tolist(),
-            "twist_frequency_Hz": twist.twist_frequency_Hz,
-            "full_model_twist_frequency_Hz": role_frequency(modes, "mesh-twist"),
-        },
-        mean_stiffness={
-            "k_m_N_per_m": float(mesh_matrix[2, 2] / system.dte_row[2] ** 2),
-            "k_t_Nm_per_rad": twist_spring(mesh_matrix),
-            "k_pt_Nm_per_rad": float(mesh_matrix[1, 1]),
-            "k_gt_Nm_per_rad": float(mesh_matrix[7, 7]),
-            "k_ct_Nm_per_rad": float(mesh_matrix[1, 7]),
-        },
+        twist_model=TwistModelResult(
+            frequencies_Hz=twist.frequencies_Hz.tolist(),
+            twist_frequency_Hz=twist.twist_frequency_Hz,
+            full_model_twist_frequency_Hz=role_frequency(modes, "mesh-twist"),
+        ),
+        mean_stiffness=MeanMeshStiffness(
+            k_m_N_per_m=float(mesh_matrix[2, 2] / system.dte_row[2] ** 2),
+            k_t_Nm_per_rad=twist_spring(mesh_matrix),
+            k_pt_Nm_per_rad=float(mesh_matrix[1, 1]),
+            k_gt_Nm_per_rad=float(mesh_matrix[7, 7]),
+            k_ct_Nm_per_rad=float(mesh_matrix[1, 7]),
+        ),
         removed_rigid_body_modes=12 - len(modes),
         static_converged=bool(system.cycle.converged.all()),
-        bodies={
+        bodies=PairBodies.model_validate({
             "center_distance_mm": g.center_distance_m * 1e3,
             "base_radius_pinion_mm": g.base_radius_pinion_m * 1e3,
             "base_radius_gear_mm": g.base_radius_gear_m * 1e3,
@@ -130,7 +134,7 @@ def run_modes(design: GearPairDesign, options: PairModesOptions, progress: Progr
             "face_width_mm": g.face_width_m * 1e3,
             "operating_pressure_angle_deg": degrees(g.operating_pressure_angle_rad),
             "base_helix_angle_deg": degrees(g.base_helix_angle_rad),
-        },
+        }),
     )
 
 
@@ -189,7 +193,7 @@ def run_response_chunk(design: GearPairDesign, options: PairResponseOptions, chu
         tolerance=options.steady_state_tolerance, max_cycles=options.max_cycles,
     )
     if chunk["sweep"] == "linear":
-        points = []
+        points: list[JSONDict] = []
         for index, f in enumerate(frequencies):
             points.append(linear_point(setup, float(f)).__dict__)
             progress((index + 1) / frequencies.size, f"linear {f:.1f} Hz")
@@ -204,10 +208,10 @@ def run_response_chunk(design: GearPairDesign, options: PairResponseOptions, chu
         order = list(range(first - 1, start - 1, -1))
     warm_up = start - first if sweep == "up" else first - stop
     wanted = {order.index(i) for i in details if i in order[warm_up:]}
-    points, detail = sweep_band(
+    band, detail = sweep_band(
         setup, [float(frequencies[i]) for i in order], sweep, warm_up, wanted, options.start, progress
     )
-    return {"points": [p.__dict__ for p in points], "details": detail, "modes": _summary(setup)}
+    return {"points": [p.__dict__ for p in band], "details": detail, "modes": _summary(setup)}
 
 
 def _summary(setup: Any) -> JSONDict:

@@ -15,6 +15,7 @@ MAX_DETAILS = 8
 StiffnessKind = Literal["secant", "tangent"]
 Role = Literal["mesh-deflection", "mesh-twist"]
 SweepKind = Literal["linear", "up", "down"]
+ALL_SWEEPS: tuple[SweepKind, ...] = ("linear", "up", "down")
 
 
 class _MeshModelOptions(Schema):
@@ -121,7 +122,7 @@ class PairResponseOptions(_MeshModelOptions):
     points: int = Field(default=50, ge=1, le=MAX_POINTS, description=f"Mesh frequencies per sweep (≤ {MAX_POINTS}).")
     spacing: Literal["linear", "log"] = "linear"
     sweeps: list[SweepKind] = Field(
-        default_factory=lambda: ["linear", "up", "down"], min_length=1, max_length=3,
+        default_factory=lambda: list(ALL_SWEEPS), min_length=1, max_length=3,
         description="linear: Eq. (3.19); up/down: nonlinear integration, speed-up and speed-down.",
     )
     damping_ratio: float = Field(
