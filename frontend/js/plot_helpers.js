@@ -10,6 +10,7 @@ export const COLORS = {
   down: "#1f77b4",
   stable: "#1f77b4",
   unstable: "#d62728",
+  artefact: "#9467bd",
   numerical: "#2ca02c",
   onset: "#ff7f0e",
   pinion: "#1f77b4",

@@ -123,6 +123,19 @@ def check_pair_response(page, result) -> None:
     detail = result["details"][0]
     force = plot(page, f"detail-{detail['sweep']}-{round(detail['mesh_frequency_Hz'])}-F_N")
     assert force["traces"][1]["y"] == detail["dynamic"]["F_N"]
+    # The spectrum: DTE and twist on separate, non-overlapping subplots (not two y-axes over one).
+    point = min((p for p in result["points"] if p["sweep"] == detail["sweep"]), key=lambda p: abs(p["mesh_frequency_Hz"] - detail["mesh_frequency_Hz"]))
+    selector = f"#result-view .plot[data-plot-id='detail-{detail['sweep']}-{round(detail['mesh_frequency_Hz'])}-spectrum'][data-rendered=true]"
+    spectrum = page.eval_on_selector(
+        selector,
+        """gd => ({traces: gd.data.map(t => ({y: Array.from(t.y), xaxis: t.xaxis || 'x', yaxis: t.yaxis || 'y'})),
+                  top: gd._fullLayout.yaxis.domain, bottom: gd._fullLayout.yaxis2.domain,
+                  titles: [gd._fullLayout.yaxis.title.text, gd._fullLayout.yaxis2.title.text]})""",
+    )
+    assert [(t["xaxis"], t["yaxis"]) for t in spectrum["traces"]] == [("x", "y"), ("x2", "y2")]
+    assert spectrum["traces"][0]["y"] == point["spectrum"]["dte_um"] and spectrum["traces"][1]["y"] == point["spectrum"]["twist_deg"]
+    assert spectrum["bottom"][1] < spectrum["top"][0]
+    assert spectrum["titles"] == ["DTE amplitude [µm]", "twist amplitude [deg]"]
 
 
 def check_multiple_scales(page, result) -> None:
@@ -132,6 +145,15 @@ def check_multiple_scales(page, result) -> None:
     up = next(t for t in curve["traces"] if t["name"] == "numerical, speed-up")
     assert len(up["x"]) == sum(p["sweep"] == "up" for p in result["numerical"])
     assert "onset of total contact loss" in names
+    # Points unstable only by the Jacobian artefact (ERRATA) are drawn apart from unstable ones.
+    artefact = [p for p in result["curve"] if p["stability_artefact"]]
+    unstable = [p for p in result["curve"] if not p["stable"] and not p["stability_artefact"]]
+    assert artefact and any(w["kind"] == "stability-artefact" for w in result["warnings"])
+    drawn = {t["name"]: [x for x in t["x"] if not math.isnan(x)] for t in curve["traces"]}
+    assert drawn["Jacobian artefact (ERRATA)"] == [p["Omega"] for p in artefact]
+    assert drawn["unstable"] == [p["Omega"] for p in unstable]
+    colours = {t["name"]: t["color"] for t in curve["traces"]}
+    assert len({colours["stable"], colours["unstable"], colours["Jacobian artefact (ERRATA)"]}) == 3
 
 
 def check_planetary_modes(page, result) -> None:

@@ -5,13 +5,23 @@ import { COLORS, axis, missing, need } from "../plot_helpers.js";
 
 const REGION_COLORS = ["rgba(31,119,180,0.07)", "rgba(44,160,44,0.09)", "rgba(255,127,14,0.10)", "rgba(214,39,40,0.08)"];
 
-/** Split a curve into runs of equal (branch, stable); NaN gaps keep runs apart in one trace. */
-function branchTrace(curve, stable, yKey) {
+/** Points by their stability verdict: stable, genuinely unstable, or the ERRATA Jacobian artefact
+ * (unstable by the slow-flow Jacobian just past the onset of total contact loss, not seen by
+ * numerical integration). */
+const STABILITY = {
+  stable: (p) => p.stable,
+  unstable: (p) => !p.stable && !p.stability_artefact,
+  artefact: (p) => !p.stable && p.stability_artefact === true,
+};
+
+/** Split a curve into runs of one branch whose points pass ``keepPoint``; NaN gaps keep runs apart
+ * in one trace. */
+function branchTrace(curve, keepPoint, yKey) {
   const x = [];
   const y = [];
   let last = null;
   for (const point of curve) {
-    const keep = point.stable === stable;
+    const keep = keepPoint(point);
     const key = `${point.branch}`;
     if (keep) {
       if (last !== null && last !== key) {
@@ -38,9 +48,16 @@ export function panels(result) {
   const yKey = useUm ? "amplitude_um" : "amplitude";
   const yTitle = useUm ? "amplitude a·d [µm]" : "amplitude a [units of d]";
   const data = [
-    { type: "scatter", mode: "lines", name: "stable", ...branchTrace(curve, true, yKey), line: { color: COLORS.stable, width: 2.5 } },
-    { type: "scatter", mode: "lines", name: "unstable", ...branchTrace(curve, false, yKey), line: { color: COLORS.unstable, dash: "dot", width: 2 } },
+    { type: "scatter", mode: "lines", name: "stable", ...branchTrace(curve, STABILITY.stable, yKey), line: { color: COLORS.stable, width: 2.5 } },
+    { type: "scatter", mode: "lines", name: "unstable", ...branchTrace(curve, STABILITY.unstable, yKey), line: { color: COLORS.unstable, dash: "dot", width: 2 } },
   ];
+  if (curve.some(STABILITY.artefact)) {
+    data.push({
+      type: "scatter", mode: "lines+markers", name: "Jacobian artefact (ERRATA)", ...branchTrace(curve, STABILITY.artefact, yKey),
+      line: { color: COLORS.artefact, width: 2 }, marker: { symbol: "circle-open", size: 6, color: COLORS.artefact },
+      hovertemplate: "Ω %{x:.4f}, %{y:.4g}<br>unstable by the slow-flow Jacobian only: artefact past the onset of total contact loss (ERRATA)<extra></extra>",
+    });
+  }
   if (Array.isArray(result.linear) && result.linear.length) {
     data.push({ type: "scatter", mode: "lines", name: "linear", x: result.linear.map((p) => p.Omega), y: result.linear.map((p) => p[yKey] ?? p.amplitude), line: { color: COLORS.linear, dash: "dash", width: 1 } });
   }
@@ -59,6 +76,9 @@ export function panels(result) {
   }
   const shapes = [];
   const annotations = [];
+  for (const warning of (result.warnings ?? []).filter((w) => w.kind === "stability-artefact" && w.Omega_min !== null && w.Omega_max !== null)) {
+    shapes.push({ type: "rect", xref: "x", yref: "paper", x0: warning.Omega_min, x1: warning.Omega_max, y0: 0, y1: 0.04, fillcolor: COLORS.artefact, opacity: 0.6, line: { width: 0 } });
+  }
   for (const span of result.regions ?? []) {
     shapes.push({ type: "rect", xref: "x", yref: "paper", x0: Math.min(span.Omega_from, span.Omega_to), x1: Math.max(span.Omega_from, span.Omega_to), y0: 0, y1: 1, fillcolor: REGION_COLORS[(span.region - 1) % 4], line: { width: 0 }, layer: "below" });
     annotations.push({ x: (span.Omega_from + span.Omega_to) / 2, y: 1, yref: "paper", yanchor: "bottom", text: String(span.region), showarrow: false, font: { size: 10 }, hovertext: span.label });
@@ -66,14 +86,14 @@ export function panels(result) {
   const out = [{
     type: "plot",
     id: "frequency-amplitude",
-    title: `Frequency-amplitude curve (order ${result.order ?? "?"}); shaded: regions 1–4 of Fig. 4.4`,
+    title: `Frequency-amplitude curve (order ${result.order ?? "?"}); shaded: regions 1–4 of Fig. 4.4${curve.some(STABILITY.artefact) ? "; purple bar at the axis: Ω range of the stability artefact" : ""}`,
     tall: true,
     data,
     layout: { xaxis: axis("frequency ratio Ω = ω/ω_n [–]"), yaxis: axis(yTitle, { rangemode: "tozero" }), shapes, annotations },
   }];
   if (!result.numerical) out.push(missing("numerical", "Numerical integration", "no numerical sweeps in this result (option numerical off)"));
   if (result.warnings?.length) {
-    out.push({ type: "table", id: "warnings", title: "Validity warnings", columns: [{ key: "kind", label: "Kind" }, { key: "message", label: "Message" }, { key: "Omega_min", label: "Ω from" }, { key: "Omega_max", label: "Ω to" }], rows: result.warnings });
+    out.push({ type: "table", id: "warnings", title: "Validity warnings (stability-artefact: points unstable by the Jacobian only, drawn apart from genuinely unstable ones)", columns: [{ key: "kind", label: "Kind" }, { key: "message", label: "Message" }, { key: "Omega_min", label: "Ω from" }, { key: "Omega_max", label: "Ω to" }], rows: result.warnings });
   }
   if (result.regions?.length) {
     out.push({ type: "table", id: "regions", title: "Regions", columns: [{ key: "region", label: "Region" }, { key: "label", label: "Meaning" }, { key: "branch", label: "Branch" }, { key: "Omega_from", label: "Ω from" }, { key: "Omega_to", label: "Ω to" }], rows: result.regions });

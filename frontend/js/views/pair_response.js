@@ -68,12 +68,20 @@ function detailPanels(detail, points) {
     out.push({
       type: "plot",
       id: `${id}-spectrum`,
-      title: `Spectrum (${tag})`,
+      title: `Spectrum (${tag}): DTE above, relative twist below`,
+      tall: true,
       data: [
         { type: "bar", name: "DTE", x: point.spectrum.orders, y: point.spectrum.dte_um, marker: { color: COLORS.up } },
-        { type: "bar", name: "twist", x: point.spectrum.orders, y: point.spectrum.twist_deg, yaxis: "y2", marker: { color: COLORS.down } },
+        { type: "bar", name: "twist", x: point.spectrum.orders, y: point.spectrum.twist_deg, xaxis: "x2", yaxis: "y2", marker: { color: COLORS.down } },
       ],
-      layout: { barmode: "group", xaxis: axis("order of the mesh frequency [–]"), yaxis: axis("DTE amplitude [µm]"), yaxis2: axis("twist amplitude [deg]", { overlaying: "y", side: "right" }) },
+      layout: {
+        grid: { rows: 2, columns: 1, pattern: "independent", roworder: "top to bottom" },
+        showlegend: false,
+        xaxis: axis("order of the mesh frequency [–]", { dtick: 1, matches: "x2" }),
+        yaxis: axis("DTE amplitude [µm]", { rangemode: "tozero" }),
+        xaxis2: axis("order of the mesh frequency [–]", { dtick: 1 }),
+        yaxis2: axis("twist amplitude [deg]", { rangemode: "tozero" }),
+      },
     });
   } else out.push(missing(`${id}-spectrum`, `Spectrum (${tag})`, "no spectrum at this frequency"));
   out.push(...contactPatternPanels(detail.contact_pattern, `${id}-`).map((panel) => ({ ...panel, title: `Dynamic ${panel.title.toLowerCase()} (${tag})` })));
