@@ -6,6 +6,8 @@ import { showError } from "./notices.js";
 import { formatDuration, jobTimes } from "./time_format.js";
 
 const TERMINAL = new Set(["succeeded", "failed", "cancelled"]);
+// A failed job opens too: the result tab then says why it has no result.
+const OPENABLE = new Set(["succeeded", "failed"]);
 
 export class JobsPanel {
   constructor({ analyses, editor, onOpen, onDesignErrors }) {
@@ -189,12 +191,12 @@ export class JobsPanel {
     row.message.title = job.message ?? "";
     row.error.textContent = job.error ? `Error: ${job.error}` : "";
     row.error.hidden = !job.error;
-    row.open.hidden = job.status !== "succeeded";
+    row.open.hidden = !OPENABLE.has(job.status);
     row.cancel.hidden = TERMINAL.has(job.status);
     row.select.disabled = job.status !== "succeeded";
     row.design.textContent = this.names.get(job.id) ?? "…";
     if (!this.names.has(job.id)) this.loadName(job.id, row);
-    if (job.status === "succeeded" && previous && previous !== "succeeded" && this.autoOpen.has(job.id)) {
+    if (OPENABLE.has(job.status) && previous && !OPENABLE.has(previous) && this.autoOpen.has(job.id)) {
       this.autoOpen.delete(job.id);
       this.open(job.id);
     }

@@ -2,6 +2,7 @@
 console errors and page errors, and screenshots under test-output/screenshots/."""
 
 from collections.abc import Iterator
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -46,17 +47,26 @@ def browser() -> Iterator[object]:
         chromium.close()
 
 
-@pytest.fixture
-def dashboard(browser: object, service: Service) -> Iterator[Dashboard]:
-    """The dashboard at 1280×800; fails the test on any console error not explicitly allowed."""
+@contextmanager
+def dashboard_at(browser: object, url: str) -> Iterator[Dashboard]:
+    """A fresh 1280×800 page on the dashboard at ``url``, recording console and page errors."""
     context = browser.new_context(viewport={"width": 1280, "height": 800}, accept_downloads=True)
     page = context.new_page()
     page.set_default_timeout(15_000)
-    board = Dashboard(page=page, url=service.url)
+    board = Dashboard(page=page, url=url)
     page.on("console", lambda message: message.type == "error" and board.errors.append(f"console: {message.text}"))
     page.on("pageerror", lambda error: board.errors.append(f"pageerror: {error}"))
-    page.goto(service.url + "/")
+    page.goto(url + "/")
     page.wait_for_selector("body[data-ready=true]")
-    yield board
-    context.close()
+    try:
+        yield board
+    finally:
+        context.close()
+
+
+@pytest.fixture
+def dashboard(browser: object, service: Service) -> Iterator[Dashboard]:
+    """The dashboard at 1280×800; fails the test on any console error not explicitly allowed."""
+    with dashboard_at(browser, service.url) as board:
+        yield board
     assert not board.unexpected_errors(), board.unexpected_errors()
