@@ -1,8 +1,25 @@
 // CSV export of the curves in a result: every array of flat records and every group of
-// equal-length number arrays found in it becomes a table.
+// equal-length number arrays found in it becomes a table. Records that each carry number arrays
+// (contact-pattern frames, mode shapes) also give one long table, a row per array entry; only
+// short lists of records are opened record by record, so 64 frames do not give 64 tables.
+
+const MAX_TABLES_PER_LIST = 8;
 
 function isScalar(value) {
   return value === null || ["number", "string", "boolean"].includes(typeof value);
+}
+
+function isNumberArray(value) {
+  return Array.isArray(value) && value.length > 0 && value.every((v) => typeof v === "number");
+}
+
+/** One row per array entry of every record: [record index, record scalars…, array values…]. */
+function longTable(records, scalarKeys, name) {
+  const common = Object.keys(records[0]).filter((key) => records.every((r) => isNumberArray(r[key])));
+  if (!common.length) return null;
+  const arrayKeys = common.filter((key) => records.every((r) => r[key].length === r[common[0]].length));
+  const rows = records.flatMap((record, index) => record[arrayKeys[0]].map((_, j) => [index, ...scalarKeys.map((key) => record[key]), ...arrayKeys.map((key) => record[key][j])]));
+  return { name: `${name} (one row per entry)`, columns: ["item", ...scalarKeys, ...arrayKeys], rows };
 }
 
 /** Tables in ``result``: [{name, columns, rows}] (rows are arrays, one per point). */
@@ -12,8 +29,11 @@ export function findTables(result) {
     if (Array.isArray(node)) {
       if (node.length && node.every((item) => item && typeof item === "object" && !Array.isArray(item))) {
         const columns = [...new Set(node.flatMap((item) => Object.keys(item).filter((key) => isScalar(item[key]))))];
-        if (columns.length) tables.push({ name: path.join(".") || "result", columns, rows: node.map((item) => columns.map((key) => item[key])) });
-        node.forEach((item, index) => walk(item, [...path, index]));
+        const name = path.join(".") || "result";
+        if (columns.length) tables.push({ name, columns, rows: node.map((item) => columns.map((key) => item[key])) });
+        const long = longTable(node, columns, name);
+        if (long) tables.push(long);
+        if (node.length <= MAX_TABLES_PER_LIST) node.forEach((item, index) => walk(item, [...path, index]));
       }
       return;
     }

@@ -66,6 +66,10 @@ def check_mesh(page, result) -> None:
         assert [t["x"] for t in lines] == [line["roll_angle_pinion_deg"] for line in frame["contact_lines"]]
     assert frames[5]["roll_angle_pinion_deg"] != frames[11]["roll_angle_pinion_deg"]
     assert "position 12 of 16" in page.inner_text("#result-view .panel[data-panel=pattern-instantaneous] .position-label")
+    tables = page.eval_on_selector("#csv-table", "s => [...s.options].map(o => o.text)")
+    rows = sum(len(frame["load_N_per_mm"]) for frame in frames)
+    assert f"contact_pattern.frames (one row per entry) ({rows} rows)" in tables
+    assert len(tables) < 12, tables
 
 
 def check_mesh_sweep(page, result) -> None:
