@@ -1,4 +1,5 @@
-// Views of ``mesh`` (mesh cycle, contact pattern heatmaps with contact lines) and ``mesh-sweep``
+// Views of ``mesh`` (mesh cycle, mean contact pattern heatmap, instantaneous pattern with a
+// mesh-position slider stepping through contact_pattern.frames, contact lines drawn) and ``mesh-sweep``
 // (stiffness nonlinearity versus torque, deflection or twist).
 
 import { COLORS, axis, missing, need } from "../plot_helpers.js";
