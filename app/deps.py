@@ -4,6 +4,8 @@ from typing import Annotated
 
 from fastapi import Depends, Request
 
+from app.errors import not_found
+from gearvib.jobs.status import JobRecord
 from gearvib.jobs.store import JobStore
 from gearvib.jobs.submission import Runner
 
@@ -18,3 +20,13 @@ def _runner(request: Request) -> Runner:
 
 StoreDep = Annotated[JobStore, Depends(_store)]
 RunnerDep = Annotated[Runner, Depends(_runner)]
+
+
+def _existing_job(job_id: str, store: StoreDep) -> JobRecord:
+    job = store.get_job(job_id)
+    if job is None:
+        raise not_found("job", job_id)
+    return job
+
+
+JobDep = Annotated[JobRecord, Depends(_existing_job)]

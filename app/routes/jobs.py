@@ -4,7 +4,7 @@ from typing import Any
 
 from fastapi import APIRouter, HTTPException, Response
 
-from app.deps import RunnerDep, StoreDep
+from app.deps import JobDep, RunnerDep, StoreDep
 from app.errors import not_found
 from gearvib.jobs.spec import JobSpec
 from gearvib.jobs.status import JobStatus
@@ -33,20 +33,14 @@ def list_jobs(store: StoreDep, limit: int = 200) -> list[JobStatus]:
 
 
 @router.get("/{job_id}", response_model=JobStatus)
-def get_job(job_id: str, store: StoreDep) -> JobStatus:
+def get_job(job: JobDep) -> JobStatus:
     """Status, progress 0..1, message and timestamps of one job."""
-    job = store.get_job(job_id)
-    if job is None:
-        raise not_found("job", job_id)
     return job.to_status()
 
 
 @router.get("/{job_id}/spec")
-def get_job_spec(job_id: str, store: StoreDep) -> dict[str, Any]:
+def get_job_spec(job: JobDep) -> dict[str, Any]:
     """The job spec as run, with its design resolved."""
-    job = store.get_job(job_id)
-    if job is None:
-        raise not_found("job", job_id)
     return job.spec
 
 
@@ -54,21 +48,17 @@ def get_job_spec(job_id: str, store: StoreDep) -> dict[str, Any]:
     "/{job_id}/result",
     responses={200: {"description": "The result of the job's analysis (see the *Result schemas)."}},
 )
-def get_job_result(job_id: str, store: StoreDep) -> Response:
+def get_job_result(job: JobDep, store: StoreDep) -> Response:
     """The result of a succeeded job (non-finite numbers as null); 409 until it has succeeded."""
-    job = store.get_job(job_id)
-    if job is None:
-        raise not_found("job", job_id)
-    text = store.job_result_text(job_id) if job.status == "succeeded" else None
+    text = store.job_result_text(job.id) if job.status == "succeeded" else None
     if text is None:
-        raise HTTPException(409, detail=f"job {job_id} is {job.public_status}, it has no result")
+        raise HTTPException(409, detail=f"job {job.id} is {job.public_status}, it has no result")
     return Response(content=text, media_type="application/json")
 
 
 @router.post("/{job_id}/cancel", response_model=JobStatus)
-def cancel_job(job_id: str, store: StoreDep) -> JobStatus:
+def cancel_job(job: JobDep, store: StoreDep) -> JobStatus:
     """Cancel a job; running chunks stop at their next progress report."""
-    job = store.cancel_job(job_id)
-    if job is None:
-        raise not_found("job", job_id)
-    return job.to_status()
+    cancelled = store.cancel_job(job.id)
+    assert cancelled is not None
+    return cancelled.to_status()
