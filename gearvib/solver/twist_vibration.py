@@ -20,14 +20,17 @@ Reduction. φ, the twist mode of (B + K_e(0), M) (largest |φp − φg| per norm
 
     η̈ + 2ζω₀ η̇ + ω₀² η + Σ_{n≥2} α_n η^n = (φᵀM₁ / m) e^{iΩt} + c.c./2,   α_{j+1} = φᵀ K_e,j φ / m.
 
-Coupling to the other mode through the nonlinear terms is dropped. With η = a cos(Ωt − β), first
-order averaging (Krylov–Bogoliubov) plus the second-order effect of the quadratic term (Nayfeh
-& Mook, Sec. 4.1: mean and 2nd harmonic of α₂η²) give the amplitude-dependent stiffness
+The quadratic term K₁ s u also drives the other mode ψ (ω_c, m_c, Δψ = ψp − ψg) with
+c η², c = ψᵀK₁φ / m_c, which feeds back as b η ξ, b = (φᵀK₁ψ + Δψ φᵀK₁φ) / m. With η = a cos(Ωt − β),
+first order averaging (Krylov–Bogoliubov) plus these second-order effects of the quadratic
+terms (Nayfeh & Mook, Sec. 4.1: mean and 2nd harmonic of α₂η² and of ξ) give
 
     ν(a) = ω₀² + Σ_{odd n≥3} α_n a^{n−1} C(n, (n−1)/2) / 2^{n−1} − (5/6) α₂² a² / ω₀²
-         = ω₀² + (3/4) α₃ a² − (5/6) α₂² a²/ω₀² + (5/8) α₅ a⁴          (degree ≤ 4),
+           − (b c / 2) a² [1/ω_c² + 1/(2(ω_c² − 4ω₀²))]
+         = ω₀² + (3/4) α₃ a² − ... + (5/8) α₅ a⁴          (degree ≤ 4),
 
-exact to O(a²) (the α₄ and α₂·α₃ terms of O(a⁴) are dropped). The backbone is ω(a) = √ν(a). The
+exact to O(a²) for a weak quadratic coupling (b = 2α₂, c = α₂, ω_c = ω₀ gives the −5/6 term;
+the α₄ and α₂·α₃ terms of O(a⁴) and the other mode's own nonlinearity are dropped). The backbone is ω(a) = √ν(a). The
 averaged equations with F = |φᵀM₁| / m, μ = ζω₀,
 
     a′ = −μ a + F sin β / (2Ω),     a β′ = [F cos β − (ν(a) − Ω²) a] / (2Ω),
@@ -201,6 +204,7 @@ class TwistMode:
     other_mass: float
     other_stiffness: float
     other_damping: float
+    cross_coefficient: float = 0.0
 
     @property
     def frequency_Hz(self) -> float:
@@ -214,7 +218,7 @@ class TwistMode:
             if n % 2:
                 coef[(n - 1) // 2] += alpha * comb(n, (n - 1) // 2) / 2 ** (n - 1)
         if self.alpha.size:
-            coef[1] -= 5.0 / 6.0 * self.alpha[0] ** 2 / self.omega0_rad_s**2
+            coef[1] -= 5.0 / 6.0 * self.alpha[0] ** 2 / self.omega0_rad_s**2 + self.cross_coefficient
         return Polynomial(coef)
 
     def backbone_rad_s(self, amplitude_rad: np.ndarray) -> np.ndarray:
@@ -232,6 +236,14 @@ def twist_mode(oscillator: TwistOscillator, damping_ratio: float) -> TwistMode:
     other = shapes[:, 1 - index]
     mass = float(phi @ oscillator.mass @ phi)
     alpha = np.array([float(phi @ k @ phi) / mass for k in oscillator.matrices[1:]])
+    other_mass = float(other @ oscillator.mass @ other)
+    other_omega2 = float(eigenvalues[1 - index])
+    cross = 0.0
+    if alpha.size:
+        quadratic = oscillator.matrices[1]
+        b = float(phi @ quadratic @ other + (other[0] - other[1]) * (phi @ quadratic @ phi)) / mass
+        c = float(other @ quadratic @ phi) / other_mass
+        cross = 0.5 * b * c * (1 / other_omega2 + 0.5 / (other_omega2 - 4 * eigenvalues[index]))
     return TwistMode(
         shape=phi,
         modal_mass=mass,
@@ -239,9 +251,10 @@ def twist_mode(oscillator: TwistOscillator, damping_ratio: float) -> TwistMode:
         damping_ratio=damping_ratio,
         alpha=alpha,
         other_shape=other,
-        other_mass=float(other @ oscillator.mass @ other),
+        other_mass=other_mass,
         other_stiffness=float(other @ oscillator.linear_stiffness() @ other),
         other_damping=float(other @ oscillator.damping @ other),
+        cross_coefficient=cross,
     )
 
 
