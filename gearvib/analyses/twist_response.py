@@ -7,6 +7,7 @@ of :mod:`gearvib.solver.twist_vibration`.
 """
 
 from math import degrees, radians
+from typing import Literal
 
 import numpy as np
 
@@ -37,7 +38,7 @@ from gearvib.solver.twist_vibration import (
     twist_sample,
 )
 
-_NAMES = ("k_pt", "k_gt", "k_ct")
+_NAMES: tuple[Literal["k_pt", "k_gt", "k_ct"], ...] = ("k_pt", "k_gt", "k_ct")
 
 
 def twist_values_deg(options: TwistResponseOptions) -> np.ndarray:
@@ -125,7 +126,14 @@ def assemble(design: GearPairDesign, options: TwistResponseOptions, results: lis
         BackbonePoint(twist_amplitude_deg=degrees(a), frequency_Hz=None if np.isnan(w) else float(w / (2 * np.pi)))
         for a, w in zip(amplitudes, mode.backbone_rad_s(amplitudes))
     ]
-    warnings = []
+    warnings = [
+        (
+            "exploratory (Section 7.2.2): the quasi-static twist stiffnesses k(γ) let every other "
+        "degree of freedom re-equilibrate; for the Table 2.1/2.2 pair this reduction does not "
+        "reproduce the full 12-DOF resonance (pair-response: 487 Hz up / 472 Hz down at 2 % "
+            "damping), so check a design with pair-response before relying on this curve"
+        )
+    ]
     outside = [p.mesh_frequency_Hz for p in curve if abs(degrees(gamma_s)) + p.modal_amplitude_deg > options.twist_range_deg]
     if outside:
         warnings.append(
@@ -178,7 +186,7 @@ def assemble(design: GearPairDesign, options: TwistResponseOptions, results: lis
 ANALYSES = [
     Analysis(
         name="twist-response",
-        summary="Closed-form nonlinear twist-mode resonance of a gear pair from polynomial k(γ) (Sec. 7.2.2)",
+        summary="Exploratory closed-form twist-mode resonance from polynomial k(γ) (Sec. 7.2.2); check against pair-response",
         design_type=GearPairDesign,
         options_model=TwistResponseOptions,
         result_model=TwistResponseResult,

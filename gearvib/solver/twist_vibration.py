@@ -281,7 +281,8 @@ def primary_resonance(mode: TwistMode, moments: np.ndarray, mesh_frequency_Hz: f
     equation = x * (detuning**2 + 4 * mu**2 * omega**2) - f_mod**2
     roots = equation.roots()
     scale = max(float(np.abs(roots).max()), 1e-300)
-    positive = sorted(r.real for r in roots if abs(r.imag) <= ROOT_IMAG_TOL * scale and r.real > 0)
+    real = [float(r.real) for r in roots if abs(r.imag) <= ROOT_IMAG_TOL * scale]
+    positive = sorted(value for value in real if value > 0)
     other = mode.other_shape[0] - mode.other_shape[1]
     non_resonant = other * complex(mode.other_shape @ moments) / (
         mode.other_stiffness - omega**2 * mode.other_mass + 1j * omega * mode.other_damping
