@@ -14,6 +14,7 @@ from gearvib.solver.planet_assembly import (
     design_planet_angles,
     spacing_pattern,
 )
+from gearvib.solver.planetary_mesh_waveform import carrier_radius_m
 
 
 def assembly_result(assembly: Assembly) -> AssemblyResult:
@@ -37,7 +38,7 @@ def planetary_geometry_result(design: PlanetaryDesign) -> PlanetaryGeometryResul
     phi_sp = radians(design.sun_planet_mesh.operating_pressure_angle_deg)
     phi_rp = radians(design.ring_planet_mesh.operating_pressure_angle_deg)
     module = 2 * design.sun.base_radius_mm / (design.sun_teeth * cos(phi_sp))
-    carrier = (design.sun.base_radius_mm + design.planet.base_radius_mm) / cos(phi_sp)
+    carrier = carrier_radius_m(design) * 1e3
     tip = design.planet_tip_diameter_mm or module * (design.planet_teeth + 2)
     angles = design_planet_angles(design)
     rules = phasing_rules(design.sun_teeth, design.ring_teeth, angles, 1)
