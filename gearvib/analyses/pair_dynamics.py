@@ -17,6 +17,7 @@ import numpy as np
 from gearvib.analyses.base import Analysis, InputRuleError, JSONDict, Progress, whole_analysis
 from gearvib.analyses.geometry import check_pair
 from gearvib.schemas.gear_pair import GearPairDesign
+from gearvib.schemas.mesh_surrogate_analysis import SurrogateSettings
 from gearvib.schemas.pair_dynamics_analysis import (
     MeanMeshStiffness,
     ModeResult,
@@ -39,6 +40,7 @@ from gearvib.solver.pair_modes import (
 )
 from gearvib.solver.pair_response import linear_point, prepare_response, sweep_band
 from gearvib.solver.pair_system import DOF_NAMES, PairSystem
+from gearvib.solver.surrogate_force import SurrogateMesh, surrogate_force_kernel, surrogate_mesh
 from gearvib.solver.twist_model import twist_model_of
 
 _DOF_FIELD = {0: "kappa_tilt_Nm_per_rad", 1: "kappa_tilt_Nm_per_rad", 2: "kappa_rotation_Nm_per_rad",
@@ -187,17 +189,20 @@ def _detail_indices(frequencies: np.ndarray, options: PairResponseOptions) -> se
 def run_response_chunk(design: GearPairDesign, options: PairResponseOptions, chunk: JSONDict, progress: Progress) -> JSONDict:
     """A linear chunk or one band of a nonlinear sweep."""
     frequencies = sweep_frequencies(options)
+    fast = response_surrogate(design, options) if chunk["sweep"] != "linear" else None
     setup = prepare_response(
         pair_system(design, options), options.stiffness, options.damping_ratio,
-        options.include_speed_terms, steps_per_period=options.steps_per_period,
+        options.include_speed_terms, None if fast is None else (surrogate_force_kernel, fast.kernel_args),
+        steps_per_period=options.steps_per_period,
         tolerance=options.steady_state_tolerance, max_cycles=options.max_cycles,
     )
+    fit = None if fast is None else fast.fit.rms_error
     if chunk["sweep"] == "linear":
         points: list[JSONDict] = []
         for index, f in enumerate(frequencies):
             points.append(linear_point(setup, float(f)).__dict__)
             progress((index + 1) / frequencies.size, f"linear {f:.1f} Hz")
-        return {"points": points, "details": [], "modes": _summary(setup)}
+        return {"points": points, "details": [], "modes": _summary(setup), "surrogate_fit": fit}
     start, stop, sweep = chunk["start"], chunk["stop"], chunk["sweep"]
     details = _detail_indices(frequencies, options)
     if sweep == "up":
@@ -243,7 +248,22 @@ def assemble_response(design: GearPairDesign, options: PairResponseOptions, resu
             f"(default {DEFAULT_STEPS_PER_PERIOD} steps: per-period frequency error ≈ 1e-5)"
         ),
         unsteady_points=sum(not p["steady_state"] for p in points),
+        mesh_model=options.mesh_model,
+        surrogate_fit_rms_relative_error=next((r["surrogate_fit"] for r in results if r.get("surrogate_fit")), None),
     )
+
+
+@lru_cache(maxsize=4)
+def _surrogate(design_json: str, settings_json: str, segments: int) -> SurrogateMesh:
+    design = GearPairDesign.model_validate_json(design_json)
+    return surrogate_mesh(design, SurrogateSettings.model_validate_json(settings_json), segments)
+
+
+def response_surrogate(design: GearPairDesign, options: PairResponseOptions) -> SurrogateMesh | None:
+    """The (per-process cached) fast mesh when ``mesh_model`` is 'surrogate', else None."""
+    if options.mesh_model != "surrogate":
+        return None
+    return _surrogate(design.model_dump_json(), options.surrogate.model_dump_json(), options.segments_per_line)
 
 
 ANALYSES = [

@@ -15,19 +15,21 @@ class SurrogateSettings(Schema):
 
     Samples lie on Chebyshev–Lobatto nodes of each range (denser at the ends, where polynomials
     stray most) times equally spaced mesh phases. Outside the ranges the fitted values are held
-    at the range ends.
+    at the range ends. The defaults suit the Table 2.1/2.2 pair at 200 N·m (static δ̄ ≈ 3.3 µm,
+    twist within ±0.1° at its twist resonance); narrow ranges fit better, so set them to what the
+    response reaches.
     """
 
-    deflection_min_um: float = Field(default=0.5, gt=0, le=200, description="Smallest fitted mesh deflection δ̄ = F/k_m, µm.")
-    deflection_max_um: float = Field(default=10.0, gt=0, le=200, description="Largest fitted mesh deflection, µm.")
-    deflection_points: int = Field(default=9, ge=2, le=40, description="Mesh deflections sampled.")
-    twist_min_deg: float = Field(default=-0.12, ge=-1, le=1, description="Smallest fitted relative twist γ = θp − θg, deg.")
-    twist_max_deg: float = Field(default=0.12, ge=-1, le=1, description="Largest fitted relative twist, deg.")
-    twist_points: int = Field(default=9, ge=1, le=40, description="Relative twists sampled (one fan-out chunk each).")
+    deflection_min_um: float = Field(default=2.0, gt=0, le=200, description="Smallest fitted mesh deflection δ̄ = F/k_m, µm.")
+    deflection_max_um: float = Field(default=6.0, gt=0, le=200, description="Largest fitted mesh deflection, µm.")
+    deflection_points: int = Field(default=6, ge=2, le=40, description="Mesh deflections sampled.")
+    twist_min_deg: float = Field(default=-0.1, ge=-1, le=1, description="Smallest fitted relative twist γ = θp − θg, deg.")
+    twist_max_deg: float = Field(default=0.1, ge=-1, le=1, description="Largest fitted relative twist, deg.")
+    twist_points: int = Field(default=11, ge=1, le=40, description="Relative twists sampled (one fan-out chunk each).")
     positions: int = Field(default=32, ge=4, le=256, description="Mesh phases sampled per mesh period.")
-    deflection_degree: int = Field(default=6, ge=0, le=12, description="Legendre degree in δ̄ (< deflection_points).")
-    twist_degree: int = Field(default=4, ge=0, le=12, description="Legendre degree in γ (< twist_points).")
-    harmonics: int = Field(default=8, ge=0, le=64, description="Fourier harmonics of the mesh frequency (< positions / 2).")
+    deflection_degree: int = Field(default=4, ge=0, le=12, description="Legendre degree in δ̄ (< deflection_points).")
+    twist_degree: int = Field(default=6, ge=0, le=12, description="Legendre degree in γ (< twist_points).")
+    harmonics: int = Field(default=12, ge=0, le=64, description="Fourier harmonics of the mesh frequency (< positions / 2).")
 
     @model_validator(mode="after")
     def _consistent(self) -> Self:

@@ -5,6 +5,7 @@ from typing import Literal, Self
 from pydantic import Field, model_validator
 
 from gearvib.schemas.common import ResultSchema, Schema
+from gearvib.schemas.mesh_surrogate_analysis import MeshModelChoice, SurrogateSettings
 
 MAX_POINTS = 1000
 """Cap on mesh frequencies per sweep: more is absurd for one job (split it into several)."""
@@ -155,6 +156,18 @@ class PairResponseOptions(_MeshModelOptions):
         description="Initial state of each band: the static solution (Section 3.3.1) or the "
         "linear steady state of Eq. (3.19).",
     )
+    mesh_model: MeshModelChoice = Field(
+        default="contact",
+        description="Mesh force of the nonlinear integration: 'contact' (the Chapter 2 contact lines, "
+        "exact state every step) or 'surrogate' (the fitted k_m, k_t, b̄, c̄ of Section 7.2.1, see "
+        "the mesh-surrogate analysis; faster, errors of a few %). The static cycle, K_m, the linear "
+        "solution and the detail histories always use the contact model.",
+    )
+    surrogate: SurrogateSettings = Field(
+        default_factory=SurrogateSettings,
+        description="Fitted ranges and basis of the surrogate (used when mesh_model is 'surrogate'); "
+        "the ranges should cover the deflections and twists the response reaches.",
+    )
 
     @model_validator(mode="after")
     def _range(self) -> Self:
@@ -260,3 +273,7 @@ class PairResponseResult(ResultSchema):
     stiffness: StiffnessKind
     integration: str = Field(description="Integrator and its error control.")
     unsteady_points: int = Field(description="Points that did not reach steady state.")
+    mesh_model: MeshModelChoice = Field(default="contact", description="Mesh force of the nonlinear integration.")
+    surrogate_fit_rms_relative_error: dict[str, float] | None = Field(
+        default=None, description="RMS relative fit error per fitted quantity when mesh_model is 'surrogate'."
+    )

@@ -56,6 +56,9 @@ class ResponseSetup:
     lengths: np.ndarray
     modes: list[PairMode]
     free_projector: np.ndarray
+    kernel: Any
+    kernel_args: tuple[Any, ...]
+    """Mesh force of the nonlinear integration: ``kernel(*kernel_args, q, position)``."""
 
 
 def prepare_response(
@@ -63,12 +66,17 @@ def prepare_response(
     stiffness: Stiffness = "secant",
     damping_ratio: float = 0.02,
     include_speed_terms: bool = False,
+    force_kernel: tuple[Any, tuple[Any, ...]] | None = None,
     **integration: Any,
 ) -> ResponseSetup:
     """Damping from (K_m + B, M); the integrator step from the highest natural frequency.
 
+    ``force_kernel`` (kernel, kernel_args) replaces the contact model in the nonlinear
+    integration only (e.g. the fitted surrogate of :mod:`surrogate_force`); the static cycle,
+    K_m, the linear solution and the detail histories stay on the contact model.
     ``integration`` are :class:`IntegrationSettings` fields (steps_per_period, tolerance, ...).
     """
+    kernel, kernel_args = force_kernel or (system.kernel, system.mesh.kernel_args)
     mesh_matrix = system.cycle.mean_stiffness(stiffness)
     total = mesh_matrix + system.bearings
     highest = max(
@@ -86,6 +94,8 @@ def prepare_response(
         lengths=lengths,
         modes=modes_of_matrix(system, mesh_matrix),
         free_projector=free_motion_projector(system),
+        kernel=kernel,
+        kernel_args=kernel_args,
     )
 
 
@@ -189,8 +199,8 @@ def _loaded(setup: ResponseSetup, mesh_frequency_Hz: float) -> LoadedSystem:
     system = setup.system
     speed_damping, speed_stiffness = _speed_matrices(setup, mesh_frequency_Hz)
     return LoadedSystem(
-        kernel=system.kernel,
-        kernel_args=system.mesh.kernel_args,
+        kernel=setup.kernel,
+        kernel_args=setup.kernel_args,
         inv_mass=1 / np.diag(system.mass),
         damping=setup.damping + speed_damping,
         stiffness=system.bearings + speed_stiffness,

@@ -24,6 +24,8 @@ import numpy as np
 from numba import njit
 from scipy.optimize import brentq
 
+from gearvib.schemas.gear_pair import GearPairDesign
+from gearvib.schemas.mesh_surrogate_analysis import SurrogateSettings
 from gearvib.solver.equivalent_stiffness import THETA_G, THETA_P, MeshFrame, deflection_rows
 from gearvib.solver.mesh_force import PairMesh
 from gearvib.solver.mesh_surrogate import (
@@ -31,6 +33,7 @@ from gearvib.solver.mesh_surrogate import (
     FITTED,
     SurrogateFit,
     approach_for_deflection,
+    fit_surrogate,
     state_at,
 )
 
@@ -270,3 +273,9 @@ def validate_surrogate(mesh: PairMesh, fast: SurrogateMesh, states: int, seed: i
         twist_moment_rms_error=moment_rms,
         twist_moment_max_error=moment_max,
     )
+
+
+def surrogate_mesh(design: GearPairDesign, settings: SurrogateSettings, segments_per_line: int = 40) -> SurrogateMesh:
+    """Fit ``settings`` on the Eq. (2.30) contact model of ``design`` and wrap it as a fast mesh."""
+    mesh = PairMesh.from_design(design, segments_per_line=segments_per_line)
+    return SurrogateMesh.from_mesh(fit_surrogate(mesh, settings), mesh)
