@@ -1,0 +1,207 @@
+"""Options and results of the ``planetary-response`` analysis (Sections 7.2.3–7.2.4, Chapter 6).
+
+Steady-state response of the Chapter 5 planetary model to phased transmission-error excitation,
+harmonic by harmonic of the mesh frequency (see :mod:`gearvib.solver.planetary_response`).
+Amplitudes are single-sided: a harmonic x(t) = Re(X e^{jpωt}) has amplitude |X|. Loads are the
+dynamic generalized forces on a central member, moments about its mass centre, basis {E}.
+"""
+
+from typing import Literal, Self
+
+from pydantic import Field, model_validator
+
+from gearvib.schemas.common import ResultSchema, Schema
+from gearvib.schemas.phasing_analysis import Category, MemberVanishing
+
+MAX_MESH_FREQUENCIES = 5000
+MAX_HARMONICS = 20
+MAX_FREQUENCY_HARMONICS = 20_000
+"""Cap on mesh frequencies × harmonics in one job: the result holds about 60 numbers per pair,
+so 20 000 pairs is about a million numbers (tens of MB of JSON). Split larger studies."""
+Member = Literal["sun", "ring", "carrier"]
+ResponseModeType = Literal[
+    "rotational-axial", "translational-tilting", "planet", "unclassified", "rigid-body"
+]
+
+
+class PlanetaryResponseOptions(Schema):
+    """Mesh-frequency grid, harmonics, damping and excitation."""
+
+    mesh_frequency_start_Hz: float = Field(
+        default=500.0, gt=0, description="Lowest mesh frequency of the sweep, Hz."
+    )
+    mesh_frequency_stop_Hz: float = Field(
+        default=12_000.0, gt=0, le=1e6, description="Highest mesh frequency of the sweep, Hz."
+    )
+    mesh_frequency_points: int = Field(
+        default=200, ge=3, le=MAX_MESH_FREQUENCIES, description="Mesh frequencies in the sweep."
+    )
+    spacing: Literal["linear", "log"] = Field(
+        default="linear", description="Grid spacing of the mesh frequencies."
+    )
+    harmonics: int = Field(
+        default=4, ge=1, le=MAX_HARMONICS, description="P: mesh-frequency harmonics 1 … P."
+    )
+    damping_ratio: float = Field(
+        default=0.02, gt=0, lt=1, description="Modal damping ratio ζ, the same in every mode."
+    )
+    sun_torque_Nm: float = Field(
+        default=100.0,
+        gt=0,
+        description="Sun torque setting the mean mesh load of the default excitation, N·m.",
+    )
+    samples_per_mesh_cycle: int = Field(
+        default=1024, ge=64, le=65536, description="Samples of the default waveform per cycle."
+    )
+    sun_planet_transmission_error_um: list[float] | None = Field(
+        default=None,
+        min_length=4,
+        max_length=65536,
+        description=(
+            "User static transmission error of one sun-planet mesh over a mesh cycle, equal time "
+            "steps, along the mesh deflection δ of Eq. (5.11), µm (default: contact-line model)."
+        ),
+    )
+    ring_planet_transmission_error_um: list[float] | None = Field(
+        default=None,
+        min_length=4,
+        max_length=65536,
+        description="The same for one ring-planet mesh, along δ of Eq. (5.12), µm.",
+    )
+    points_per_chunk: int = Field(
+        default=50, ge=1, le=MAX_MESH_FREQUENCIES, description="Mesh frequencies per chunk."
+    )
+
+    @model_validator(mode="after")
+    def _grid(self) -> Self:
+        if self.mesh_frequency_stop_Hz <= self.mesh_frequency_start_Hz:
+            raise ValueError("mesh_frequency_stop_Hz must exceed mesh_frequency_start_Hz")
+        pairs = self.mesh_frequency_points * self.harmonics
+        if pairs > MAX_FREQUENCY_HARMONICS:
+            raise ValueError(
+                f"mesh_frequency_points × harmonics = {pairs} exceeds the cap of "
+                f"{MAX_FREQUENCY_HARMONICS}"
+            )
+        return self
+
+
+class LoadSpectrum(ResultSchema):
+    """Net load amplitudes on a member, one value per mesh frequency."""
+
+    radial_force_N: list[float] = Field(description="√(|F_x|² + |F_y|²), N.")
+    tilting_moment_Nm: list[float] = Field(description="√(|M_φ|² + |M_θ|²), N·m.")
+    axial_thrust_N: list[float] = Field(description="|F_z|, N.")
+    torque_Nm: list[float] = Field(description="|M_β| about the gear axis, N·m.")
+
+
+class MotionSpectrum(ResultSchema):
+    """Motion amplitudes of a central member, one value per mesh frequency."""
+
+    tilt_rad: list[float] = Field(description="√(|φ|² + |θ|²), rad.")
+    rotation_rad: list[float] = Field(description="|β|, rad.")
+    translation_m: list[float] = Field(description="√(|x|² + |y|²), m.")
+    axial_m: list[float] = Field(description="|z|, m.")
+
+
+class MemberResponse(ResultSchema):
+    """Motion and dynamic net loads of one central member."""
+
+    motion: MotionSpectrum
+    bearing_loads: LoadSpectrum = Field(description="Sum over the member's ground bearings.")
+    planet_loads: LoadSpectrum = Field(
+        description="Sum over the links to the planets (meshes; planet bearings for the carrier)."
+    )
+
+
+class ResponsePeak(ResultSchema):
+    """A local maximum of the M-norm response √(Qᴴ M Q) of one harmonic."""
+
+    mesh_frequency_Hz: float
+    response_frequency_Hz: float = Field(description="p × mesh frequency, Hz.")
+    mode_index: int | None = Field(description="Nearest mode of an excitable type (0-based).")
+    mode_frequency_Hz: float | None = Field(description="Its natural frequency, Hz.")
+    mode_type: ResponseModeType | None
+    mesh_frequency_offset_Hz: float | None = Field(
+        description="Peak mesh frequency − mode frequency / p, Hz."
+    )
+
+
+class RuleCheck(ResultSchema):
+    """The Chapter 6 rules under dynamic conditions, at one harmonic.
+
+    Relative levels: a load group's amplitude over Σ_i of planet i's own planet-load amplitude
+    on the member (1: all planets add up; 0: they cancel), bearing and planet loads alike.
+    """
+
+    vanishing: dict[Member, MemberVanishing] = Field(description="What Tables 6.1/6.2 cancel.")
+    max_cancelled_relative: float = Field(
+        description="Largest relative level of a load the rules cancel, over all frequencies."
+    )
+    min_surviving_relative: float | None = Field(
+        description="Smallest relative level of a load the rules leave (loads the set transmits "
+        "at all: maximum above 1e-6), over all frequencies; null if none survives."
+    )
+    max_cancellation_ratio: float = Field(
+        description="Over frequencies: largest cancelled level over the largest surviving level "
+        "at that frequency (over 1, full addition, where nothing survives)."
+    )
+    agrees: bool = Field(description="max_cancellation_ratio < 1e-9.")
+
+
+class HarmonicResponse(ResultSchema):
+    """Response at harmonic p of the mesh frequency."""
+
+    harmonic: int
+    k: int = Field(description="mod(pZ_s, N) (equal spacing) or pZ_s, Eqs. (6.10)-(6.11).")
+    category: Category
+    excitable_mode_types: list[ResponseModeType] = Field(
+        description="Mode types the Chapter 6 rules say this harmonic excites."
+    )
+    responding_mode_types: list[ResponseModeType] = Field(
+        description="Mode types whose participation share exceeds 1e-12 at some frequency."
+    )
+    members: dict[Member, MemberResponse]
+    modal_participation: dict[str, list[float]] = Field(
+        description="√(Σ|η_r|²) over the modes of each type, η = Φᵀ M Q, kg^½·m, per frequency."
+    )
+    participation_share: dict[str, list[float]] = Field(
+        description="Σ|η_r|² of each type over Σ|η_r|² of all modes, per frequency."
+    )
+    peaks: list[ResponsePeak]
+    rule_check: RuleCheck
+
+
+class MeshExcitationInfo(ResultSchema):
+    """Where a mesh's transmission error came from and its size."""
+
+    source: Literal["contact-line model", "user"]
+    samples: int
+    peak_to_peak_um: float
+    harmonic_amplitudes_um: list[float] = Field(description="|E_p|, p = 1 … P, µm.")
+    profile_contact_ratio: float | None = None
+    overlap_ratio: float | None = None
+    mean_normal_force_N: float | None = None
+
+
+class ResponseMode(ResultSchema):
+    """A natural mode of the set (planetary-modes classification)."""
+
+    index: int
+    frequency_Hz: float
+    type: ResponseModeType
+
+
+class PlanetaryResponseResult(ResultSchema):
+    """Harmonic-by-harmonic steady-state response over the mesh-frequency sweep."""
+
+    mesh_frequencies_Hz: list[float]
+    damping_ratio: float
+    harmonics: list[HarmonicResponse]
+    rms: dict[Member, MemberResponse] = Field(
+        description="RMS over harmonics 1 … P: √(Σ_p |X_p|²/2), per frequency."
+    )
+    modes: list[ResponseMode]
+    sun_planet_excitation: MeshExcitationInfo
+    ring_planet_excitation: MeshExcitationInfo
+    rules_hold: bool = Field(description="Every harmonic's rule_check agrees.")
+    warnings: list[str]
