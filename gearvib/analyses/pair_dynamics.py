@@ -202,7 +202,7 @@ def run_response_chunk(design: GearPairDesign, options: PairResponseOptions, chu
         for index, f in enumerate(frequencies):
             points.append(linear_point(setup, float(f)).__dict__)
             progress((index + 1) / frequencies.size, f"linear {f:.1f} Hz")
-        return {"points": points, "details": [], "modes": _summary(setup), "surrogate_fit": fit}
+        return {"points": points, "details": [], "modes": _summary(setup)}
     start, stop, sweep = chunk["start"], chunk["stop"], chunk["sweep"]
     details = _detail_indices(frequencies, options)
     if sweep == "up":
@@ -216,7 +216,7 @@ def run_response_chunk(design: GearPairDesign, options: PairResponseOptions, chu
     band, detail = sweep_band(
         setup, [float(frequencies[i]) for i in order], sweep, warm_up, wanted, options.start, progress
     )
-    return {"points": [p.__dict__ for p in band], "details": detail, "modes": _summary(setup)}
+    return {"points": [p.__dict__ for p in band], "details": detail, "modes": _summary(setup), "surrogate_fit": fit}
 
 
 def _summary(setup: Any) -> JSONDict:
