@@ -59,7 +59,7 @@ def assemble_surrogate(design: GearPairDesign, options: MeshSurrogateOptions, re
     """Fit, then validate the fast mesh at random off-grid states."""
     grid = surrogate_grid(options)
     parts = [{k: np.asarray(v) for k, v in r.items() if k != "index"} for r in sorted(results, key=lambda r: r["index"])]
-    fit = fit_samples(merge_samples(parts), grid.basis)
+    fit = fit_samples(merge_samples(parts), grid)
     mesh = _mesh(design, options)
     check = validate_surrogate(mesh, SurrogateMesh.from_mesh(fit, mesh), options.validation_states)
     basis = fit.basis

@@ -145,20 +145,30 @@ def surrogate_samples(
     return {name: np.array(values) for name, values in rows.items()}
 
 
-def fit_samples(samples: dict[str, np.ndarray], basis: SurrogateBasis) -> SurrogateFit:
-    """Least-squares coefficients and fit errors (relative to each quantity's RMS)."""
-    matrix = basis.matrix(samples["deflection_m"], samples["twist_rad"], samples["phase"])
+def fit_samples(samples: dict[str, np.ndarray], grid: "SurrogateGrid") -> SurrogateFit:
+    """Least-squares coefficients and fit errors (relative to each quantity's RMS).
+
+    The samples lie on the tensor grid twists × phases × deflections (that order, as
+    :func:`surrogate_samples` per twist yields them), so the design matrix is a Kronecker product
+    and its least-squares solution the product of the three 1-D pseudo-inverses.
+    """
+    basis = grid.basis
+    p_d = legendre.legvander(scaled(grid.deflections_m, basis.deflection_range_m), basis.deflection_degree)
+    p_g = legendre.legvander(scaled(grid.twists_rad, basis.twist_range_rad), basis.twist_degree)
+    fourier = basis.matrix(np.zeros_like(grid.phases), np.zeros_like(grid.phases), grid.phases)[:, : basis.shape[2]]
+    inverses = [np.linalg.pinv(m) for m in (p_g, fourier, p_d)]
+    shape = (grid.twists_rad.size, grid.phases.size, grid.deflections_m.size)
     coefficients, rms_value, rms_error, max_error = {}, {}, {}, {}
     for name in FITTED:
-        target = samples[name]
-        c = np.linalg.lstsq(matrix, target, rcond=None)[0]
+        target = np.asarray(samples[name], float).reshape(shape)
+        c = np.einsum("gt,fp,ad,tpd->agf", *inverses, target, optimize=True)
+        error = np.einsum("tg,pf,da,agf->tpd", p_g, fourier, p_d, c, optimize=True) - target
         scale = max(float(np.sqrt(np.mean(target**2))), 1e-300)
-        error = matrix @ c - target
-        coefficients[name] = c.reshape(basis.shape)
+        coefficients[name] = c
         rms_value[name] = scale
         rms_error[name] = float(np.sqrt(np.mean(error**2)) / scale)
         max_error[name] = float(np.abs(error).max() / scale)
-    return SurrogateFit(basis, coefficients, rms_value, rms_error, max_error, samples=int(matrix.shape[0]))
+    return SurrogateFit(basis, coefficients, rms_value, rms_error, max_error, samples=int(np.prod(shape)))
 
 
 def lobatto_nodes(lo: float, hi: float, count: int) -> np.ndarray:
@@ -201,4 +211,4 @@ def fit_surrogate(mesh: PairMesh, settings: SurrogateSettings) -> SurrogateFit:
     """Sample the grid of ``settings`` on ``mesh`` and fit."""
     grid = surrogate_grid(settings)
     parts = [surrogate_samples(mesh, grid.deflections_m, float(t), grid.phases) for t in grid.twists_rad]
-    return fit_samples(merge_samples(parts), grid.basis)
+    return fit_samples(merge_samples(parts), grid)
