@@ -128,6 +128,10 @@ def test_twist_response_view(dashboard) -> None:
     assert (traces["linear 2-DOF"]["color"], traces["linear 2-DOF"]["dash"]) == ("#555555", "dash")
     assert sorted(drawn(traces["stable"]["y"])) == sorted(p["twist_amplitude_deg"] for p in curve if p["stable"])
     assert sorted(drawn(traces["unstable"]["x"])) == sorted(p["mesh_frequency_Hz"] for p in unstable)
+    # Continuous curves: the stable lower and upper branches are not joined across the fold.
+    y = traces["stable"]["y"]
+    steps = [abs(b - a) for a, b in zip(y, y[1:]) if not (math.isnan(a) or math.isnan(b))]
+    assert max(steps) < 0.1 * result["peak_twist_amplitude_deg"]
     branch0 = sorted((p for p in curve if p["branch"] == 0), key=lambda p: p["mesh_frequency_Hz"])
     assert traces["linear 2-DOF"]["y"] == [p["linear_twist_amplitude_deg"] for p in branch0] and len(branch0) == 60
     backbone = [p for p in result["backbone"] if p["frequency_Hz"] is not None]

@@ -7,40 +7,73 @@ import { warningsPanel } from "./warnings.js";
 
 const STIFFNESSES = ["k_pt", "k_gt", "k_ct"];
 
-/** One trace per stability verdict: each branch sorted by frequency, NaN gaps between runs. */
-function branchTrace(curve, stable) {
+/** The fixed points joined into continuous curves. ``branch`` only ranks the amplitudes at one
+ * frequency, so where the number of coexisting solutions changes (at a fold) each point of the
+ * smaller set continues the curve of nearest amplitude, and the others end or begin there. */
+export function continuousCurves(curve) {
+  const byFrequency = new Map();
+  for (const point of curve) {
+    if (!byFrequency.has(point.mesh_frequency_Hz)) byFrequency.set(point.mesh_frequency_Hz, []);
+    byFrequency.get(point.mesh_frequency_Hz).push(point);
+  }
+  const curves = [];
+  let open = [];
+  for (const frequency of [...byFrequency.keys()].sort((a, b) => a - b)) {
+    const points = byFrequency.get(frequency).sort((a, b) => a.twist_amplitude_deg - b.twist_amplitude_deg);
+    const next = new Array(points.length).fill(null);
+    if (points.length === open.length) points.forEach((_, i) => { next[i] = open[i]; });
+    else {
+      const [few, many] = points.length < open.length ? [points, open.map((c) => c.at(-1))] : [open.map((c) => c.at(-1)), points];
+      const taken = new Set();
+      few.forEach((point, i) => {
+        let best = -1;
+        many.forEach((other, j) => {
+          if (!taken.has(j) && (best < 0 || Math.abs(other.twist_amplitude_deg - point.twist_amplitude_deg) < Math.abs(many[best].twist_amplitude_deg - point.twist_amplitude_deg))) best = j;
+        });
+        taken.add(best);
+        if (points.length < open.length) next[i] = open[best];
+        else next[best] = open[i];
+      });
+    }
+    open = points.map((point, i) => {
+      const path = next[i] ?? [];
+      if (!next[i]) curves.push(path);
+      path.push(point);
+      return path;
+    });
+  }
+  return curves;
+}
+
+/** The points of one stability verdict along the continuous curves, NaN between runs. */
+function stabilityTrace(curves, stable) {
   const x = [];
   const y = [];
-  const branches = [...new Set(curve.map((p) => p.branch))].sort((a, b) => a - b);
-  for (const branch of branches) {
-    const points = curve.filter((p) => p.branch === branch).sort((a, b) => a.mesh_frequency_Hz - b.mesh_frequency_Hz);
-    let open = false;
-    for (const point of points) {
+  for (const path of curves) {
+    let run = false;
+    for (const point of path) {
       if (point.stable === stable) {
+        if (!run && x.length) {
+          x.push(NaN);
+          y.push(NaN);
+        }
         x.push(point.mesh_frequency_Hz);
         y.push(point.twist_amplitude_deg);
-        open = true;
-      } else if (open) {
-        x.push(NaN);
-        y.push(NaN);
-        open = false;
-      }
-    }
-    if (open) {
-      x.push(NaN);
-      y.push(NaN);
+        run = true;
+      } else run = false;
     }
   }
-  return { x: x.slice(0, x.length - 1), y: y.slice(0, y.length - 1) };
+  return { x, y };
 }
 
 function responsePanel(result) {
   const curve = result.curve;
   const linear = curve.filter((p) => p.branch === 0).sort((a, b) => a.mesh_frequency_Hz - b.mesh_frequency_Hz);
   const backbone = (result.backbone ?? []).filter((p) => typeof p.frequency_Hz === "number");
+  const curves = continuousCurves(curve);
   const data = [
-    { type: "scatter", mode: "lines", name: "stable", ...branchTrace(curve, true), line: { color: COLORS.stable, width: 2.5 } },
-    { type: "scatter", mode: "lines", name: "unstable", ...branchTrace(curve, false), line: { color: COLORS.unstable, dash: "dot", width: 2 } },
+    { type: "scatter", mode: "lines", name: "stable", ...stabilityTrace(curves, true), line: { color: COLORS.stable, width: 2.5 } },
+    { type: "scatter", mode: "lines", name: "unstable", ...stabilityTrace(curves, false), line: { color: COLORS.unstable, dash: "dot", width: 2 } },
     { type: "scatter", mode: "lines", name: "linear 2-DOF", x: linear.map((p) => p.mesh_frequency_Hz), y: linear.map((p) => p.linear_twist_amplitude_deg), line: { color: COLORS.linear, dash: "dash", width: 1.5 } },
     { type: "scatter", mode: "lines", name: "backbone", x: backbone.map((p) => p.frequency_Hz), y: backbone.map((p) => p.twist_amplitude_deg), line: { color: "#000000", dash: "dashdot", width: 1 } },
   ];
