@@ -4,6 +4,7 @@ until the plots report they rendered and checks the plotted data against the API
 for the surrogate, against a Python evaluation of its Legendre × Fourier basis)."""
 
 import math
+from itertools import pairwise
 from math import radians
 from typing import Any
 
@@ -130,7 +131,7 @@ def test_twist_response_view(dashboard) -> None:
     assert sorted(drawn(traces["unstable"]["x"])) == sorted(p["mesh_frequency_Hz"] for p in unstable)
     # Continuous curves: the stable lower and upper branches are not joined across the fold.
     y = traces["stable"]["y"]
-    steps = [abs(b - a) for a, b in zip(y, y[1:]) if not (math.isnan(a) or math.isnan(b))]
+    steps = [abs(b - a) for a, b in pairwise(y) if not (math.isnan(a) or math.isnan(b))]
     assert max(steps) < 0.1 * result["peak_twist_amplitude_deg"]
     branch0 = sorted((p for p in curve if p["branch"] == 0), key=lambda p: p["mesh_frequency_Hz"])
     assert traces["linear 2-DOF"]["y"] == [p["linear_twist_amplitude_deg"] for p in branch0] and len(branch0) == 60
@@ -168,6 +169,9 @@ def test_planetary_response_view(dashboard) -> None:
         marks = [m for m in result["modes"] if m["type"] in harmonic["excitable_mode_types"] and frequencies[0] <= m["frequency_Hz"] / p <= frequencies[-1]]
         assert shape_count(page, f"motion-p{p}") == len(marks)
     assert shape_count(page, "motion-p2") > 0
+    titles = page.eval_on_selector_all("#result-view .panel h4", "hs => Object.fromEntries(hs.map(h => [h.closest('.panel').dataset.panel, h.textContent]))")
+    assert "do not move" in titles["motion-p1"] and "do not move" not in titles["motion-p2"]
+    assert shape_count(page, "loads-sun") == 1
     # Counter-phase p = 1 (k = 2 of N = 4): every net load on the sun cancels; in-phase p = 2
     # transmits torque and thrust. The bars show both, the cancelled ones at round-off.
     assert harmonics[0]["category"] == "counter-phase" and harmonics[1]["category"] == "in-phase"

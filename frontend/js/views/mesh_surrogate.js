@@ -42,6 +42,16 @@ export function meshAveraged(basis, coefficients, deflectionUm, twistDeg) {
   return sum / count;
 }
 
+const NAMES = {
+  k_m_N_per_m: "k_m [N/m]",
+  k_t_Nm_per_rad: "k_t [N·m/rad]",
+  b_bar_m: "b̄ [m]",
+  c_bar_m: "c̄ [m]",
+  mean_separation_m: "h̄, mean separation [m]",
+  modification_moment_Nm: "M_h, modification moment [N·m]",
+};
+const nameOf = (name) => NAMES[name] ?? labelOf(name);
+
 const SHOWN = {
   k_m_N_per_m: { label: "mesh stiffness k_m [N/µm]", scale: 1e-6 },
   k_t_Nm_per_rad: { label: "twist stiffness k_t [N·m/rad]", scale: 1 },
@@ -60,10 +70,10 @@ function errorPanel(quantities) {
     id: "errors",
     title: "Fit errors (on the sampling grid) and validation errors (random off-grid states vs the contact model), relative to each quantity's RMS",
     data: ERRORS.map(([key, name, color, shape]) => ({
-      type: "bar", name, x: quantities.map((q) => labelOf(q.name)), y: quantities.map((q) => q[key]),
+      type: "bar", name, x: quantities.map((q) => nameOf(q.name)), y: quantities.map((q) => q[key]),
       marker: { color, pattern: { shape } },
     })),
-    layout: { barmode: "group", xaxis: axis("fitted quantity"), yaxis: axis("relative error [–]", { type: "log" }) },
+    layout: { barmode: "group", xaxis: axis("fitted quantity"), yaxis: axis("relative error [–]", { type: "log", dtick: "D2" }) },
   };
 }
 
@@ -110,14 +120,14 @@ export function panels(result) {
     {
       type: "table", id: "quantities", title: `Fitted quantities (${result.samples ?? "?"} exact contact states; degree ${basis.deflection_degree} in δ̄, ${basis.twist_degree} in γ, ${basis.harmonics} mesh harmonics)`,
       columns: [{ key: "name", label: "Quantity" }, { key: "rms_value", label: "RMS value (SI)" }, ...ERRORS.map(([key, label]) => ({ key, label: `${label} error` }))],
-      rows: quantities.map((q) => ({ ...q, name: labelOf(q.name) })),
+      rows: quantities.map((q) => ({ ...q, name: nameOf(q.name) })),
     },
     scalarTable("validation", "Fast mesh vs the full contact model (random off-grid states)", result.validation),
   ];
   for (const [name, shown] of Object.entries(SHOWN)) {
     const quantity = quantities.find((q) => q.name === name);
     if (!quantity) {
-      out.push(missing(`surrogate-${name}`, labelOf(name), `the result has no fitted “${name}”`));
+      out.push(missing(`surrogate-${name}`, nameOf(name), `the result has no fitted “${name}”`));
       continue;
     }
     out.push(versusTwist(basis, quantity, shown), overCycle(basis, quantity, shown));

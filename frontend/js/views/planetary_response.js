@@ -21,6 +21,8 @@ const LOADS = [
   ["torque_Nm", "torque [N·m]"],
 ];
 const MOTION_PLOTS = 8;
+/** Levels below this fraction of the largest are cancellation (the rule check's threshold). */
+const ROUND_OFF = 1e-9;
 /** Bars below this fraction of the largest bar of their plot are drawn at it (exact zeros). */
 const FLOOR = 1e-18;
 
@@ -51,10 +53,13 @@ function motionPanel(result, harmonic) {
       });
     }
   }
+  const largest = Math.max(...data.flatMap((t) => t.y), 0);
+  const overall = Math.max(...result.harmonics.flatMap((h) => MEMBERS.flatMap((m) => MOTIONS.flatMap(([key]) => h.members?.[m]?.motion?.[key] ?? []))), 0) * 1e6;
+  const still = largest <= ROUND_OFF * overall ? " — every curve at round-off: the central members do not move at this harmonic" : "";
   return {
     type: "plot",
     id: `motion-p${harmonic.harmonic}`,
-    title: `Central-member response at ${tag(harmonic)}; excites ${harmonic.excitable_mode_types.join(", ") || "no modes"}; dotted: natural frequency / p of those modes (${marks.length} in range)`,
+    title: `Central-member response at ${tag(harmonic)}; excites ${harmonic.excitable_mode_types.join(", ") || "no modes"}; dotted: natural frequency / p of those modes (${marks.length} in range)${still}`,
     data,
     layout: {
       xaxis: axis("mesh frequency [Hz]"),
@@ -88,9 +93,15 @@ function loadPanel(result, member) {
   return {
     type: "plot",
     id: `loads-${member}`,
-    title: `Dynamic net loads on the ${member}, largest over the sweep, per harmonic (round-off level: cancelled by the phasing rules; exact zeros at ${FLOOR} of the largest)`,
+    title: `Dynamic net loads on the ${member}, largest over the sweep, per harmonic (below the dotted line, ${ROUND_OFF} of the largest: cancelled, round-off; exact zeros drawn at ${FLOOR} of the largest)`,
     data,
-    layout: { barmode: "group", xaxis: axis("mesh harmonic"), yaxis: axis("load amplitude [N or N·m]", { type: "log", exponentformat: "power" }), legend: { orientation: "h", y: -0.2, font: { size: 10 } } },
+    layout: {
+      barmode: "group",
+      xaxis: axis("mesh harmonic"),
+      yaxis: axis("load amplitude [N or N·m]", { type: "log", exponentformat: "power" }),
+      legend: { orientation: "h", y: -0.2, font: { size: 10 } },
+      shapes: [{ type: "line", xref: "paper", yref: "y", x0: 0, x1: 1, y0: ROUND_OFF * top, y1: ROUND_OFF * top, line: { color: COLORS.linear, dash: "dot", width: 1 } }],
+    },
   };
 }
 
