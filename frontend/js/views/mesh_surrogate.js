@@ -43,14 +43,15 @@ export function meshAveraged(basis, coefficients, deflectionUm, twistDeg) {
 }
 
 const NAMES = {
-  k_m_N_per_m: "k_m [N/m]",
-  k_t_Nm_per_rad: "k_t [N·m/rad]",
-  b_bar_m: "b̄ [m]",
-  c_bar_m: "c̄ [m]",
-  mean_separation_m: "h̄, mean separation [m]",
-  modification_moment_Nm: "M_h, modification moment [N·m]",
+  k_m_N_per_m: ["k_m", "k_m [N/m]"],
+  k_t_Nm_per_rad: ["k_t", "k_t [N·m/rad]"],
+  b_bar_m: ["b̄", "b̄ [m]"],
+  c_bar_m: ["c̄", "c̄ [m]"],
+  mean_separation_m: ["h̄", "h̄, mean separation [m]"],
+  modification_moment_Nm: ["M_h", "M_h, modification moment [N·m]"],
 };
-const nameOf = (name) => NAMES[name] ?? labelOf(name);
+const nameOf = (name, short = false) => NAMES[name]?.[short ? 0 : 1] ?? labelOf(name);
+const ERROR_TICKS = [1e-5, 1e-4, 1e-3, 2e-3, 5e-3, 1e-2, 2e-2, 5e-2, 0.1, 0.2, 0.5, 1, 2, 5];
 
 const SHOWN = {
   k_m_N_per_m: { label: "mesh stiffness k_m [N/µm]", scale: 1e-6 },
@@ -70,10 +71,10 @@ function errorPanel(quantities) {
     id: "errors",
     title: "Fit errors (on the sampling grid) and validation errors (random off-grid states vs the contact model), relative to each quantity's RMS",
     data: ERRORS.map(([key, name, color, shape]) => ({
-      type: "bar", name, x: quantities.map((q) => nameOf(q.name)), y: quantities.map((q) => q[key]),
+      type: "bar", name, x: quantities.map((q) => nameOf(q.name, true)), y: quantities.map((q) => q[key]),
       marker: { color, pattern: { shape } },
     })),
-    layout: { barmode: "group", xaxis: axis("fitted quantity"), yaxis: axis("relative error [–]", { type: "log", dtick: "D2" }) },
+    layout: { barmode: "group", xaxis: axis("fitted quantity"), yaxis: axis("relative error [%]", { type: "log", tickvals: ERROR_TICKS, tickformat: ".1~%" }) },
   };
 }
 
