@@ -89,7 +89,7 @@ function responsePanel(result) {
   return {
     type: "plot",
     id: "twist-amplitude",
-    title: `Twist amplitude vs mesh frequency (${result.stiffness} stiffness, ${result.excitation} excitation, ζ = ${result.damping_ratio})${shapes.length ? "; shaded: three coexisting branches" : ""}`,
+    title: `Twist amplitude vs mesh frequency (${result.stiffness} stiffness, ${result.excitation} excitation, ζ = ${result.damping_ratio})${shapes.length ? "; shaded: three coexisting branches" : ""}${curve.every((p) => p.stable) ? "; every solution in this range is stable" : ""}`,
     tall: true,
     data,
     layout: {
