@@ -145,7 +145,7 @@ class RuleCheck(ResultSchema):
         description="Over frequencies: largest cancelled level over the largest surviving level "
         "at that frequency (over 1, full addition, where nothing survives)."
     )
-    agrees: bool = Field(description="max_cancellation_ratio < 1e-9.")
+    agrees: bool = Field(description="max_cancellation_ratio < 1e-8 (round-off floor).")
 
 
 class HarmonicResponse(ResultSchema):
