@@ -15,7 +15,11 @@ from numba import njit
 
 from gearvib.schemas.gear_pair import GearPairDesign
 from gearvib.solver.mesh_cycle import run_mesh_cycle
-from gearvib.solver.mesh_force import PairMesh, generalized_force_kernel, reference_generalized_force
+from gearvib.solver.mesh_force import (
+    PairMesh,
+    generalized_force_kernel,
+    reference_generalized_force,
+)
 from gearvib.solver.pair_bearings import bearing_matrix
 from gearvib.solver.static_solution import solve_static
 

@@ -42,6 +42,7 @@ def test_interference_and_low_contact_ratio_are_reported() -> None:
         "gear": design.gear.model_copy(update={"tip_diameter_mm": 97.0}),
     })
     location, message = meshing_violations(pair_geometry(stubby))[0]
+    assert location == ("pinion", "tip_diameter_mm")
     assert "contact ratio" in message
 
 
