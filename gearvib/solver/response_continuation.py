@@ -97,12 +97,17 @@ def _tangent(jac: np.ndarray, previous: np.ndarray) -> np.ndarray:
 def _newton(
     p: np.ndarray, y0: np.ndarray, scale: np.ndarray, order: int, printed: bool,
     constraint: np.ndarray, target: float, tol: float,
-) -> tuple[np.ndarray, bool, int]:
-    """Solve the equations and constraint·y = target from y0."""
+) -> tuple[np.ndarray, bool, int, np.ndarray]:
+    """Solve the equations and constraint·y = target from y0.
+
+    Also returns the Jacobian of the last iteration, taken within 1e-11 of the solution, which
+    the caller reuses for the tangent instead of differencing again.
+    """
     y = y0.copy()
     n = y.size
     m = np.empty((n, n))
     rhs = np.empty(n)
+    jac = np.zeros((n - 1, n))
     for iteration in range(1, 16):
         f, jac = _jacobian(p, y, scale, order, printed)
         m[: n - 1] = jac
@@ -110,15 +115,15 @@ def _newton(
         rhs[: n - 1] = -f
         rhs[n - 1] = target - np.dot(constraint, y)
         if abs(np.linalg.det(m)) < 1e-300:
-            return y, False, iteration
+            return y, False, iteration, jac
         dy = np.linalg.solve(m, rhs)
         y += dy
         if y[0] <= 0.0:
-            return y, False, iteration
+            return y, False, iteration, jac
         if math.sqrt(np.dot(dy, dy)) < 1e-11:
             f = _equations(p, y * scale, order, printed)
-            return y, np.sum(np.abs(f)) < tol, iteration
-    return y, False, 15
+            return y, np.sum(np.abs(f)) < tol, iteration, jac
+    return y, False, 15, jac
 
 
 @njit(cache=True)
@@ -183,10 +188,11 @@ def trace_branch(
     status = STATUS_MAX_POINTS
     while n < max_points:
         sc = scale[: y.size]
-        y_new, ok, iterations = _newton(p, y + h * t, sc, order, printed, t, np.dot(t, y + h * t), tol)
+        y_new, ok, iterations, jac = _newton(
+            p, y + h * t, sc, order, printed, t, np.dot(t, y + h * t), tol
+        )
         t_new = t
         if ok:
-            _, jac = _jacobian(p, y_new, sc, order, printed)
             t_new = _tangent(jac, t)
             distance = math.sqrt(np.dot(y_new - y, y_new - y))
             ok = (np.dot(t_new, t) > math.cos(0.25) and distance < 2.0 * h) or h <= 4.0 * h_min
