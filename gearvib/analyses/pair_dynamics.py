@@ -263,7 +263,7 @@ def response_surrogate(design: GearPairDesign, options: PairResponseOptions) -> 
     """The (per-process cached) fast mesh when ``mesh_model`` is 'surrogate', else None."""
     if options.mesh_model != "surrogate":
         return None
-    return _surrogate(design.model_dump_json(), options.surrogate.model_dump_json(), options.segments_per_line)
+    return _surrogate(design.model_dump_json(), (options.surrogate or SurrogateSettings()).model_dump_json(), options.segments_per_line)
 
 
 ANALYSES = [

@@ -163,10 +163,11 @@ class PairResponseOptions(_MeshModelOptions):
         "the mesh-surrogate analysis; faster, errors of a few %). The static cycle, K_m, the linear "
         "solution and the detail histories always use the contact model.",
     )
-    surrogate: SurrogateSettings = Field(
-        default_factory=SurrogateSettings,
-        description="Fitted ranges and basis of the surrogate (used when mesh_model is 'surrogate'); "
-        "the ranges should cover the deflections and twists the response reaches.",
+    surrogate: SurrogateSettings | None = Field(
+        default=None,
+        description="Fitted ranges and basis of the surrogate (used when mesh_model is 'surrogate'; "
+        "null: the SurrogateSettings defaults); the ranges should cover the deflections and "
+        "twists the response reaches.",
     )
 
     @model_validator(mode="after")
