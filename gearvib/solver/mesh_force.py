@@ -280,12 +280,16 @@ class PairMesh:
         s = self.segment_matrix(system, self.contact_weights(system, np.asarray(q, float)))
         return system.rows.T @ s @ system.rows
 
-    def tangent_stiffness(self, q: np.ndarray, position: float, step_m: float = 1e-7) -> np.ndarray:
+    def tangent_stiffness(self, q: np.ndarray, position: float, step_m: float = 1e-6) -> np.ndarray:
         """∂g/∂q by central differences with a mesh-deflection step ``step_m`` per DOF.
 
         Rotations are stepped by step_m / r_p (tilt, rotation) and step_m / (face half-width)
-        (twist). With Eq. (2.30) the force jumps when a segment leaves contact, so a finite step
-        also picks up those jumps; as the step goes to zero the result tends to Eq. (2.9).
+        (twist). With Eq. (2.30) the force jumps when a segment enters or leaves contact, so the
+        discretized force is piecewise linear with jumps; as the step goes to zero the result
+        tends to Eq. (2.9) of the current contact set, and at steps of about 0.1 µm it resolves
+        single-segment jumps. The default 1 µm spans several segment events and estimates the
+        tangent of the continuous contact model: for the Table 2.1/2.2 pair the tangent twist
+        mode is 530, 523 and 531 Hz at 0.3, 1 and 2 µm (ERRATA: about 520 Hz), 601 Hz at 0.1 µm.
         """
         q = np.asarray(q, float)
         half_face = 0.5 * (self.field.c_hi_m - self.field.c_lo_m)

@@ -31,6 +31,10 @@ def test_pair_modes_example_reproduces_the_chapter_3_modes() -> None:
     twist = result["twist_model"]
     assert abs(twist["twist_frequency_Hz"] - twist["full_model_twist_frequency_Hz"]) / 425 < 0.05
     assert result["frequencies_tangent_Hz"][5] > result["frequencies_secant_Hz"][5]
+    example = load_example("pair-modes--table2.1-modified-helical")
+    tangent = run_job_inline({**example, "options": {**example["options"], "stiffness": "tangent"}})
+    tangent_twist = next(m for m in tangent["modes"] if m["role"] == "mesh-twist")
+    assert abs(tangent_twist["frequency_Hz"] - 520) / 520 < 0.05, "ERRATA: tangent twist mode near 520 Hz"
 
 
 def _spur_without_axial_bearings() -> GearPairDesign:
