@@ -56,7 +56,11 @@ def search(space: dict, options: dict, pool: ProcessPoolExecutor | None) -> tupl
     )
     chunks = SEARCH.plan(design, opts)
     work = [(space, options, c) for c in chunks]
-    outputs = [_chunk(w) for w in work] if pool is None else list(pool.map(_chunk, work))
+    outputs = (
+        [_chunk(w) for w in work]
+        if pool is None
+        else list(pool.map(_chunk, work, chunksize=max(1, len(work) // 8)))
+    )
     result = SEARCH.assemble(design, opts, outputs)
     return time.perf_counter() - start, result.candidates, len(chunks)
 
@@ -85,7 +89,7 @@ def main() -> None:
     }
     cases = [
         ("Z_s 12-60, Z_r 40-200, N 3-8 (target < 10 s)", space, options),
-        ("Z_s 12-400, Z_r 40-1200, N 2-16", big, options | {"max_candidates_per_chunk": 100_000}),
+        ("Z_s 12-400, Z_r 40-1200, N 2-16", big, options),
     ]
     with ProcessPoolExecutor(2) as pool:
         list(

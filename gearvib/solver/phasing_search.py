@@ -12,7 +12,7 @@ central members over harmonics 1 … S, harmonic p weighted by 1/p. Everything i
 over the tooth counts of one block (one planet number and spacing, a range of sun teeth).
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Literal
 
 import numpy as np
@@ -29,6 +29,8 @@ RatioKind = Literal["sun-to-carrier", "ring-to-carrier", "sun-to-ring"]
 RankBy = Literal["suppression", "ratio-error"]
 IN_PLANE = ("radial_force", "tilting_moment")
 AXIAL = ("axial_thrust", "torque")
+
+SLICE_CANDIDATES = 20_000
 
 
 @dataclass(frozen=True)
@@ -146,7 +148,40 @@ def suppression_score(
 
 
 def search_block(block: Block, criteria: Criteria) -> BlockResult:
-    """Evaluate every candidate of ``block`` and keep its ``max_results`` best matches."""
+    """Evaluate every candidate of ``block`` and keep its ``max_results`` best matches.
+
+    The block is evaluated in sun-tooth slices of about ``SLICE_CANDIDATES`` candidates: the
+    arrays of a slice stay in cache, which makes one process faster and lets several
+    processes scale instead of contending for memory bandwidth.
+    """
+    per_sun = max(1, block.planet_teeth[1] - block.planet_teeth[0] + 1)
+    step = max(1, SLICE_CANDIDATES // per_sun)
+    first, last = block.sun_teeth
+    parts = [
+        _search_slice(replace(block, sun_teeth=(low, min(low + step - 1, last))), criteria)
+        for low in range(first, last + 1, step)
+    ]
+    return _merge(parts, criteria)
+
+
+def _merge(parts: list[BlockResult], criteria: Criteria) -> BlockResult:
+    columns = {
+        name: np.concatenate([getattr(part, name) for part in parts])
+        for name in ("sun_teeth", "ring_teeth", "planet_teeth", "gear_ratio", "ratio_error", "score")
+    }
+    order = rank_order(
+        columns["score"], columns["ratio_error"], columns["sun_teeth"], columns["ring_teeth"],
+        criteria.rank_by,
+    )[: criteria.max_results]
+    return BlockResult(
+        candidates=sum(part.candidates for part in parts),
+        assemblable=sum(part.assemblable for part in parts),
+        matches=sum(part.matches for part in parts),
+        **{name: values[order] for name, values in columns.items()},
+    )
+
+
+def _search_slice(block: Block, criteria: Criteria) -> BlockResult:
     sun, ring, planet = block.tooth_counts()
     candidates = sun.size
     ok = _assemblable(block, sun, ring)
