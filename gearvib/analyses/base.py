@@ -16,8 +16,6 @@ from typing import Any, Protocol
 
 from pydantic import BaseModel
 
-from gearvib.schemas.common import Schema
-
 JSONDict = dict[str, Any]
 
 
@@ -46,10 +44,6 @@ class Progress(Protocol):
 
 def no_progress(fraction: float, message: str = "") -> None:
     """A progress callback that ignores reports (for direct library calls)."""
-
-
-class NoOptions(Schema):
-    """Options of an analysis that takes none."""
 
 
 def single_chunk(design: Any, options: Any) -> list[JSONDict]:

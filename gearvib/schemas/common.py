@@ -1,12 +1,10 @@
 """Base model for every gearvib schema: strict keys, finite numbers, units in field names."""
 
-from typing import Annotated
-
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict
 
 
 class Schema(BaseModel):
-    """Every input and result schema: unknown keys and NaN/infinity are rejected."""
+    """Every input schema: unknown keys and NaN/infinity are rejected."""
 
     model_config = ConfigDict(extra="forbid", allow_inf_nan=False, populate_by_name=True)
 
@@ -16,6 +14,3 @@ class ResultSchema(BaseModel):
 
     model_config = ConfigDict(extra="forbid")
 
-
-PositiveFloat = Annotated[float, Field(gt=0)]
-NonNegativeFloat = Annotated[float, Field(ge=0)]
