@@ -15,7 +15,7 @@ const GROUPS = {
     ["Modifications", [[["pinion", "modifications"]], [["gear", "modifications"]]]],
     ["Bearings", [[["pinion", "bearings"]], [["gear", "bearings"]]]],
     ["Loads", [[[], { only: ["torque_Nm", "relative_twist_deg"] }]]],
-    ["Stiffness", [[[], { only: ["mesh_stiffness", "poisson_ratio"] }]]],
+    ["Stiffness", [[[], { only: ["mesh_stiffness"] }]]],
   ],
   planetary: [
     ["Gears", [

@@ -18,8 +18,3 @@ def _discover() -> dict[str, Analysis]:
 
 
 REGISTRY: dict[str, Analysis] = _discover()
-
-
-def get_analysis(name: str) -> Analysis:
-    """The registered analysis called ``name``; KeyError if there is none."""
-    return REGISTRY[name]

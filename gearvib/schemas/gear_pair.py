@@ -104,7 +104,6 @@ class GearPairDesign(Schema):
         default=0.0, ge=-1, le=1, description="Specified misalignment: relative twist γ = θp − θg, deg."
     )
     mesh_stiffness: MeshStiffness = Field(default_factory=Iso6336Stiffness)
-    poisson_ratio: float = Field(default=0.3, gt=0, lt=0.5)
 
     @model_validator(mode="after")
     def _one_pressure_angle(self) -> Self:

@@ -13,7 +13,7 @@ first line's mid-face point sits at b_start − (face span of b)/2.
 """
 
 from dataclasses import dataclass
-from math import cos, floor, hypot, sqrt, tan
+from math import cos, floor, sqrt, tan
 
 import numpy as np
 from numba import njit
@@ -181,8 +181,3 @@ def contact_lines(field: ContactField, geometry: PairGeometry, position: float) 
 def roll_angle_at_diameter(diameter_m: float, base_radius_m: float) -> float:
     """Involute roll angle (rad) at a diameter: √(r² − r_b²) / r_b."""
     return sqrt(max((diameter_m / 2) ** 2 - base_radius_m**2, 0.0)) / base_radius_m
-
-
-def diameter_at_roll_angle(roll_angle_rad: float, base_radius_m: float) -> float:
-    """Diameter (m) at an involute roll angle."""
-    return 2 * hypot(base_radius_m, roll_angle_rad * base_radius_m)

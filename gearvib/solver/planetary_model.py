@@ -202,15 +202,6 @@ def _inertias(planets: list[BodySI]) -> list[tuple[float, float, float]]:
     return [(b.mass, b.j_tilt, b.j_polar) for b in planets]
 
 
-def ring_center_distance_m(design: PlanetaryDesign) -> float:
-    """Ring-side centre distance (r_r − r_p) / cos Φ_rp, m."""
-    return (
-        (design.ring.base_radius_mm - design.planet.base_radius_mm)
-        * MM
-        / cos(radians(design.ring_planet_mesh.operating_pressure_angle_deg))
-    )
-
-
 def planet_center_in_frame(model: PlanetaryModel) -> tuple[float, float]:
     """Planet centre (P1, P2) in {E^i}, m."""
     r = model.planet_offset_m

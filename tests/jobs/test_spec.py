@@ -16,7 +16,7 @@ def test_example_parses_and_fills_defaults() -> None:
 
 def test_hash_ignores_key_order_and_spelled_out_defaults() -> None:
     document = load_example("geometry--table2.1-modified-helical")
-    explicit = {**document, "design": {**document["design"], "poisson_ratio": 0.3}}
+    explicit = {**document, "design": {**document["design"], "relative_twist_deg": 0.0}}
     reordered = dict(reversed(list(document.items())))
     digest = spec_hash(parse_spec(document))
     assert spec_hash(parse_spec(explicit)) == digest == spec_hash(parse_spec(reordered))
