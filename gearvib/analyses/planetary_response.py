@@ -31,7 +31,6 @@ from gearvib.solver.planetary_model import planetary_model
 from gearvib.solver.planetary_response import (
     CANCELLED_LEVEL,
     LOAD_GROUPS,
-    LOAD_SOURCES,
     MOTION_GROUPS,
     OFFERED_LEVEL,
     ResponseSystem,
@@ -41,10 +40,10 @@ from gearvib.solver.planetary_response import (
     force_harmonics,
     harmonic_response,
     load_groups,
+    member_levels,
     member_loads,
     modal_participation,
     motion_groups,
-    relative_levels,
     response_peaks,
     response_system,
     spring_excitation,
@@ -170,19 +169,7 @@ def run_chunk(
     norm = np.sqrt(np.einsum("fpn,n,fpn->fp", response.conj(), system.mass_diagonal, response).real)
     harmonics = []
     for row, harmonic in enumerate(rules.harmonics):
-        relative = np.stack(
-            [
-                np.stack(
-                    [
-                        relative_levels(getattr(m, s)[:, row], m.planet_scale[:, row])
-                        for s in LOAD_SOURCES
-                    ],
-                    axis=1,
-                )
-                for m in loads
-            ],
-            axis=1,
-        )
+        relative = member_levels(loads, row)
         vanishing = np.array(
             [[getattr(harmonic.vanishing[h], g) for g in LOAD_GROUPS] for h in MEMBERS]
         )

@@ -259,6 +259,20 @@ def relative_levels(loads: CArray, planet_scale: Array) -> Array:
     return np.divide(groups, scale, out=np.zeros_like(groups), where=scale > 0)
 
 
+def member_levels(loads: list[MemberLoads], row: int) -> Array:
+    """Relative load levels of every member at harmonic ``row``: (frequencies, members, sources, 4)."""
+    return np.stack(
+        [
+            np.stack(
+                [relative_levels(getattr(m, s)[:, row], m.planet_scale[:, row]) for s in LOAD_SOURCES],
+                axis=1,
+            )
+            for m in loads
+        ],
+        axis=1,
+    )
+
+
 def modal_participation(system: ResponseSystem, response: CArray) -> dict[str, Array]:
     """√(Σ|η_r|²) over the modes of each type present, η = Φᵀ M Q, (frequencies, P) each."""
     eta = response @ (system.classified.shapes * system.mass_diagonal[:, None])

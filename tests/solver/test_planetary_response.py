@@ -20,15 +20,14 @@ from gearvib.solver.planetary_mesh_waveform import ring_planet_geometry, sun_pla
 from gearvib.solver.planetary_model import planetary_model
 from gearvib.solver.planetary_response import (
     LOAD_GROUPS,
-    LOAD_SOURCES,
     cancellation_ratio,
     contact_transmission_error,
     excitation_harmonics,
     force_harmonics,
     harmonic_response,
+    member_levels,
     member_loads,
     modal_participation,
-    relative_levels,
     response_peaks,
     response_system,
     spring_excitation,
@@ -81,20 +80,7 @@ CASES = [(n, z) for n in (3, 4, 5, 6) for z in (29, 30, 31, 33)]
 
 
 def _relative(system: Any, response: np.ndarray, excitation: np.ndarray, row: int) -> np.ndarray:
-    loads = [member_loads(system, response, excitation, h) for h in range(3)]
-    return np.stack(
-        [
-            np.stack(
-                [
-                    relative_levels(getattr(m, s)[:, row], m.planet_scale[:, row])
-                    for s in LOAD_SOURCES
-                ],
-                axis=1,
-            )
-            for m in loads
-        ],
-        axis=1,
-    )
+    return member_levels([member_loads(system, response, excitation, h) for h in range(3)], row)
 
 
 def _vanishing(rules: PhasingRules, row: int) -> np.ndarray:
