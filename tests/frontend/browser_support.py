@@ -31,6 +31,24 @@ def wait_for_view(page: Any, job_id: str, timeout_ms: int = 120_000) -> None:
     assert page.evaluate("location.hash") == f"#job={job_id}"
 
 
+def run_view_with_plots(page: Any, example: str, options: dict[str, str], timeout_ms: int) -> tuple[str, list[dict[str, Any]]]:
+    """Run ``example`` through the UI and wait for its view; the job id and every drawn plot.
+
+    Every plot must have traces with data and axis titles (the scene's for 3-D plots).
+    """
+    job_id = run_through_ui(page, example, options)
+    wait_for_view(page, job_id, timeout_ms=timeout_ms)
+    plots = []
+    for plot_id in page.eval_on_selector_all("#result-view .plot", "ps => ps.map(p => p.dataset.plotId)"):
+        drawn = plot(page, plot_id)
+        assert drawn["traces"], plot_id
+        assert all((t["x"] and len(t["x"])) or (t["z"] and len(t["z"])) or (t["y"] and len(t["y"])) for t in drawn["traces"]), plot_id
+        titles = [drawn["scene"]["x"], drawn["scene"]["z"]] if drawn["scene"] else [drawn["xtitle"], drawn["ytitle"]]
+        assert all(titles), (plot_id, titles)
+        plots.append(drawn)
+    return job_id, plots
+
+
 def plot(page: Any, plot_id: str, root: str = "#result-view") -> dict[str, Any]:
     """Traces and axis titles Plotly drew in the plot ``plot_id`` (after data-rendered)."""
     selector = f"{root} .plot[data-plot-id='{plot_id}'][data-rendered=true]"

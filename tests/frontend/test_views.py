@@ -9,8 +9,7 @@ from frontend.browser_support import (
     canvas_not_blank,
     missing_panels,
     plot,
-    run_through_ui,
-    wait_for_view,
+    run_view_with_plots,
 )
 
 
@@ -216,18 +215,7 @@ CASES = [
 @pytest.mark.parametrize(("view", "example", "options", "check"), CASES, ids=[case[0] for case in CASES])
 def test_view(dashboard, view, example, options, check) -> None:
     page = dashboard.page
-    analyses = {a["name"] for a in httpx.get(f"{dashboard.url}/api/v1/analyses").json()}
-    if example.split("--")[0] not in analyses:
-        pytest.skip(f"analysis of {example} is not registered")
-    job_id = run_through_ui(page, example, options)
-    wait_for_view(page, job_id, timeout_ms=180_000)
-    result = result_of(dashboard.url, job_id)
-    for plot_id in page.eval_on_selector_all("#result-view .plot", "ps => ps.map(p => p.dataset.plotId)"):
-        drawn = plot(page, plot_id)
-        assert drawn["traces"], plot_id
-        assert all((t["x"] and len(t["x"])) or (t["z"] and len(t["z"])) or (t["y"] and len(t["y"])) for t in drawn["traces"]), plot_id
-        titles = [drawn["scene"]["x"], drawn["scene"]["z"]] if drawn["scene"] else [drawn["xtitle"], drawn["ytitle"]]
-        assert all(titles), (plot_id, titles)
-    check(page, result)
+    job_id, _ = run_view_with_plots(page, example, options, timeout_ms=180_000)
+    check(page, result_of(dashboard.url, job_id))
     assert not [m for m in missing_panels(page) if "option" not in m], missing_panels(page)
     dashboard.screenshot(f"view-{view}")

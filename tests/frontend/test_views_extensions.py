@@ -11,7 +11,7 @@ from typing import Any
 import httpx
 import numpy as np
 import pytest
-from frontend.browser_support import missing_panels, plot, run_through_ui, wait_for_view
+from frontend.browser_support import missing_panels, plot, run_view_with_plots
 
 from gearvib.solver.mesh_surrogate import SurrogateBasis, SurrogateFit
 
@@ -19,17 +19,11 @@ from gearvib.solver.mesh_surrogate import SurrogateBasis, SurrogateFit
 def run_view(dashboard: Any, example: str, options: dict[str, str]) -> dict:
     """Run ``example`` through the UI; every plot drawn with data and axis titles; the result."""
     page = dashboard.page
-    analyses = {a["name"] for a in httpx.get(f"{dashboard.url}/api/v1/analyses").json()}
-    if example.split("--")[0] not in analyses:
-        pytest.skip(f"analysis of {example} is not registered")
-    job_id = run_through_ui(page, example, options)
-    wait_for_view(page, job_id, timeout_ms=120_000)
+    job_id, plots = run_view_with_plots(page, example, options, timeout_ms=120_000)
     assert page.get_attribute("#result-view", "data-analysis") == example.split("--")[0]
-    for plot_id in page.eval_on_selector_all("#result-view .plot", "ps => ps.map(p => p.dataset.plotId)"):
-        drawn = plot(page, plot_id)
-        assert drawn["traces"], plot_id
-        assert all(t["x"] for t in drawn["traces"]), plot_id
-        assert drawn["xtitle"] and drawn["ytitle"], plot_id
+    for drawn in plots:
+        assert all(t["x"] for t in drawn["traces"]), drawn["id"]
+        assert drawn["xtitle"] and drawn["ytitle"], drawn["id"]
     assert page.locator("#result-view .panel[data-panel=no-dedicated-view]").count() == 0
     return httpx.get(f"{dashboard.url}/api/v1/jobs/{job_id}/result").json()
 
