@@ -32,6 +32,10 @@ class Settings(BaseSettings):
     task_soft_time_limit_s: int = Field(default=3600, ge=1)
     task_hard_time_limit_s: int = Field(default=3900, ge=1)
     progress_interval_s: float = Field(default=0.25, gt=0)
+    max_chunk_attempts: int = Field(default=3, ge=1)
+    broker_visibility_timeout_s: int | None = Field(default=None, ge=1)
+    api_keys: str = ""
+    cors_origins: str = ""
 
     @property
     def job_store_url(self) -> str:
@@ -39,6 +43,11 @@ class Settings(BaseSettings):
         if self.database_url:
             return self.database_url
         return f"sqlite:///{self.data_dir / 'gearvib.sqlite3'}"
+
+    @property
+    def visibility_timeout_s(self) -> int:
+        """Seconds before the broker redelivers an unacknowledged chunk (default: hard limit + 600)."""
+        return self.broker_visibility_timeout_s or self.task_hard_time_limit_s + 600
 
     @property
     def distributed(self) -> bool:

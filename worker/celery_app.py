@@ -22,7 +22,7 @@ def make_celery() -> Celery:
         worker_prefetch_multiplier=1,
         task_soft_time_limit=settings.task_soft_time_limit_s,
         task_time_limit=settings.task_hard_time_limit_s,
-        broker_transport_options={"visibility_timeout": settings.task_hard_time_limit_s + 600},
+        broker_transport_options={"visibility_timeout": settings.visibility_timeout_s},
         broker_connection_retry_on_startup=True,
         task_ignore_result=True,
         task_serializer="json",

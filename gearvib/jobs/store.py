@@ -76,6 +76,7 @@ chunks = Table(
     Column("progress", Float, nullable=False, default=0.0),
     Column("message", Text, nullable=False, default=""),
     Column("result", Text),
+    Column("attempts", Integer, nullable=False, default=0, server_default="0"),
 )
 
 
@@ -265,17 +266,19 @@ class JobStore:
             return [row.id for row in rows]
 
     # chunk life cycle ----------------------------------------------------------------------
-    def start_chunk(self, job_id: str, idx: int) -> None:
-        """Mark a chunk running (and its job, the first time)."""
+    def start_chunk(self, job_id: str, idx: int) -> int:
+        """Mark a chunk running (and its job, the first time); returns its attempt number (1, 2, ...)."""
+        where = (chunks.c.job_id == job_id, chunks.c.idx == idx)
         with self.engine.begin() as connection:
             connection.execute(
-                update(chunks).where(chunks.c.job_id == job_id, chunks.c.idx == idx, chunks.c.status != "done")
-                .values(status="running")
+                update(chunks).where(*where, chunks.c.status != "done")
+                .values(status="running", attempts=chunks.c.attempts + 1)
             )
             connection.execute(
                 update(jobs).where(jobs.c.id == job_id, jobs.c.status == "queued")
                 .values(status="running", started_at=_now(), message="running")
             )
+            return int(connection.execute(select(chunks.c.attempts).where(*where)).scalar_one())
 
     def report_progress(self, job_id: str, idx: int, fraction: float, message: str) -> bool:
         """Record a chunk's progress; returns True when the job has been cancelled."""

@@ -1,0 +1,44 @@
+"""``gearvib serve`` and ``gearvib worker``: the long-running processes."""
+
+import argparse
+from typing import Any
+
+from gearvib.cli.console import EXIT_INVALID, fail
+
+
+def cmd_serve(args: argparse.Namespace) -> None:
+    """Serve the API and the dashboard."""
+    import uvicorn
+
+    from app.main import create_app
+
+    uvicorn.run(create_app(), host=args.host, port=args.port, log_level=args.log_level)
+
+
+def cmd_worker(args: argparse.Namespace) -> None:
+    """Run a Celery worker for the configured broker."""
+    from gearvib.config import get_settings
+
+    if not get_settings().broker_url:
+        fail(EXIT_INVALID, "GEARVIB_BROKER_URL is not set: a worker needs a broker (e.g. redis://127.0.0.1:6379/0)")
+    from worker.celery_app import celery_app
+
+    argv = ["worker", f"--loglevel={args.log_level}", f"--concurrency={args.concurrency}", "--pool=prefork"]
+    if args.hostname:
+        argv.append(f"--hostname={args.hostname}")
+    celery_app.worker_main(argv)
+
+
+def register(commands: Any) -> None:
+    """Add ``serve`` and ``worker`` to the subcommands."""
+    serve = commands.add_parser("serve", help="serve the API and dashboard")
+    serve.add_argument("--host", default="127.0.0.1")
+    serve.add_argument("--port", type=int, default=8000)
+    serve.add_argument("--log-level", default="info")
+    serve.set_defaults(handler=cmd_serve)
+
+    worker = commands.add_parser("worker", help="run a Celery worker (needs GEARVIB_BROKER_URL)")
+    worker.add_argument("--concurrency", type=int, default=1, help="processes in this worker")
+    worker.add_argument("--hostname", default=None, help="Celery node name")
+    worker.add_argument("--log-level", default="INFO")
+    worker.set_defaults(handler=cmd_worker)
