@@ -6,7 +6,9 @@ import traceback
 
 from gearvib.analyses import REGISTRY
 from gearvib.analyses.base import JobCancelled
+from gearvib.analyses.result_source import use_result_source
 from gearvib.config import get_settings
+from gearvib.jobs.result_reuse import StoreResultSource
 from gearvib.jobs.spec import parse_spec
 from gearvib.jobs.status import TERMINAL
 from gearvib.jobs.store import JobStore
@@ -48,7 +50,8 @@ def execute_chunk(store: JobStore, job_id: str, idx: int) -> None:
     store.start_chunk(job_id, idx)
     progress = StoreProgress(store, job_id, idx, get_settings().progress_interval_s)
     try:
-        output = analysis.run_chunk(design, options, store.chunk_descriptor(job_id, idx), progress)
+        with use_result_source(StoreResultSource(store)):
+            output = analysis.run_chunk(design, options, store.chunk_descriptor(job_id, idx), progress)
         if store.complete_chunk(job_id, idx, output) and store.claim_assembly(job_id):
             result = analysis.assemble(design, options, store.chunk_results(job_id))
             store.finish_job(job_id, result.model_dump(mode="json"))

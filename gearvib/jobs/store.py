@@ -213,6 +213,23 @@ class JobStore:
             ).first()
         return self.get_job(row.id) if row else None
 
+    def find_succeeded_job(self, digest: str) -> str | None:
+        """The id of the newest succeeded job with this spec hash."""
+        with self.engine.connect() as connection:
+            return connection.execute(  # type: ignore[no-any-return]
+                select(jobs.c.id).where(jobs.c.spec_hash == digest, jobs.c.status == "succeeded")
+                .order_by(jobs.c.created_at.desc())
+            ).scalar()
+
+    def record_job(self, analysis: str, spec: dict[str, Any], digest: str, result: dict[str, Any]) -> str:
+        """Store a job computed elsewhere (inside another job) as succeeded; returns its id."""
+        job = self.create_job(analysis, spec, digest, [{}])
+        self.start_chunk(job.id, 0)
+        self.complete_chunk(job.id, 0, {})
+        self.claim_assembly(job.id)
+        self.finish_job(job.id, result)
+        return job.id
+
     def get_job(self, job_id: str) -> JobRecord | None:
         """The job ``job_id`` with its aggregated progress, or None."""
         with self.engine.connect() as connection:
