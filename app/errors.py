@@ -1,17 +1,42 @@
 """One error shape for every failure: ``{"detail": [{"loc", "msg", "type"}]}``."""
 
+from collections.abc import Mapping
+
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import JSONResponse
+from pydantic import BaseModel
 from starlette.exceptions import HTTPException
 
 from gearvib.jobs.input_errors import without_union_tag
 from gearvib.jobs.submission import InputErrors
 
+HTTP_ERROR_KINDS = {
+    401: "unauthorized", 404: "not_found", 405: "method_not_allowed", 409: "conflict", 413: "too_large",
+    503: "unavailable",
+}
+HTTP_ERROR_LOCS: dict[int, list[str | int]] = {401: ["header", "authorization"], 404: ["path"]}
 
-def error_response(status: int, loc: list[str | int], msg: str, kind: str) -> JSONResponse:
+
+class ErrorEntry(BaseModel):
+    """One problem: where (``loc``, e.g. ``["body", "design", "pinion", "teeth"]``), what, which kind."""
+
+    loc: list[str | int]
+    msg: str
+    type: str
+
+
+class ErrorDocument(BaseModel):
+    """The body of every 4xx and 5xx answer of the API."""
+
+    detail: list[ErrorEntry]
+
+
+def error_response(
+    status: int, loc: list[str | int], msg: str, kind: str, headers: Mapping[str, str] | None = None
+) -> JSONResponse:
     """A single-entry error document."""
-    return JSONResponse({"detail": [{"loc": loc, "msg": msg, "type": kind}]}, status_code=status)
+    return JSONResponse({"detail": [{"loc": loc, "msg": msg, "type": kind}]}, status_code=status, headers=headers)
 
 
 def not_found(what: str, ident: str) -> HTTPException:
@@ -37,8 +62,7 @@ def install_error_handlers(app: FastAPI) -> None:
 
     @app.exception_handler(HTTPException)
     async def _http(request: Request, error: HTTPException) -> JSONResponse:
-        kinds = {404: "not_found", 405: "method_not_allowed", 409: "conflict", 413: "too_large"}
         return error_response(
-            error.status_code, ["path" if error.status_code == 404 else "request"],
-            str(error.detail), kinds.get(error.status_code, "http_error"),
+            error.status_code, HTTP_ERROR_LOCS.get(error.status_code, ["request"]), str(error.detail),
+            HTTP_ERROR_KINDS.get(error.status_code, "http_error"), error.headers,
         )

@@ -5,9 +5,11 @@ from contextlib import asynccontextmanager
 from pathlib import Path
 
 from fastapi import FastAPI
+from fastapi.middleware.cors import CORSMiddleware
 from fastapi.responses import FileResponse
 from fastapi.staticfiles import StaticFiles
 
+from app.auth import cors_origins, key_dependency, key_digests
 from app.body_limit import BodySizeLimit
 from app.errors import install_error_handlers
 from app.openapi import install_openapi
@@ -33,8 +35,12 @@ def _runner(settings: Settings, store: JobStore) -> Runner:
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:
-    """Build the service for ``settings`` (default: from the environment)."""
+    """Build the service for ``settings`` (default: from the environment).
+
+    Raises ValueError for a malformed ``GEARVIB_API_KEYS`` entry.
+    """
     settings = settings or get_settings()
+    digests = key_digests(settings.api_keys)
 
     @asynccontextmanager
     async def lifespan(app: FastAPI) -> AsyncIterator[None]:
@@ -52,12 +58,22 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         lifespan=lifespan,
     )
     install_error_handlers(app)
-    for router in (designs.router, jobs.router, analyses.router, health.router):
+    protected = [key_dependency(digests)] if digests else []
+    for router in (designs.router, jobs.router):
+        app.include_router(router, prefix=API_PREFIX, dependencies=protected)
+    for router in (analyses.router, health.router):
         app.include_router(router, prefix=API_PREFIX)
     app.include_router(health.router)
     _mount_frontend(app)
     install_openapi(app)
     app.add_middleware(BodySizeLimit, max_bytes=settings.max_body_bytes)
+    origins = cors_origins(settings.cors_origins)
+    if origins:
+        app.add_middleware(
+            CORSMiddleware, allow_origins=origins, allow_methods=["GET", "POST", "PUT", "DELETE"],
+            allow_headers=["Authorization", "X-API-Key", "Content-Type"],
+            expose_headers=["Location", "WWW-Authenticate"],
+        )
     return app
 
 

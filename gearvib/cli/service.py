@@ -7,11 +7,23 @@ from gearvib.cli.console import EXIT_INVALID, fail
 
 
 def cmd_serve(args: argparse.Namespace) -> None:
-    """Serve the API and the dashboard."""
+    """Serve the API and the dashboard; off the loopback interface only with API keys."""
     import uvicorn
 
+    from app.auth import is_loopback, key_digests
     from app.main import create_app
+    from gearvib.config import get_settings
 
+    try:
+        keyed = bool(key_digests(get_settings().api_keys))
+    except ValueError as error:
+        fail(EXIT_INVALID, str(error))
+    if not keyed and not is_loopback(args.host):
+        fail(
+            EXIT_INVALID,
+            f"--host {args.host} is not a loopback address: set GEARVIB_API_KEYS "
+            "(make a key with `gearvib keys new`) or serve on 127.0.0.1",
+        )
     uvicorn.run(create_app(), host=args.host, port=args.port, log_level=args.log_level)
 
 
@@ -32,7 +44,9 @@ def cmd_worker(args: argparse.Namespace) -> None:
 def register(commands: Any) -> None:
     """Add ``serve`` and ``worker`` to the subcommands."""
     serve = commands.add_parser("serve", help="serve the API and dashboard")
-    serve.add_argument("--host", default="127.0.0.1")
+    serve.add_argument(
+        "--host", default="127.0.0.1", help="bind address; any non-loopback address needs GEARVIB_API_KEYS"
+    )
     serve.add_argument("--port", type=int, default=8000)
     serve.add_argument("--log-level", default="info")
     serve.set_defaults(handler=cmd_serve)
