@@ -1,6 +1,21 @@
-"""Base model for every gearvib schema: strict keys, finite numbers, units in field names."""
+"""Base model for every gearvib schema: strict keys, finite numbers, units in field names.
+
+The caps on input sizes live here, one constant per kind; every list field of an input schema
+has one of them as its ``max_length`` (published as ``maxItems`` in the OpenAPI document).
+"""
 
 from pydantic import BaseModel, ConfigDict
+
+MAX_SAMPLES = 65_536
+"""Samples of one measured or sampled signal: waveforms, transmission errors, calibration data."""
+MAX_TABLE_AXIS = 512
+"""Grid points along one axis of an uploaded table (force table: deflections, phases)."""
+MAX_SWEEP_POINTS = 400
+"""Values of one parameter sweep (each value is a separate solution, usually a chunk)."""
+MAX_LIST_ITEMS = 64
+"""Entries of a structured list: modifications of a gear, planets, planet overrides, requirements."""
+MAX_NAME_LENGTH = 200
+"""Characters of a name or a dotted parameter path."""
 
 
 class Schema(BaseModel):
@@ -13,4 +28,3 @@ class ResultSchema(BaseModel):
     """Result schemas: finite numbers are not enforced (a diverged residual may be inf)."""
 
     model_config = ConfigDict(extra="forbid")
-

@@ -5,18 +5,18 @@ force-deflection function f(x, t) with F(t), m and c; (d) Hertzian sphere/half-s
 Eqs. (4.15)–(4.16).
 """
 
-from typing import Literal, Self
+from typing import Annotated, Literal, Self
 
 from pydantic import Field, model_validator
 
-from gearvib.schemas.common import Schema
+from gearvib.schemas.common import MAX_NAME_LENGTH, MAX_TABLE_AXIS, Schema
 
 
 class NondimensionalInput(Schema):
     """Non-dimensional parameters of Eq. (4.11) and Table 4.1 (angles in radians)."""
 
     kind: Literal["nondimensional"] = "nondimensional"
-    name: str = Field(default="", max_length=200)
+    name: str = Field(default="", max_length=MAX_NAME_LENGTH)
     alpha_0_0: float = Field(default=0.0, ge=0, description="Mean load α₀,₀.")
     alpha_0_1: float = Field(default=0.0, ge=0, description="First excitation harmonic α₀,₁.")
     alpha_2_0: float = Field(default=0.0, description="Mean quadratic stiffness α₂,₀.")
@@ -44,13 +44,17 @@ class ForceTableInput(Schema):
     """
 
     kind: Literal["force-table"] = "force-table"
-    name: str = Field(default="", max_length=200)
-    deflection_um: list[float] = Field(min_length=5, description="Deflection grid, µm (ascending).")
+    name: str = Field(default="", max_length=MAX_NAME_LENGTH)
+    deflection_um: list[float] = Field(min_length=5, max_length=MAX_TABLE_AXIS, description="Deflection grid, µm (ascending).")
     phase: list[float] = Field(
-        min_length=8, description="Phase grid, fraction of a period in [0, 1); at least 8 samples."
+        min_length=8, max_length=MAX_TABLE_AXIS, description="Phase grid, fraction of a period in [0, 1); at least 8 samples."
     )
-    force_N: list[list[float]] = Field(description="f(x, t), N, one row per deflection.")
-    applied_force_N: float | list[float] = Field(description="F(t), N: constant or per phase.")
+    force_N: list[Annotated[list[float], Field(max_length=MAX_TABLE_AXIS)]] = Field(
+        max_length=MAX_TABLE_AXIS, description="f(x, t), N, one row per deflection."
+    )
+    applied_force_N: float | Annotated[list[float], Field(max_length=MAX_TABLE_AXIS)] = Field(
+        description="F(t), N: constant or per phase."
+    )
     mass_kg: float = Field(gt=0, description="Equivalent mass m, kg.")
     damping_N_s_per_m: float = Field(gt=0, description="Viscous damping c, N·s/m.")
     period_s: float | None = Field(
@@ -79,7 +83,7 @@ class HertzContactInput(Schema):
     """Sphere/half-space Hertz contact under a shaker, Eqs. (4.15)–(4.16)."""
 
     kind: Literal["hertz-contact"] = "hertz-contact"
-    name: str = Field(default="", max_length=200)
+    name: str = Field(default="", max_length=MAX_NAME_LENGTH)
     excitation_amplitude: float = Field(gt=0, lt=1, description="Shaker amplitude k of Eq. (4.15).")
     mu: float = Field(gt=0, lt=1, description="Damping ratio μ.")
     boundary_matched: bool = Field(

@@ -8,7 +8,7 @@ from typing import Annotated, Literal, Self
 from pydantic import Field, model_validator
 
 from gearvib.schemas.bearings import Bearings, Inertia
-from gearvib.schemas.common import Schema
+from gearvib.schemas.common import MAX_LIST_ITEMS, MAX_NAME_LENGTH, MAX_SAMPLES, Schema
 from gearvib.schemas.modifications import Modification
 
 
@@ -31,7 +31,7 @@ class GearBody(Inertia):
         default=0.0, description="Axial offset of this gear's mid face from the mesh mid plane, mm."
     )
     bearings: Bearings
-    modifications: list[Modification] = Field(default_factory=list)
+    modifications: list[Modification] = Field(default_factory=list, max_length=MAX_LIST_ITEMS)
 
     @model_validator(mode="after")
     def _diameters(self) -> Self:
@@ -62,8 +62,9 @@ class CalibratedStiffness(Schema):
     """
 
     method: Literal["calibrated"] = "calibrated"
-    ste_um: list[float] = Field(min_length=8, description="Static transmission error samples, µm.")
-    contact_length_mm: list[float] = Field(min_length=8, description="Total contact length at each sample, mm.")
+    ste_um: list[float] = Field(min_length=8, max_length=MAX_SAMPLES, description="Static transmission error samples, µm.")
+    contact_length_mm: list[float] = Field(
+        min_length=8, max_length=MAX_SAMPLES, description="Total contact length at each sample, mm.")
 
     @model_validator(mode="after")
     def _same_length(self) -> Self:
@@ -85,7 +86,7 @@ class GearPairDesign(Schema):
     """
 
     kind: Literal["gear-pair"] = "gear-pair"
-    name: str = Field(default="", max_length=200)
+    name: str = Field(default="", max_length=MAX_NAME_LENGTH)
     transverse_module_mm: float = Field(gt=0, le=100, description="Transverse module, mm.")
     center_distance_mm: float = Field(gt=0, description="Operating centre distance, mm.")
     transverse_operating_pressure_angle_deg: float | None = Field(

@@ -4,7 +4,7 @@ from typing import Literal
 
 from pydantic import Field
 
-from gearvib.schemas.common import ResultSchema, Schema
+from gearvib.schemas.common import MAX_SWEEP_POINTS, ResultSchema, Schema
 
 SupportChoice = Literal["bearings", "rotation"]
 TwistChoice = Literal["specified", "mounting"]
@@ -157,7 +157,9 @@ class MeshSweepOptions(MeshModelOptions):
     parameter: SweepParameter = Field(
         description="torque (N·m); mesh-deflection (µm, torque found per point); twist (relative_twist_deg, deg); face-width (both faces, mm; explicit lead spans scale with it); modification-amplitude (every modification's amount, µm; 0 removes them)."
     )
-    values: list[float] = Field(min_length=1, max_length=200, description="Sweep values in the parameter's unit.")
+    values: list[float] = Field(
+        min_length=1, max_length=MAX_SWEEP_POINTS, description="Sweep values in the parameter's unit."
+    )
     positions: int = Field(default=16, ge=4, le=1024, description="Positions per mesh period for each mesh-period average.")
 
 

@@ -10,7 +10,13 @@ from typing import Literal, Self
 
 from pydantic import Field, model_validator
 
-from gearvib.schemas.common import ResultSchema, Schema
+from gearvib.schemas.common import (
+    MAX_LIST_ITEMS,
+    MAX_NAME_LENGTH,
+    MAX_SAMPLES,
+    ResultSchema,
+    Schema,
+)
 from gearvib.schemas.planet_layout import AssemblyResult, PlanetPhaseResult
 
 MAX_HARMONICS = 200
@@ -31,10 +37,10 @@ class MeshLoadSamples(Schema):
     """
 
     force_N: list[Vector3] = Field(
-        min_length=4, max_length=65536, description="Samples of (Fx, Fy, Fz), N."
+        min_length=4, max_length=MAX_SAMPLES, description="Samples of (Fx, Fy, Fz), N."
     )
     moment_Nm: list[Vector3] = Field(
-        min_length=4, max_length=65536, description="Samples of (Mx, My, Mz), N·m."
+        min_length=4, max_length=MAX_SAMPLES, description="Samples of (Mx, My, Mz), N·m."
     )
 
     @model_validator(mode="after")
@@ -57,7 +63,7 @@ class PhasingOptions(Schema):
         default=100.0, gt=0, description="Sun torque setting the default waveform's mean load, N·m."
     )
     samples_per_mesh_cycle: int = Field(
-        default=4096, ge=64, le=65536, description="Samples of the default waveform per cycle."
+        default=4096, ge=64, le=MAX_SAMPLES, description="Samples of the default waveform per cycle."
     )
     sun_planet_waveform: MeshLoadSamples | None = Field(
         default=None, description="Loads on the sun from one sun-planet mesh (default: model)."
@@ -175,7 +181,7 @@ class PhasingSearchSpace(Schema):
     """
 
     kind: Literal["phasing-search-space"] = "phasing-search-space"
-    name: str = Field(default="", max_length=200)
+    name: str = Field(default="", max_length=MAX_NAME_LENGTH)
     sun_teeth_min: int = Field(ge=MIN_SUN_TEETH, le=1000, description="Smallest Z_s.")
     sun_teeth_max: int = Field(ge=MIN_SUN_TEETH, le=1000, description="Largest Z_s.")
     ring_teeth_min: int | None = Field(default=None, ge=MIN_RING_TEETH, le=3000)
@@ -238,8 +244,10 @@ class PhasingSearchSpace(Schema):
 class PhasingRequirement(Schema):
     """Net loads on the central members that must vanish at the given harmonics."""
 
-    quantities: list[LoadGroup] = Field(min_length=1, description="Load groups that must vanish.")
-    harmonics: list[int] = Field(min_length=1, description="Harmonics p (1 … 200).")
+    quantities: list[LoadGroup] = Field(
+        min_length=1, max_length=MAX_LIST_ITEMS, description="Load groups that must vanish."
+    )
+    harmonics: list[int] = Field(min_length=1, max_length=MAX_HARMONICS, description="Harmonics p (1 … 200).")
 
     @model_validator(mode="after")
     def _harmonic_range(self) -> Self:
@@ -252,7 +260,7 @@ class PhasingSearchOptions(Schema):
     """Options of ``phasing-search``: target, gear ratio, ranking."""
 
     target: list[PhasingRequirement] = Field(
-        default_factory=list, description="All requirements must hold (empty: any phasing)."
+        default_factory=list, max_length=MAX_LIST_ITEMS, description="All requirements must hold (empty: any phasing)."
     )
     gear_ratio: float | None = Field(default=None, gt=0, description="Target speed ratio.")
     ratio_tolerance: float = Field(

@@ -9,7 +9,7 @@ from typing import Literal, Self
 from pydantic import Field, field_validator, model_validator
 
 from gearvib.schemas.bearings import Bearings, Inertia
-from gearvib.schemas.common import Schema
+from gearvib.schemas.common import MAX_LIST_ITEMS, MAX_NAME_LENGTH, Schema
 
 PlanetSpacing = Literal["equal", "diametrically-opposed", "custom"]
 
@@ -51,14 +51,14 @@ class PlanetaryDesign(Schema):
     """A single-stage planetary set with ``planet_count`` planets (Table 5.1)."""
 
     kind: Literal["planetary"] = "planetary"
-    name: str = Field(default="", max_length=200)
+    name: str = Field(default="", max_length=MAX_NAME_LENGTH)
     sun_teeth: int = Field(ge=6, le=1000, description="Sun tooth count Z_s.")
     ring_teeth: int = Field(ge=12, le=3000, description="Ring tooth count Z_r (internal).")
     planet_teeth: int = Field(ge=6, le=1000, description="Planet tooth count Z_p.")
-    planet_count: int = Field(ge=1, le=64, description="Number of planets N.")
+    planet_count: int = Field(ge=1, le=MAX_LIST_ITEMS, description="Number of planets N.")
     planet_spacing: PlanetSpacing = "equal"
     planet_angles_deg: list[float] | None = Field(
-        default=None, description="Planet positions ψ_i when planet_spacing is custom, deg."
+        default=None, max_length=MAX_LIST_ITEMS, description="Planet positions ψ_i when planet_spacing is custom, deg."
     )
     profile_shifted: bool = Field(
         default=False, description="Allow Z_r ≠ Z_s + 2 Z_p (profile-shifted gears)."
@@ -73,7 +73,7 @@ class PlanetaryDesign(Schema):
     ring: ToothedBody
     planet: ToothedBody
     carrier: PlanetaryBody
-    planet_overrides: list[PlanetOverride] = Field(default_factory=list)
+    planet_overrides: list[PlanetOverride] = Field(default_factory=list, max_length=MAX_LIST_ITEMS)
 
     @field_validator("planet_spacing", mode="before")
     @classmethod

@@ -4,7 +4,7 @@ from typing import Literal
 
 from pydantic import Field
 
-from gearvib.schemas.common import ResultSchema, Schema
+from gearvib.schemas.common import MAX_NAME_LENGTH, MAX_SWEEP_POINTS, ResultSchema, Schema
 
 ModeTypeName = Literal[
     "rotational-axial", "translational-tilting", "planet", "unclassified", "rigid-body"
@@ -16,13 +16,14 @@ class PlanetarySweep(Schema):
 
     parameter: str = Field(
         min_length=1,
+        max_length=MAX_NAME_LENGTH,
         description=(
             "Dotted path into the design document, list items by index, e.g. "
             "'sun.bearings.0.k_radial_N_per_m', 'ring_planet_mesh.k_N_per_m' or 'planet_count'."
         ),
     )
     values: list[float] = Field(
-        min_length=1, max_length=400, description="Values of the parameter."
+        min_length=1, max_length=MAX_SWEEP_POINTS, description="Values of the parameter."
     )
 
 

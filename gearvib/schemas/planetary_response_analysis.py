@@ -10,7 +10,7 @@ from typing import Literal, Self
 
 from pydantic import Field, model_validator
 
-from gearvib.schemas.common import ResultSchema, Schema
+from gearvib.schemas.common import MAX_SAMPLES, ResultSchema, Schema
 from gearvib.schemas.phasing_analysis import Category, MemberVanishing
 
 MAX_MESH_FREQUENCIES = 5000
@@ -51,12 +51,12 @@ class PlanetaryResponseOptions(Schema):
         description="Sun torque setting the mean mesh load of the default excitation, N·m.",
     )
     samples_per_mesh_cycle: int = Field(
-        default=1024, ge=64, le=65536, description="Samples of the default waveform per cycle."
+        default=1024, ge=64, le=MAX_SAMPLES, description="Samples of the default waveform per cycle."
     )
     sun_planet_transmission_error_um: list[float] | None = Field(
         default=None,
         min_length=4,
-        max_length=65536,
+        max_length=MAX_SAMPLES,
         description=(
             "User static transmission error of one sun-planet mesh over a mesh cycle, equal time "
             "steps, along the mesh deflection δ of Eq. (5.11), µm (default: contact-line model)."
@@ -65,7 +65,7 @@ class PlanetaryResponseOptions(Schema):
     ring_planet_transmission_error_um: list[float] | None = Field(
         default=None,
         min_length=4,
-        max_length=65536,
+        max_length=MAX_SAMPLES,
         description="The same for one ring-planet mesh, along δ of Eq. (5.12), µm.",
     )
     points_per_chunk: int = Field(
