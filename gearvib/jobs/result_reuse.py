@@ -20,10 +20,11 @@ class StoreResultSource:
         self.store = store
 
     def result(self, spec: dict[str, Any], progress: Progress = no_progress) -> SourcedResult:
-        """The stored result of an identical job, or a fresh one (then stored)."""
+        """The stored result of an identical job, or a fresh one (then stored); ``"force": true``
+        in ``spec`` computes afresh."""
         parsed = parse_spec(spec)
         digest = spec_hash(parsed)
-        job_id = self.store.find_succeeded_job(digest)
+        job_id = None if parsed.force else self.store.find_succeeded_job(digest)
         if job_id is not None and (stored := self.store.job_result(job_id)) is not None:
             return SourcedResult(stored, job_id, True)
         result = run_spec_inline(parsed, progress)

@@ -1,0 +1,1 @@
+"""Design review: declarative checks over other analyses' results, verdicts, comparison, JUnit."""

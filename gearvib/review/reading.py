@@ -1,0 +1,63 @@
+"""How a check reads the sub-analysis results it needs, and the verdict it returns.
+
+Results come from :func:`gearvib.analyses.result_source.current_result_source`: reused from the job
+store by idempotency hash inside a stored job, computed in-process otherwise.
+"""
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from pydantic import BaseModel
+
+from gearvib.analyses.base import Progress
+from gearvib.analyses.result_source import current_result_source
+from gearvib.schemas.review_analysis import ResultOrigin
+
+JSON = dict[str, Any]
+
+
+def job_spec(analysis: str, design: BaseModel | JSON, options: JSON, **design_changes: Any) -> JSON:
+    """The job spec of ``analysis`` on ``design`` (with ``design_changes`` applied)."""
+    document = design.model_dump(mode="json") if isinstance(design, BaseModel) else dict(design)
+    return {"analysis": analysis, "design": {**document, **design_changes}, "options": options}
+
+
+@dataclass
+class Reader:
+    """Fetches job specs' results for one check and records where each came from."""
+
+    progress: Progress
+    expected: int = 1
+    origins: list[ResultOrigin] = field(default_factory=list)
+
+    def read(self, spec: JSON) -> tuple[JSON, ResultOrigin]:
+        """The result of ``spec`` and its origin."""
+        done = len(self.origins)
+
+        def sub_progress(fraction: float, message: str = "") -> None:
+            self.progress(min((done + fraction) / max(self.expected, done + 1), 1.0), f"{spec['analysis']}: {message}")
+
+        sourced = current_result_source().result(spec, sub_progress)
+        origin = ResultOrigin(analysis=spec["analysis"], job_id=sourced.job_id, reused=sourced.reused)
+        self.origins.append(origin)
+        return sourced.result, origin
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """What a check found: the deciding figure against its limit, and why it passed or failed."""
+
+    passed: bool
+    measured: float | None
+    limit: float
+    unit: str
+    comparison: str
+    origin: ResultOrigin
+    explanation: str
+    details: dict[str, float | int | str | bool | None] = field(default_factory=dict)
+    natural_frequencies_Hz: list[float] = field(default_factory=list)
+
+
+def at_most(measured: float, limit: float) -> bool:
+    """Pass rule of upper limits."""
+    return measured <= limit
