@@ -2,7 +2,10 @@
 
 from typing import Any
 
-from worker.celery_app import TASK_RUN_CHUNK, celery_app
+from kombu.exceptions import OperationalError
+
+from gearvib.jobs.execution import RunnerUnavailable
+from worker.celery_app import BROKER_CONNECT_TIMEOUT_S, TASK_RUN_CHUNK, celery_app
 
 
 class CeleryRunner:
@@ -11,15 +14,18 @@ class CeleryRunner:
     name = "celery"
 
     def submit(self, job_id: str, chunk_indices: list[int]) -> None:
-        """Queue one task per chunk."""
-        for idx in chunk_indices:
-            celery_app.send_task(TASK_RUN_CHUNK, args=[job_id, idx])
+        """Queue one task per chunk; :class:`RunnerUnavailable` when the broker does not take them."""
+        try:
+            for idx in chunk_indices:
+                celery_app.send_task(TASK_RUN_CHUNK, args=[job_id, idx])
+        except (OperationalError, OSError) as error:
+            raise RunnerUnavailable(job_id, f"the broker is unavailable: {error}") from error
 
     def health(self) -> dict[str, Any]:
         """Whether the broker answers, and how many workers reply to a ping."""
         try:
             with celery_app.connection_for_write() as connection:
-                connection.ensure_connection(max_retries=1, timeout=2)
+                connection.ensure_connection(max_retries=1, timeout=BROKER_CONNECT_TIMEOUT_S)
         except Exception as error:  # noqa: BLE001 - any broker failure is "not ok"
             return {"mode": self.name, "ok": False, "error": str(error)}
         replies = celery_app.control.ping(timeout=0.5) or []

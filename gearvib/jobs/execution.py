@@ -1,4 +1,13 @@
-"""Running chunks of stored jobs, wherever they run (local pool process or Celery worker)."""
+"""Running chunks of stored jobs, wherever they run (local pool process or Celery worker).
+
+The limits every runner applies, and the messages a job fails with when one is reached:
+
+- a chunk started more than ``GEARVIB_MAX_CHUNK_ATTEMPTS`` times was lost with its worker each
+  time (the process died mid-chunk): the job fails instead of being retried forever;
+- a chunk past ``GEARVIB_TASK_SOFT_TIME_LIMIT_S`` is interrupted inside its process (the runner
+  raises one of ``time_limit_errors`` in it) and fails its job;
+- a chunk past ``GEARVIB_TASK_HARD_TIME_LIMIT_S`` has its process killed by the runner.
+"""
 
 import logging
 import time
@@ -14,6 +23,39 @@ from gearvib.jobs.status import TERMINAL
 from gearvib.jobs.store import JobStore
 
 log = logging.getLogger(__name__)
+
+
+class ChunkTimeLimit(Exception):
+    """Raised inside a chunk's process when its soft time limit has passed."""
+
+
+class RunnerUnavailable(RuntimeError):
+    """A runner could not accept the chunks of job ``job_id`` (e.g. the broker is down)."""
+
+    def __init__(self, job_id: str, reason: str) -> None:
+        super().__init__(reason)
+        self.job_id = job_id
+
+
+def soft_limit_error(idx: int) -> str:
+    """Why a job failed whose chunk ``idx`` ran past the soft time limit."""
+    seconds = get_settings().task_soft_time_limit_s
+    return f"chunk {idx} exceeded the time limit of {seconds} s (GEARVIB_TASK_SOFT_TIME_LIMIT_S)"
+
+
+def hard_limit_error(idx: int) -> str:
+    """Why a job failed whose chunk ``idx`` ran past the hard time limit."""
+    seconds = get_settings().task_hard_time_limit_s
+    return (
+        f"chunk {idx} exceeded the hard time limit of {seconds} s "
+        "(GEARVIB_TASK_HARD_TIME_LIMIT_S): its worker process was killed"
+    )
+
+
+def lost_chunk_error(idx: int, losses: int) -> str:
+    """Why a job failed whose chunk ``idx`` died with its worker process ``losses`` times."""
+    limit = get_settings().max_chunk_attempts
+    return f"chunk {idx} was lost with its worker process {losses} times (GEARVIB_MAX_CHUNK_ATTEMPTS={limit})"
 
 
 class StoreProgress:
@@ -35,11 +77,15 @@ class StoreProgress:
             raise JobCancelled(self.job_id)
 
 
-def execute_chunk(store: JobStore, job_id: str, idx: int) -> None:
+def execute_chunk(
+    store: JobStore, job_id: str, idx: int,
+    time_limit_errors: tuple[type[BaseException], ...] = (ChunkTimeLimit,),
+) -> None:
     """Run chunk ``idx`` of ``job_id``; the process finishing the last chunk assembles.
 
     Safe to call twice for the same chunk (a redelivered Celery task): a finished chunk is not
-    counted again and only one caller assembles.
+    counted again and only one caller assembles. ``time_limit_errors`` are the exceptions the
+    runner raises in this process at the soft time limit.
     """
     job = store.get_job(job_id)
     if job is None or job.status in TERMINAL or idx not in store.pending_chunks(job_id):
@@ -47,8 +93,12 @@ def execute_chunk(store: JobStore, job_id: str, idx: int) -> None:
     spec = parse_spec(job.spec)
     analysis = REGISTRY[spec.analysis]
     design, options = spec.design, spec.options
-    store.start_chunk(job_id, idx)
-    progress = StoreProgress(store, job_id, idx, get_settings().progress_interval_s)
+    settings = get_settings()
+    attempt = store.start_chunk(job_id, idx)
+    if attempt > settings.max_chunk_attempts:
+        store.fail_job(job_id, lost_chunk_error(idx, attempt - 1))
+        return
+    progress = StoreProgress(store, job_id, idx, settings.progress_interval_s)
     try:
         with use_result_source(StoreResultSource(store)):
             output = analysis.run_chunk(design, options, store.chunk_descriptor(job_id, idx), progress)
@@ -57,6 +107,9 @@ def execute_chunk(store: JobStore, job_id: str, idx: int) -> None:
             store.finish_job(job_id, result.model_dump(mode="json"))
     except JobCancelled:
         log.info("job %s chunk %d stopped: cancelled", job_id, idx)
+    except time_limit_errors:
+        log.error("job %s chunk %d stopped: soft time limit", job_id, idx)
+        store.fail_job(job_id, soft_limit_error(idx))
     except Exception as error:  # noqa: BLE001 - any solver failure is the job's failure
         log.error("job %s chunk %d failed\n%s", job_id, idx, traceback.format_exc())
         store.fail_job(job_id, f"{type(error).__name__}: {error}")

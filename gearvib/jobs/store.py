@@ -363,13 +363,19 @@ class JobStore:
         return self.get_job(job_id)
 
     def _end(self, job_id: str, status: str, error: str | None) -> None:
+        """End a job that has not ended, and with it the chunks that have not finished."""
         with self.engine.begin() as connection:
-            connection.execute(
+            ended = connection.execute(
                 update(jobs).where(jobs.c.id == job_id, jobs.c.status.not_in(list(TERMINAL))).values(
                     status=status, error=error, message=status if error is None else error,
                     finished_at=_now(),
                 )
-            )
+            ).rowcount
+            if ended:
+                connection.execute(
+                    update(chunks).where(chunks.c.job_id == job_id, chunks.c.status != "done")
+                    .values(status=status)
+                )
 
     def _drop_chunk_results(self, job_id: str) -> None:
         with self.engine.begin() as connection:

@@ -1,9 +1,11 @@
 """The embedded runner: chunks in spawned processes, restart recovery, crash recovery."""
 
+import os
 import time
 from pathlib import Path
 
-from support import load_example
+from fault_injection import chunk_processes, kill
+from support import load_example, wait_for
 
 from gearvib.jobs.local_runner import LocalRunner
 from gearvib.jobs.spec import parse_spec
@@ -37,18 +39,15 @@ def test_pool_runs_a_job_and_resumes_unfinished_ones(tmp_path: Path) -> None:
         runner.shutdown()
 
 
-def test_a_crashed_worker_fails_its_job_and_the_pool_recovers(tmp_path: Path) -> None:
+def test_a_killed_worker_process_is_replaced(tmp_path: Path) -> None:
     store = JobStore(f"sqlite:///{tmp_path / 'jobs.sqlite3'}")
     runner = LocalRunner(store, workers=1)
     try:
-        runner._pool.submit(__import__("os")._exit, 1)
-        spec = parse_spec(load_example("geometry--table2.1-unmodified-spur"))
-        time.sleep(1.0)
-        job, _ = submit_job(store, runner, spec)
-        status = wait_status(store, job.id)
-        if status == "failed":
-            again, _ = submit_job(store, runner, spec.model_copy(update={"force": True}))
-            status = wait_status(store, again.id)
-        assert status == "succeeded"
+        wait_for(lambda: chunk_processes(os.getpid()), 30)
+        (first,) = chunk_processes(os.getpid())
+        kill(first)
+        job, _ = submit_job(store, runner, parse_spec(load_example("geometry--table2.1-unmodified-spur")))
+        assert wait_status(store, job.id) == "succeeded"
+        assert first not in chunk_processes(os.getpid())
     finally:
         runner.shutdown()
