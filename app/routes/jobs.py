@@ -74,3 +74,23 @@ def cancel_job(job: JobDep, store: StoreDep) -> JobStatus:
     cancelled = store.cancel_job(job.id)
     assert cancelled is not None
     return cancelled.to_status()
+
+
+@router.get(
+    "/{job_id}/junit",
+    responses={
+        200: {"content": {"application/xml": {}}, "description": "JUnit XML of a review job: a testcase per check."},
+        409: {"description": "The job has not succeeded, or is not a review."},
+    },
+)
+def get_job_junit(job: JobDep, store: StoreDep) -> Response:
+    """The JUnit XML of a succeeded ``review`` job (one testsuite, one testcase per check, a
+    failure per failed check); 409 until it has succeeded and for jobs of other analyses."""
+    from gearvib.review.junit import render_junit
+
+    if job.analysis != "review":
+        raise HTTPException(409, detail=f"job {job.id} is a {job.analysis} job; only review jobs have a JUnit report")
+    result = store.job_result(job.id) if job.status == "succeeded" else None
+    if result is None:
+        raise HTTPException(409, detail=f"job {job.id} is {job.public_status}, it has no result")
+    return Response(content=render_junit(result, job.finished_at), media_type="application/xml")
