@@ -33,8 +33,10 @@ from sqlalchemy import (
 from sqlalchemy.engine import Engine
 from sqlalchemy.pool import NullPool
 
+from gearvib.jobs.migrations import migrate
 from gearvib.jobs.status import TERMINAL, JobRecord
 
+# The head schema; gearvib.jobs.migrations builds it revision by revision (a test compares them).
 metadata = MetaData()
 
 designs = Table(
@@ -136,7 +138,7 @@ class JobStore:
     def __init__(self, url: str) -> None:
         self.url = url
         self.engine = make_engine(url)
-        metadata.create_all(self.engine)
+        migrate(self.engine)
 
     def ping(self) -> bool:
         """True when the store answers a query."""
