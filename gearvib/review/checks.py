@@ -17,7 +17,6 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any
 
-from gearvib.analyses.base import InputRuleError, Progress
 from gearvib.review import mesh_checks, modal_checks, planetary_checks
 from gearvib.review.reading import JSON, Reader
 from gearvib.schemas.review_analysis import CheckEntry
@@ -72,6 +71,7 @@ def check_applies(design: Any, checks: list[Any], design_location: tuple[str | i
     kind; the sub-analyses' own input rules on the specs each check derives up front (their design
     errors located in the design at ``design_location``, the others at the check)."""
     from gearvib.analyses import REGISTRY
+    from gearvib.analyses.base import InputRuleError
     from gearvib.jobs.spec import parse_spec
 
     for index, check in enumerate(checks):
@@ -91,7 +91,7 @@ def check_applies(design: Any, checks: list[Any], design_location: tuple[str | i
                 raise InputRuleError(("options", "checks", index), f"{parsed.analysis}: {error}") from error
 
 
-def evaluate_check(name: str, design: Any, check: Any, progress: Progress) -> CheckEntry:
+def evaluate_check(name: str, design: Any, check: Any, progress: Callable[[float, str], None]) -> CheckEntry:
     """Run one check on ``design``: its verdict with every result it read."""
     kind = CHECKS[check.check]
     reader = Reader(progress)

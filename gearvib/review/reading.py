@@ -1,16 +1,16 @@
 """How a check reads the sub-analysis results it needs, and the verdict it returns.
 
 Results come from :func:`gearvib.analyses.result_source.current_result_source`: reused from the job
-store by idempotency hash inside a stored job, computed in-process otherwise.
+store by idempotency hash inside a stored job, computed in-process otherwise. This package does
+not import :mod:`gearvib.analyses` at module level: the analysis registry imports it.
 """
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Any
 
 from pydantic import BaseModel
 
-from gearvib.analyses.base import Progress
-from gearvib.analyses.result_source import current_result_source
 from gearvib.schemas.review_analysis import ResultOrigin
 
 JSON = dict[str, Any]
@@ -26,12 +26,14 @@ def job_spec(analysis: str, design: BaseModel | JSON, options: JSON, **design_ch
 class Reader:
     """Fetches job specs' results for one check and records where each came from."""
 
-    progress: Progress
+    progress: Callable[[float, str], None]
     expected: int = 1
     origins: list[ResultOrigin] = field(default_factory=list)
 
     def read(self, spec: JSON) -> tuple[JSON, ResultOrigin]:
         """The result of ``spec`` and its origin."""
+        from gearvib.analyses.result_source import current_result_source
+
         done = len(self.origins)
 
         def sub_progress(fraction: float, message: str = "") -> None:
