@@ -11,6 +11,7 @@ import * as phasing from "./phasing.js";
 import * as phasingSearch from "./phasing_search.js";
 import * as planetaryModes from "./planetary_modes.js";
 import * as planetaryResponse from "./planetary_response.js";
+import * as review from "./review.js";
 import * as twistResponse from "./twist_response.js";
 
 const VIEWS = {
@@ -25,6 +26,7 @@ const VIEWS = {
   "phasing-search": phasingSearch,
   "planetary-modes": planetaryModes,
   "planetary-response": planetaryResponse,
+  review,
   "twist-response": twistResponse,
 };
 
