@@ -119,8 +119,15 @@ class RedisServer:
              "--appendonly", "yes", "--appendfsync", "always", "--dir", str(self.directory)],
             stdout=(self.directory / "redis.log").open("ab"), stderr=subprocess.STDOUT,
         )
-        wait_for(lambda: redis.Redis.from_url(self.url).ping(), 20, self.directory / "redis.log")
+        wait_for(self.answers, 20, self.directory / "redis.log")
         return self
+
+    def answers(self) -> bool:
+        """True when the server answers a PING."""
+        try:
+            return bool(redis.Redis.from_url(self.url, socket_connect_timeout=1).ping())
+        except redis.RedisError:
+            return False
 
     def stop(self) -> None:
         """SIGTERM: Redis shuts down cleanly, its append-only file complete."""

@@ -107,9 +107,23 @@ def execute_chunk(
             store.finish_job(job_id, result.model_dump(mode="json"))
     except JobCancelled:
         log.info("job %s chunk %d stopped: cancelled", job_id, idx)
-    except time_limit_errors:
-        log.error("job %s chunk %d stopped: soft time limit", job_id, idx)
-        store.fail_job(job_id, soft_limit_error(idx))
     except Exception as error:  # noqa: BLE001 - any solver failure is the job's failure
-        log.error("job %s chunk %d failed\n%s", job_id, idx, traceback.format_exc())
-        store.fail_job(job_id, f"{type(error).__name__}: {error}")
+        if _raised_by(error, time_limit_errors):
+            log.error("job %s chunk %d stopped: soft time limit", job_id, idx)
+            store.fail_job(job_id, soft_limit_error(idx))
+        else:
+            log.error("job %s chunk %d failed\n%s", job_id, idx, traceback.format_exc())
+            store.fail_job(job_id, f"{type(error).__name__}: {error}")
+
+
+def _raised_by(error: BaseException | None, kinds: tuple[type[BaseException], ...]) -> bool:
+    """True when ``error`` or an exception it was raised from or while handling is of ``kinds``.
+
+    A limit signalled while compiled (numba) code runs surfaces as a ``SystemError`` whose
+    context is the limit's exception.
+    """
+    while error is not None:
+        if isinstance(error, kinds):
+            return True
+        error = error.__cause__ or error.__context__
+    return False

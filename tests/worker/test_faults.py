@@ -1,0 +1,276 @@
+"""Faults against real processes: worker processes and whole Celery worker nodes killed with
+SIGKILL mid-chunk, a chunk that loses its worker every time, the broker stopped and restarted
+under queued and running jobs, the embedded runner's process killed while other jobs run.
+
+The distributed tests run a private redis-server (append-only, so that queued messages survive
+its restart) and a fresh PostgreSQL database; the machine's Redis is never touched."""
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import httpx
+import pytest
+from fault_injection import (
+    RedisServer,
+    attempts,
+    busiest,
+    children,
+    chunk_processes,
+    chunk_states,
+    kill,
+    slow_sweep,
+)
+from support import REPO, Service, free_port, load_example, service_env, wait_for, wait_for_job
+
+from gearvib.jobs.store import JobStore
+
+VISIBILITY_S = 20
+"""The broker's visibility timeout in these tests: a chunk lost with its node is handed out
+again after it (plus at most ``VISIBILITY_S // 4`` for the sweep); chunks stay well under the
+time limits, which stay under it."""
+LIMITS = {
+    "GEARVIB_BROKER_VISIBILITY_TIMEOUT_S": str(VISIBILITY_S),
+    "GEARVIB_TASK_SOFT_TIME_LIMIT_S": "15",
+    "GEARVIB_TASK_HARD_TIME_LIMIT_S": "18",
+}
+
+
+def running_sweep_chunks(store: JobStore, job_id: str) -> list[int]:
+    """Indices of the running chunks of ``job_id`` that are numerical sweep bands."""
+    return [i for i, state in enumerate(chunk_states(store, job_id)) if state == "running" and i > 0]
+
+
+# embedded runner ---------------------------------------------------------------------------
+def start_embedded(data: Path, workers: int) -> tuple[Service, JobStore]:
+    """An embedded service with ``workers`` processes, and its SQLite store opened directly."""
+    service = Service(service_env(data, GEARVIB_LOCAL_WORKERS=str(workers)), data / "serve.log").start()
+    assert service.process is not None
+    pid = service.process.pid
+    wait_for(lambda: len(chunk_processes(pid)) == workers, 60, service.log)
+    return service, JobStore(f"sqlite:///{data / 'gearvib.sqlite3'}")
+
+
+@pytest.fixture
+def embedded(tmp_path: Path) -> Iterator[tuple[Service, JobStore]]:
+    """An embedded service with two worker processes."""
+    service, store = start_embedded(tmp_path, 2)
+    yield service, store
+    service.stop()
+
+
+@pytest.fixture
+def embedded_single(tmp_path: Path) -> Iterator[tuple[Service, JobStore]]:
+    """An embedded service with one worker process: the process running a chunk is known."""
+    service, store = start_embedded(tmp_path, 1)
+    yield service, store
+    service.stop()
+
+
+def test_embedded_process_killed_mid_chunk_spares_the_other_job(embedded: tuple[Service, JobStore]) -> None:
+    service, store = embedded
+    assert service.process is not None
+    with httpx.Client(base_url=service.url, timeout=30) as client:
+        first = client.post("/api/v1/jobs", json=slow_sweep(12)).json()
+        second = client.post("/api/v1/jobs", json=slow_sweep(13)).json()
+        wait_for(lambda: running_sweep_chunks(store, first["id"]) and running_sweep_chunks(store, second["id"]), 60)
+        kill(busiest(chunk_processes(service.process.pid)))
+        assert client.get("/health").status_code == 200, "the service survives its worker process"
+        finals = [wait_for_job(client, job["id"]) for job in (first, second)]
+        assert [final["status"] for final in finals] == ["succeeded", "succeeded"], finals
+        tries = sorted([attempts(store, first["id"]), attempts(store, second["id"])], key=max)
+        assert tries[0] == [1, 1, 1], "the other job ran undisturbed"
+        assert sorted(tries[1]) == [1, 1, 2], "the killed chunk ran again"
+        for job in (first, second):
+            result = client.get(f"/api/v1/jobs/{job['id']}/result").json()
+            assert len(result["numerical"]) > 0
+        assert len(chunk_processes(service.process.pid)) == 2, "the killed process was replaced"
+
+
+def test_embedded_chunk_losing_its_process_every_time_fails_its_job(
+    embedded_single: tuple[Service, JobStore],
+) -> None:
+    service, store = embedded_single
+    assert service.process is not None
+    with httpx.Client(base_url=service.url, timeout=30) as client:
+        job = client.post("/api/v1/jobs", json=slow_sweep(60)).json()
+        for attempt in (1, 2, 3):
+            wait_for(lambda a=attempt: attempts(store, job["id"])[1] == a and chunk_states(store, job["id"])[1] == "running", 60)
+            (process,) = chunk_processes(service.process.pid)
+            kill(process)
+        final = wait_for_job(client, job["id"])
+        assert final["status"] == "failed"
+        assert "chunk" in final["error"] and "was lost with its worker process 3 times" in final["error"]
+        assert "GEARVIB_MAX_CHUNK_ATTEMPTS=3" in final["error"]
+        assert "running" not in chunk_states(store, job["id"]), "no chunk is left running"
+        after = client.post("/api/v1/jobs", json=load_example("geometry--table2.1-unmodified-spur") | {"force": True})
+        assert wait_for_job(client, after.json()["id"])["status"] == "succeeded"
+
+
+# Celery workers ----------------------------------------------------------------------------
+class Worker:
+    """A ``gearvib worker`` node in its own process group (its pool processes are children)."""
+
+    def __init__(self, env: dict[str, str], log: Path, name: str, concurrency: int) -> None:
+        self.name = name
+        self.process = subprocess.Popen(
+            [sys.executable, "-m", "gearvib", "worker", "--concurrency", str(concurrency), "--hostname", f"{name}@%h"],
+            env=env, stdout=log.open("ab"), stderr=subprocess.STDOUT, cwd=REPO, start_new_session=True,
+        )
+
+    def pool(self) -> list[int]:
+        """PIDs of the node's pool processes."""
+        return children(self.process.pid)
+
+    def kill_node(self) -> None:
+        """SIGKILL the node and its pool at once, as a machine failure would."""
+        try:
+            os.killpg(self.process.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        self.process.wait(timeout=10)
+
+    def stop(self) -> None:
+        if self.process.poll() is None:
+            self.process.terminate()
+            try:
+                self.process.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                self.kill_node()
+
+
+class Cluster:
+    """A private redis-server, a PostgreSQL store, one service and the workers started on it."""
+
+    def __init__(self, data: Path, database_url: str) -> None:
+        self.data = data
+        self.redis = RedisServer(free_port(), data).start()
+        self.env = service_env(data, GEARVIB_BROKER_URL=self.redis.url, GEARVIB_DATABASE_URL=database_url, **LIMITS)
+        self.log = data / "workers.log"
+        self.service = Service(self.env, data / "serve.log").start()
+        self.store = JobStore(database_url)
+        self.workers: list[Worker] = []
+
+    def worker(self, name: str, concurrency: int = 1) -> Worker:
+        """Start a worker node and wait until the service sees it (with the others)."""
+        node = Worker(self.env, self.log, name, concurrency)
+        self.workers.append(node)
+        wanted = sum(w.process.poll() is None for w in self.workers)
+        wait_for(lambda: self.health()["broker"].get("workers", 0) >= wanted, 60, self.log)
+        wait_for(lambda: len(node.pool()) == concurrency, 30, self.log)
+        return node
+
+    def health(self) -> dict[str, Any]:
+        return httpx.get(f"{self.service.url}/health", timeout=10).json()  # type: ignore[no-any-return]
+
+    def close(self) -> None:
+        for node in self.workers:
+            node.stop()
+        self.service.stop()
+        self.redis.stop()
+        self.store.engine.dispose()
+
+
+@pytest.fixture
+def cluster(tmp_path: Path, postgres_url: str) -> Iterator[Cluster]:
+    running = Cluster(tmp_path, postgres_url)
+    yield running
+    running.close()
+
+
+def test_celery_pool_process_killed_mid_chunk_is_redelivered(cluster: Cluster) -> None:
+    node = cluster.worker("one")
+    with httpx.Client(base_url=cluster.service.url, timeout=30) as client:
+        job = client.post("/api/v1/jobs", json=slow_sweep(6)).json()
+        wait_for(lambda: running_sweep_chunks(cluster.store, job["id"]), 60, cluster.log)
+        (lost,) = running_sweep_chunks(cluster.store, job["id"])
+        (process,) = node.pool()
+        kill(process)
+        killed = time.monotonic()
+        wait_for(lambda: attempts(cluster.store, job["id"])[lost] == 2, 30, cluster.log)
+        print(f"pool process killed: chunk {lost} restarted after {time.monotonic() - killed:.2f} s")
+        final = wait_for_job(client, job["id"])
+        assert final["status"] == "succeeded", final
+        assert attempts(cluster.store, job["id"]) == [2 if i == lost else 1 for i in range(3)]
+        assert process not in node.pool(), "the pool replaced the killed process"
+        assert len(client.get(f"/api/v1/jobs/{job['id']}/result").json()["numerical"]) > 0
+
+
+def test_celery_chunk_losing_its_process_every_time_fails_its_job(cluster: Cluster) -> None:
+    node = cluster.worker("one")
+    with httpx.Client(base_url=cluster.service.url, timeout=30) as client:
+        job = client.post("/api/v1/jobs", json=slow_sweep(40)).json()
+        killed: set[tuple[int, int]] = set()
+        deadline = time.monotonic() + 120
+        while client.get(f"/api/v1/jobs/{job['id']}").json()["status"] in ("queued", "running"):
+            assert time.monotonic() < deadline, "the job never ended"
+            tries = attempts(cluster.store, job["id"])
+            for idx in running_sweep_chunks(cluster.store, job["id"]):
+                if (idx, tries[idx]) not in killed:
+                    killed.add((idx, tries[idx]))
+                    for process in node.pool():
+                        kill(process)
+            time.sleep(0.1)
+        final = client.get(f"/api/v1/jobs/{job['id']}").json()
+        assert final["status"] == "failed", final
+        assert "was lost with its worker process 3 times (GEARVIB_MAX_CHUNK_ATTEMPTS=3)" in final["error"]
+        assert "running" not in chunk_states(cluster.store, job["id"]), "no chunk is left running"
+        assert len(killed) >= 3
+
+
+def test_celery_node_killed_mid_chunk_its_chunk_completes_on_the_other(cluster: Cluster) -> None:
+    doomed = cluster.worker("one")
+    cluster.worker("two")
+    with httpx.Client(base_url=cluster.service.url, timeout=30) as client:
+        job = client.post("/api/v1/jobs", json=slow_sweep(6, chunks_per_sweep=2)).json()
+        wait_for(lambda: len(running_sweep_chunks(cluster.store, job["id"])) == 2, 60, cluster.log)
+        doomed.kill_node()
+        killed = time.monotonic()
+        wait_for(lambda: 2 in attempts(cluster.store, job["id"]), VISIBILITY_S + 40, cluster.log)
+        print(f"node killed: its chunk restarted on the other node after {time.monotonic() - killed:.2f} s")
+        final = wait_for_job(client, job["id"])
+        assert final["status"] == "succeeded", final
+        assert sorted(attempts(cluster.store, job["id"])) == [1, 1, 1, 1, 2]
+        result = client.get(f"/api/v1/jobs/{job['id']}/result").json()
+        assert len(result["numerical"]) > 0
+    assert cluster.health()["broker"]["workers"] == 1
+
+
+def test_broker_stopped_and_restarted_under_queued_and_running_jobs(cluster: Cluster) -> None:
+    cluster.worker("one", concurrency=2)
+    with httpx.Client(base_url=cluster.service.url, timeout=30) as client:
+        done = client.post("/api/v1/jobs", json=load_example("geometry--table2.1-modified-helical")).json()
+        assert wait_for_job(client, done["id"])["status"] == "succeeded"
+        before = client.get(f"/api/v1/jobs/{done['id']}/result").text
+        busy = client.post("/api/v1/jobs", json=slow_sweep(5, chunks_per_sweep=3)).json()
+        wait_for(lambda: len(running_sweep_chunks(cluster.store, busy["id"])) == 2, 60, cluster.log)
+        cluster.redis.stop()
+        start = time.monotonic()
+        health = client.get("/health")
+        print(f"broker down: /health answered {health.status_code} in {time.monotonic() - start:.2f} s")
+        assert health.status_code == 503
+        assert health.json()["status"] == "degraded" and health.json()["broker"]["ok"] is False
+        start = time.monotonic()
+        refused = client.post("/api/v1/jobs", json=load_example("geometry--table2.1-unmodified-spur"))
+        print(f"broker down: POST /jobs answered {refused.status_code} in {time.monotonic() - start:.2f} s")
+        assert refused.status_code == 503
+        (entry,) = refused.json()["detail"]
+        assert set(entry) == {"loc", "msg", "type"} and "broker is unavailable" in entry["msg"]
+        stored = [j for j in client.get("/api/v1/jobs").json() if j["id"] in entry["msg"]]
+        assert [j["status"] for j in stored] == ["failed"], "a refused job is not left queued"
+        assert client.get(f"/api/v1/jobs/{done['id']}/result").text == before
+        time.sleep(3)
+        cluster.redis.start()
+        final = wait_for_job(client, busy["id"], 120)
+        assert final["status"] == "succeeded", final
+        assert len(client.get(f"/api/v1/jobs/{busy['id']}/result").json()["numerical"]) > 0
+        wait_for(lambda: client.get("/health").status_code == 200, 30)
+        again = client.post("/api/v1/jobs", json=load_example("geometry--table2.1-unmodified-spur"))
+        assert again.status_code == 202
+        assert wait_for_job(client, again.json()["id"])["status"] == "succeeded"
+        assert client.get(f"/api/v1/jobs/{done['id']}/result").text == before
