@@ -3,7 +3,13 @@
 from typing import Literal
 
 from gearvib.review.compare import compare
-from gearvib.schemas.review_analysis import BaselineReport, CheckEntry, ReviewOptions, ReviewResult
+from gearvib.schemas.review_analysis import (
+    BaselineReport,
+    CheckEntry,
+    CompareSettings,
+    ReviewOptions,
+    ReviewResult,
+)
 
 
 def verdict(entries: list[CheckEntry]) -> Literal["pass", "fail"]:
@@ -24,5 +30,5 @@ def build_report(
         failed=failed,
         checks=entries,
         baseline=baseline,
-        comparison=compare(baseline.checks, entries, options.compare) if baseline is not None else None,
+        comparison=compare(baseline.checks, entries, options.compare or CompareSettings()) if baseline is not None else None,
     )

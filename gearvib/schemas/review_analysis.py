@@ -206,7 +206,9 @@ class ReviewOptions(Schema):
     baseline_job_id: str | None = Field(
         default=None, min_length=1, max_length=64, description="An earlier review job to compare with."
     )
-    compare: CompareSettings = Field(default_factory=CompareSettings)
+    compare: CompareSettings | None = Field(
+        default=None, description="What counts as a change that matters (null: the CompareSettings defaults)."
+    )
 
     @model_validator(mode="after")
     def _rules(self) -> Self:

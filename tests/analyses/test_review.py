@@ -137,15 +137,19 @@ def test_dynamic_response_closed_form() -> None:
     assert allowed["passed"] and "(allowed)" in allowed["explanation"]
 
 
-def test_dynamic_response_sweep_reads_the_pair_response_peak() -> None:
+def test_dynamic_response_sweep_reads_the_pair_response_peak(tmp_path: Path) -> None:
     check = {"check": "dynamic-response", "speed_range_rpm": [4500, 6500], "limit_um": 0.4,
              "method": "pair-response", "points": 3}
-    result = entry(MODIFIED, check)
+    store = JobStore(f"sqlite:///{tmp_path / 'jobs.sqlite3'}")
+    source = StoreResultSource(store)
+    with use_result_source(source):
+        result = source.result({"analysis": "review", "design": MODIFIED, "options": {"checks": [check]}}).result["checks"][0]
     assert result["analysis"] == "pair-response" and not result["passed"]
-    sweep = run_job_inline({"analysis": "pair-response", "design": MODIFIED, "options": {
-        "mesh_frequency_start_Hz": 2025.0, "mesh_frequency_stop_Hz": 2925.0, "points": 3, "sweeps": ["up", "down"],
-        "points_per_band": 3, "overlap_points": 1}})
-    assert result["measured"] == pytest.approx(max(p["rms_dte_um"] for p in sweep["points"]), rel=1e-9)
+    sweep = store.get_job(result["job_id"])
+    assert sweep is not None and sweep.spec["options"]["mesh_frequency_start_Hz"] == pytest.approx(27 * 4500 / 60)
+    assert sweep.spec["options"]["sweeps"] == ["up", "down"] and sweep.spec["options"]["points"] == 3
+    points = (store.job_result(result["job_id"]) or {})["points"]
+    assert result["measured"] == pytest.approx(max(p["rms_dte_um"] for p in points), rel=1e-12)
 
 
 def test_phasing_cancellation() -> None:

@@ -5,8 +5,10 @@ from typing import Any
 
 import httpx
 import pytest
-from frontend.browser_support import missing_panels, plot
+from frontend.browser_support import missing_panels, plot, run_through_ui, wait_for_view
 from support import load_example, wait_for_job
+
+from gearvib.schemas.review_analysis import ReviewOptions
 
 
 def open_review(dashboard: Any, example: str) -> dict[str, Any]:
@@ -56,3 +58,13 @@ def test_review_view_without_baseline(dashboard: Any) -> None:
     assert page.locator("#result-view .panel[data-panel=comparison]").count() == 0
     assert page.locator("#result-view .panel[data-panel=changes]").count() == 0
     assert plot(page, "measured-vs-limit")["ytitle"] == "measured / limit [–]"
+
+
+def test_review_example_runs_from_the_dashboard(dashboard: Any) -> None:
+    page = dashboard.page
+    job_id = run_through_ui(page, "review--table5.1-p4", force=True)
+    wait_for_view(page, job_id)
+    spec = httpx.get(f"{dashboard.url}/api/v1/jobs/{job_id}/spec").json()
+    example = load_example("review--table5.1-p4")["options"]
+    assert ReviewOptions.model_validate(spec["options"]) == ReviewOptions.model_validate(example)
+    assert [r[1] for r in table_rows(page, "checks")] == ["pass", "pass", "pass"]
