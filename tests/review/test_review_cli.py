@@ -8,7 +8,7 @@ from pathlib import Path
 from xml.etree import ElementTree as ET
 
 from review.xsd_subset import SchemaSubset
-from support import EXAMPLES, REPO, service_env
+from support import EXAMPLES, REPO, Service, service_env
 
 SCHEMA = SchemaSubset(Path(__file__).with_name("junit.xsd"))
 
@@ -57,3 +57,12 @@ def test_invalid_review_exits_2_naming_the_field(tmp_path: Path) -> None:
     spec["analysis"] = "mesh"
     other = gearvib_review(tmp_path, "-", stdin=json.dumps(spec))
     assert other.returncode == 2 and "review job specs" in other.stderr
+
+
+def test_review_through_a_service(service: Service, tmp_path: Path) -> None:
+    junit = tmp_path / "remote.xml"
+    done = gearvib_review(tmp_path, str(EXAMPLES / "review--table5.1-p4.json"), "--url", service.url, "--junit", str(junit))
+    assert done.returncode == 0, done.stderr
+    assert json.loads(done.stdout)["verdict"] == "pass" and "review job " in done.stderr
+    assert SCHEMA.errors(ET.parse(junit).getroot()) == []
+    assert not (tmp_path / "gearvib.sqlite3").exists()
