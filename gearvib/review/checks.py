@@ -15,53 +15,62 @@
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Literal
 
 from gearvib.review import mesh_checks, modal_checks, planetary_checks
-from gearvib.review.reading import JSON, Reader
+from gearvib.review.reading import JSON, Reader, Verdict
 from gearvib.schemas.review_analysis import CheckEntry
 
 
 @dataclass(frozen=True)
 class CheckKind:
-    """One kind of check: the designs it applies to, its evaluation and the specs it needs first."""
+    """One kind of check: the designs it applies to, its limit field (unit, pass rule), its
+    evaluation and the specs it needs before its results are known."""
 
     kinds: tuple[str, ...]
-    evaluate: Callable[[Any, Any, Reader], Any]
+    limit_field: str
+    unit: str
+    comparison: Literal["<=", ">="]
+    evaluate: Callable[[Any, Any, Reader], Verdict]
     specs: Callable[[Any, Any], list[JSON]]
 
 
 GEAR_PAIR, PLANETARY = ("gear-pair",), ("planetary",)
 
+
+def _modes(design: Any, check: Any) -> list[JSON]:
+    return [modal_checks.modes_spec(design)]
+
+
+def _dynamic(design: Any, check: Any) -> list[JSON]:
+    if check.method == "pair-response":
+        return [modal_checks.pair_response_spec(design, check)]
+    return [modal_checks.multiple_scales_base_spec(design, check)]
+
+
 CHECKS: dict[str, CheckKind] = {
-    "resonance": CheckKind(
-        GEAR_PAIR + PLANETARY, modal_checks.resonance,
-        lambda d, c: [modal_checks.modes_spec(d)],
-    ),
+    "resonance": CheckKind(GEAR_PAIR + PLANETARY, "margin_percent", "%", ">=", modal_checks.resonance, _modes),
     "transmission-error": CheckKind(
-        GEAR_PAIR, mesh_checks.transmission_error,
+        GEAR_PAIR, "peak_to_peak_limit_um", "µm", "<=", mesh_checks.transmission_error,
         lambda d, c: mesh_checks.operating_specs(d, c.torques_Nm),
     ),
     "contact-pattern": CheckKind(
-        GEAR_PAIR, mesh_checks.contact_pattern,
+        GEAR_PAIR, "centre_tolerance_mm", "mm", "<=", mesh_checks.contact_pattern,
         lambda d, c: mesh_checks.operating_specs(d, c.torques_Nm, c.misalignments_deg),
     ),
     "twist-moment": CheckKind(
-        GEAR_PAIR, mesh_checks.twist_moment, lambda d, c: mesh_checks.operating_specs(d, c.torques_Nm)
+        GEAR_PAIR, "limit_percent_of_torque", "% of torque", "<=", mesh_checks.twist_moment,
+        lambda d, c: mesh_checks.operating_specs(d, c.torques_Nm),
     ),
-    "twist-mode": CheckKind(GEAR_PAIR, modal_checks.twist_mode, lambda d, c: [modal_checks.modes_spec(d)]),
-    "dynamic-response": CheckKind(
-        GEAR_PAIR, modal_checks.dynamic_response,
-        lambda d, c: [
-            modal_checks.pair_response_spec(d, c) if c.method == "pair-response"
-            else modal_checks.multiple_scales_base_spec(d, c)
-        ],
-    ),
+    "twist-mode": CheckKind(GEAR_PAIR, "margin_percent", "%", ">=", modal_checks.twist_mode, _modes),
+    "dynamic-response": CheckKind(GEAR_PAIR, "limit_um", "µm", "<=", modal_checks.dynamic_response, _dynamic),
     "phasing": CheckKind(
-        PLANETARY, planetary_checks.phasing, lambda d, c: [planetary_checks.phasing_spec(d, c)]
+        PLANETARY, "max_relative_level", "relative level", "<=", planetary_checks.phasing,
+        lambda d, c: [planetary_checks.phasing_spec(d, c)],
     ),
     "assembly": CheckKind(
-        PLANETARY, planetary_checks.assembly, lambda d, c: [planetary_checks.assembly_spec(d)]
+        PLANETARY, "max_deviation_deg", "deg", "<=", planetary_checks.assembly,
+        lambda d, c: [planetary_checks.assembly_spec(d)],
     ),
 }
 
@@ -92,21 +101,31 @@ def check_applies(design: Any, checks: list[Any], design_location: tuple[str | i
 
 
 def evaluate_check(name: str, design: Any, check: Any, progress: Callable[[float, str], None]) -> CheckEntry:
-    """Run one check on ``design``: its verdict with every result it read."""
+    """Run one check on ``design``: its verdict with every result it read. A sub-analysis that
+    fails makes the check fail with ``details.error`` (measured null) instead of the review."""
+    from gearvib.analyses.base import JobCancelled
+
     kind = CHECKS[check.check]
     reader = Reader(progress)
-    verdict = kind.evaluate(design, check, reader)
+    try:
+        verdict = kind.evaluate(design, check, reader)
+    except JobCancelled:
+        raise
+    except Exception as error:  # noqa: BLE001 - reported as the check's error
+        where = reader.reading or "the check"
+        verdict = Verdict(False, None, None, f"not evaluated: {where} failed: {type(error).__name__}: {error}",
+                          {"error": True})
     progress(1.0, f"{name}: {'passed' if verdict.passed else 'failed'}")
     return CheckEntry(
         name=name,
         check=check.check,
         passed=verdict.passed,
         measured=verdict.measured,
-        limit=verdict.limit,
-        unit=verdict.unit,
-        comparison=verdict.comparison,
-        analysis=verdict.origin.analysis,
-        job_id=verdict.origin.job_id,
+        limit=getattr(check, kind.limit_field),
+        unit=kind.unit,
+        comparison=kind.comparison,
+        analysis=verdict.origin.analysis if verdict.origin else (reader.reading or ""),
+        job_id=verdict.origin.job_id if verdict.origin else None,
         reused=all(origin.reused for origin in reader.origins),
         sources=reader.origins,
         explanation=verdict.explanation,

@@ -1,4 +1,5 @@
-"""JUnit XML of a review: one testsuite, one testcase per check, ``<failure>`` when it failed.
+"""JUnit XML of a review: one testsuite, one testcase per check, ``<failure>`` when it failed
+(``<error>`` when it could not be evaluated).
 
 The layout follows the Apache Ant JUnit schema that CI systems (Jenkins, GitLab, GitHub
 reporters) read: ``properties``, ``testcase``…, ``system-out``, ``system-err`` in that order.
@@ -33,10 +34,11 @@ def render_junit(result: ReviewResult | dict[str, Any], timestamp: datetime | No
     """The JUnit XML document (text, with an XML declaration) of a review result."""
     review = result if isinstance(result, ReviewResult) else ReviewResult.model_validate(result)
     when = (timestamp or datetime.now(UTC)).strftime("%Y-%m-%dT%H:%M:%S")
+    errors = sum(bool(entry.details.get("error")) for entry in review.checks)
     suite = ET.Element("testsuite", {
         "name": f"gearvib review: {review.design_name or review.design_kind}",
         "timestamp": when, "hostname": "gearvib", "tests": str(len(review.checks)),
-        "failures": str(review.failed), "errors": "0", "skipped": "0", "time": "0",
+        "failures": str(review.failed - errors), "errors": str(errors), "skipped": "0", "time": "0",
     })
     properties = ET.SubElement(suite, "properties")
     values = {"verdict": review.verdict, "design_kind": review.design_kind, "design_name": review.design_name}
@@ -47,7 +49,8 @@ def render_junit(result: ReviewResult | dict[str, Any], timestamp: datetime | No
     for entry in review.checks:
         case = ET.SubElement(suite, "testcase", {"name": entry.name, "classname": f"gearvib.review.{entry.check}", "time": "0"})
         if not entry.passed:
-            failure = ET.SubElement(case, "failure", {"message": entry.explanation, "type": entry.check})
+            tag = "error" if entry.details.get("error") else "failure"
+            failure = ET.SubElement(case, tag, {"message": entry.explanation, "type": entry.check})
             failure.text = (
                 f"measured {_figure(entry.measured)} {entry.unit}, limit {entry.comparison} {entry.limit:g} {entry.unit}; "
                 f"{_origin(entry)}"

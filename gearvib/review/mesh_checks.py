@@ -71,8 +71,8 @@ def transmission_error(design: GearPairDesign, check: TransmissionErrorCheck, re
     reasons = [(f"peak-to-peak STE {ptp:.3g} µm at {_where(point)} "
                f"{'exceeds' if ptp > check.peak_to_peak_limit_um else 'within'} {check.peak_to_peak_limit_um:g} µm")]
     return Verdict(
-        ptp <= check.peak_to_peak_limit_um and not harmonic_failures, ptp, check.peak_to_peak_limit_um,
-        "µm", "<=", origin, "; ".join(reasons + harmonic_failures), {**details, "torque_Nm": point["torque_Nm"]},
+        ptp <= check.peak_to_peak_limit_um and not harmonic_failures, ptp, origin,
+        "; ".join(reasons + harmonic_failures), {**details, "torque_Nm": point["torque_Nm"]},
     )
 
 
@@ -118,7 +118,7 @@ def contact_pattern(design: GearPairDesign, check: ContactPatternCheck, reader: 
         f"contact ≥ {contact_min:.0f} % of the nominal line length"
     )
     return Verdict(
-        not failures, offset, check.centre_tolerance_mm, "mm", "<=", origin, explanation,
+        not failures, offset, origin, explanation,
         {"edge_load_percent": edge_max, "min_contact_percent": contact_min,
          "torque_Nm": point["torque_Nm"], "relative_twist_deg": point["relative_twist_deg"]},
     )
@@ -137,7 +137,7 @@ def twist_moment(design: GearPairDesign, check: TwistMomentCheck, reader: Reader
     percent, point, origin, body = worst
     passed = percent <= check.limit_percent_of_torque
     return Verdict(
-        passed, percent, check.limit_percent_of_torque, "% of torque", "<=", origin,
+        passed, percent, origin,
         f"{body} twist moment fluctuates by {percent:.2f} % of the torque (peak to peak) at {_where(point)}, "
         f"{'within' if passed else 'above'} {check.limit_percent_of_torque:g} %",
         {"body": body, "torque_Nm": point["torque_Nm"]},

@@ -81,8 +81,7 @@ def _margin_verdict(
     approach: Approach | None, margin_percent: float, origin: ResultOrigin, subject: str, frequencies: list[float]
 ) -> Verdict:
     if approach is None:
-        return Verdict(True, None, margin_percent, "%", ">=", origin, f"no {subject} to check",
-                       natural_frequencies_Hz=frequencies)
+        return Verdict(True, None, origin, f"no {subject} to check", natural_frequencies_Hz=frequencies)
     passed = approach.margin_percent >= margin_percent
     relation = "≥" if passed else "<"
     explanation = (
@@ -90,7 +89,7 @@ def _margin_verdict(
         f"of mesh harmonic {approach.harmonic} at {approach.speed_rpm:.0f} rpm ({relation} {margin_percent:g} %)"
     )
     return Verdict(
-        passed, approach.margin_percent, margin_percent, "%", ">=", origin, explanation,
+        passed, approach.margin_percent, origin, explanation,
         {"mode": approach.mode, "frequency_Hz": approach.frequency_Hz, "harmonic": approach.harmonic,
          "speed_rpm": approach.speed_rpm, "excitation_Hz": approach.excitation_Hz},
         frequencies,
@@ -165,6 +164,6 @@ def dynamic_response(design: GearPairDesign, check: DynamicResponseCheck, reader
     if loss:
         reasons.append("total contact loss in the range" + ("" if failed_loss else " (allowed)"))
     return Verdict(
-        not (too_high or failed_loss), measured, check.limit_um, "µm", "<=", origin, "; ".join(reasons),
+        not (too_high or failed_loss), measured, origin, "; ".join(reasons),
         {"mesh_frequency_Hz": frequency, "speed_rpm": frequency / hz_per_rpm, "total_contact_loss": loss},
     )

@@ -31,7 +31,7 @@ def phasing(design: PlanetaryDesign, check: PhasingCheck, reader: Reader) -> Ver
     explanation = ("not cancelled: " + "; ".join(left)) if left else (
         f"every named load cancels (largest level {worst:.2g}, {worst_at})"
     )
-    return Verdict(not left, worst, check.max_relative_level, "relative level", "<=", origin, explanation,
+    return Verdict(not left, worst, origin, explanation,
                    {"worst": worst_at, "uncancelled": len(left)})
 
 
@@ -60,5 +60,5 @@ def assembly(design: PlanetaryDesign, check: AssemblyCheck, reader: Reader) -> V
     explanation = "; ".join(problems) or (
         f"every planet assemblable (Z_s + Z_r = {result['assembly']['tooth_sum']}), tip clearance {clearance:.2f} mm"
     )
-    return Verdict(not problems, deviation, check.max_deviation_deg, "deg", "<=", origin, explanation,
+    return Verdict(not problems, deviation, origin, explanation,
                    {"tip_clearance_mm": clearance, "assemblable": bool(result["assembly"]["assemblable"])})

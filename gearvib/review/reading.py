@@ -29,6 +29,8 @@ class Reader:
     progress: Callable[[float, str], None]
     expected: int = 1
     origins: list[ResultOrigin] = field(default_factory=list)
+    reading: str | None = None
+    """The analysis being read, while a read is under way (names the culprit of a failure)."""
 
     def read(self, spec: JSON) -> tuple[JSON, ResultOrigin]:
         """The result of ``spec`` and its origin."""
@@ -39,7 +41,9 @@ class Reader:
         def sub_progress(fraction: float, message: str = "") -> None:
             self.progress(min((done + fraction) / max(self.expected, done + 1), 1.0), f"{spec['analysis']}: {message}")
 
+        self.reading = spec["analysis"]
         sourced = current_result_source().result(spec, sub_progress)
+        self.reading = None
         origin = ResultOrigin(analysis=spec["analysis"], job_id=sourced.job_id, reused=sourced.reused)
         self.origins.append(origin)
         return sourced.result, origin
@@ -47,19 +51,11 @@ class Reader:
 
 @dataclass(frozen=True)
 class Verdict:
-    """What a check found: the deciding figure against its limit, and why it passed or failed."""
+    """What a check found: the deciding figure (against the check's limit), and why it passed or failed."""
 
     passed: bool
     measured: float | None
-    limit: float
-    unit: str
-    comparison: str
-    origin: ResultOrigin
+    origin: ResultOrigin | None
     explanation: str
     details: dict[str, float | int | str | bool | None] = field(default_factory=dict)
     natural_frequencies_Hz: list[float] = field(default_factory=list)
-
-
-def at_most(measured: float, limit: float) -> bool:
-    """Pass rule of upper limits."""
-    return measured <= limit

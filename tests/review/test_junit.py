@@ -9,6 +9,7 @@ import pytest
 from review.xsd_subset import SchemaSubset
 from support import load_example
 
+from gearvib.analyses.result_source import SourcedResult, use_result_source
 from gearvib.jobs.inline import run_job_inline
 from gearvib.review.junit import render_junit
 
@@ -62,3 +63,28 @@ def test_the_schema_check_catches_what_the_schema_forbids(review: dict) -> None:
     reordered.remove(properties)
     reordered.append(properties)
     assert any("expected properties" in e for e in SCHEMA.errors(reordered))
+
+
+class FailingSource:
+    """A result source whose every computation fails (a diverged solver, a lost worker)."""
+
+    def result(self, spec: dict, progress: object = None) -> SourcedResult:
+        raise RuntimeError(f"{spec['analysis']} diverged")
+
+    def job_result(self, job_id: str) -> SourcedResult:
+        raise LookupError(job_id)
+
+
+def test_a_check_that_cannot_be_evaluated_is_a_junit_error() -> None:
+    spec = {"analysis": "review", "design": load_example("review--table5.1-p4")["design"],
+            "options": {"checks": [{"check": "assembly"}]}}
+    with use_result_source(FailingSource()):
+        review = run_job_inline(spec)
+    entry = review["checks"][0]
+    assert review["verdict"] == "fail" and not entry["passed"] and entry["measured"] is None
+    assert entry["explanation"] == "not evaluated: geometry failed: RuntimeError: geometry diverged"
+    assert entry["analysis"] == "geometry" and entry["limit"] == 1e-6 and entry["unit"] == "deg"
+    suite = ET.fromstring(render_junit(review))
+    assert SCHEMA.errors(suite) == [] and (suite.get("errors"), suite.get("failures")) == ("1", "0")
+    error = suite.find("testcase/error")
+    assert error is not None and error.get("message") == entry["explanation"]
