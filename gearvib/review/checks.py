@@ -17,6 +17,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Any, Literal
 
+from pydantic import ValidationError
+
 from gearvib.review import mesh_checks, modal_checks, planetary_checks
 from gearvib.review.reading import JSON, Reader, Verdict
 from gearvib.schemas.review_analysis import CheckEntry
@@ -91,7 +93,14 @@ def check_applies(design: Any, checks: list[Any], design_location: tuple[str | i
                 f"check '{check.check}' applies to {' and '.join(kind.kinds)} designs, not {design.kind}",
             )
         for spec in kind.specs(design, check):
-            parsed = parse_spec(spec)
+            try:
+                parsed = parse_spec(spec)
+            except ValidationError as error:
+                first = error.errors(include_url=False)[0]
+                raise InputRuleError(
+                    ("options", "checks", index),
+                    f"{spec['analysis']} cannot run with the options this check derives: {first['msg']}",
+                ) from error
             try:
                 REGISTRY[parsed.analysis].check(parsed.design, parsed.options)
             except InputRuleError as error:

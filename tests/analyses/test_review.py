@@ -212,6 +212,14 @@ def test_bad_options_name_the_field(check: dict[str, Any], design: dict[str, Any
     assert any(field in e["loc"] or f"'{field}'" in e["msg"] for e in errors), errors
 
 
+def test_options_a_check_derives_for_its_analysis_are_checked_up_front() -> None:
+    # 200 000 rpm × 27 teeth / 60 = 90 kHz … 450 kHz mesh frequency: beyond pair-response's cap
+    check = {"check": "dynamic-response", "speed_range_rpm": [200_000, 1_000_000], "limit_um": 1, "method": "pair-response"}
+    errors = _errors({"analysis": "review", "design": MODIFIED, "options": {"checks": [check]}})
+    assert [e["loc"] for e in errors] == [["options", "checks", 0]]
+    assert errors[0]["msg"].startswith("pair-response cannot run with the options this check derives")
+
+
 def test_bad_baselines() -> None:
     checks = [{"check": "resonance", "speed_range_rpm": [1000, 3000]}]
     other_kind = _locations({"analysis": "review", "design": MODIFIED, "options": {"checks": checks, "baseline_design": P4}})
