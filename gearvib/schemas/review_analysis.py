@@ -55,7 +55,10 @@ class _CampbellCheck(_Check):
 
 
 class ResonanceCheck(_CampbellCheck):
-    """Campbell check: no natural frequency within margin_percent of mesh harmonics 1…H over the range."""
+    """Campbell check: no natural frequency within margin_percent of mesh harmonics 1…H over the range.
+
+    Reads pair-modes or planetary-modes with default options; measured: the closest approach, %.
+    """
 
     check: Literal["resonance"] = "resonance"
     max_frequency_Hz: float | None = Field(
@@ -64,7 +67,10 @@ class ResonanceCheck(_CampbellCheck):
 
 
 class TransmissionErrorCheck(_Check):
-    """Static transmission error: peak-to-peak and its first mesh harmonics at the operating torques."""
+    """Static transmission error: peak-to-peak and its first mesh harmonics at the operating torques.
+
+    Reads mesh (positions 32) per torque; measured: the largest peak-to-peak STE, µm.
+    """
 
     check: Literal["transmission-error"] = "transmission-error"
     torques_Nm: Torques
@@ -76,7 +82,11 @@ class TransmissionErrorCheck(_Check):
 
 
 class ContactPatternCheck(_Check):
-    """Contact pattern centred, no edge loading, no total contact loss (static, every torque × misalignment)."""
+    """Contact pattern centred, no edge loading, no total contact loss (static, every torque × misalignment).
+
+    Reads mesh (positions 32) per torque × relative twist; measured: the largest offset of the
+    load centroid from mid face, mm (edge load and least contact in details).
+    """
 
     check: Literal["contact-pattern"] = "contact-pattern"
     torques_Nm: Torques
@@ -99,7 +109,10 @@ class ContactPatternCheck(_Check):
 
 
 class TwistMomentCheck(_Check):
-    """Peak-to-peak fluctuation of the mesh twist moments below a fraction of the torque."""
+    """Peak-to-peak fluctuation of the mesh twist moments below a fraction of the torque.
+
+    Reads mesh (positions 32) per torque; measured: the larger of pinion and gear, % of torque.
+    """
 
     check: Literal["twist-moment"] = "twist-moment"
     torques_Nm: Torques
@@ -109,13 +122,21 @@ class TwistMomentCheck(_Check):
 
 
 class TwistModeCheck(_CampbellCheck):
-    """The mesh-twist mode not within margin_percent of mesh harmonics 1…H over the range."""
+    """The mesh-twist mode not within margin_percent of mesh harmonics 1…H over the range.
+
+    Reads pair-modes (default options): modes of role mesh-twist; measured: the closest approach, %.
+    """
 
     check: Literal["twist-mode"] = "twist-mode"
 
 
 class DynamicResponseCheck(_Check):
-    """Peak nonlinear dynamic response at mesh frequencies of the speed range below a limit."""
+    """Peak nonlinear dynamic response at mesh frequencies of the speed range below a limit.
+
+    Reads multiple-scales (default options for ω_n, then Ω_min, Ω_max spanning the speed range)
+    or pair-response (the speed range's mesh frequencies, `points`, up and down sweeps); measured:
+    the peak, µm. Total contact loss in the range fails unless allowed.
+    """
 
     check: Literal["dynamic-response"] = "dynamic-response"
     speed_range_rpm: SpeedRange
@@ -142,7 +163,11 @@ class PhasingQuantity(Schema):
 
 
 class PhasingCheck(_Check):
-    """Named mesh harmonics cancelled for named net loads (Chapter 6 phasing)."""
+    """Named mesh harmonics cancelled for named net loads (Chapter 6 phasing).
+
+    Reads phasing (harmonics up to the highest named, verified numerically); measured: the
+    largest net load level of the named loads and harmonics, relative to full addition.
+    """
 
     check: Literal["phasing"] = "phasing"
     harmonics: list[Annotated[int, Field(ge=1, le=MAX_HARMONICS)]] = Field(
@@ -156,7 +181,10 @@ class PhasingCheck(_Check):
 
 
 class AssemblyCheck(_Check):
-    """Planets assemblable at their angles and clear of each other."""
+    """Planets assemblable at their angles and clear of each other.
+
+    Reads geometry; measured: the largest planet distance from an assemblable angle, deg.
+    """
 
     check: Literal["assembly"] = "assembly"
     max_deviation_deg: float = Field(
