@@ -1,5 +1,6 @@
 """One error shape for every failure: ``{"detail": [{"loc", "msg", "type"}]}``."""
 
+import re
 from collections.abc import Mapping
 
 from fastapi import FastAPI, Request
@@ -62,7 +63,27 @@ def install_error_handlers(app: FastAPI) -> None:
 
     @app.exception_handler(HTTPException)
     async def _http(request: Request, error: HTTPException) -> JSONResponse:
+        headers = dict(error.headers or {})
+        if error.status_code == 405:
+            headers["Allow"] = documented_methods(request) or headers.get("Allow", "")
         return error_response(
             error.status_code, HTTP_ERROR_LOCS.get(error.status_code, ["request"]), str(error.detail),
-            HTTP_ERROR_KINDS.get(error.status_code, "http_error"), error.headers,
+            HTTP_ERROR_KINDS.get(error.status_code, "http_error"), headers,
         )
+
+
+def documented_methods(request: Request) -> str:
+    """Every method the OpenAPI document lists at the request's path (Starlette names only the
+    first route's)."""
+    path = request.url.path
+    methods = {
+        method.upper()
+        for template, item in request.app.openapi()["paths"].items()
+        if re.fullmatch(_template_regex(template), path)
+        for method in item
+    }
+    return ", ".join(sorted(methods))
+
+
+def _template_regex(template: str) -> str:
+    return "/".join("[^/]+" if part.startswith("{") else re.escape(part) for part in template.split("/"))

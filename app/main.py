@@ -8,6 +8,8 @@ from fastapi import FastAPI
 from fastapi.middleware.cors import CORSMiddleware
 from fastapi.responses import FileResponse
 from fastapi.staticfiles import StaticFiles
+from starlette.routing import Match, Mount, get_route_path
+from starlette.types import Scope
 
 from app.auth import cors_origins, key_dependency, key_digests
 from app.body_limit import BodySizeLimit
@@ -77,6 +79,18 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     return app
 
 
+class DashboardMount(Mount):
+    """The dashboard's files: GET and HEAD outside the API only, so that a wrong method or an
+    unknown path under the API is answered by the API's router (405 with Allow, 404)."""
+
+    def matches(self, scope: Scope) -> tuple[Match, Scope]:
+        if scope["type"] == "http" and (
+            scope["method"] not in ("GET", "HEAD") or get_route_path(scope).startswith(API_PREFIX + "/")
+        ):
+            return Match.NONE, {}
+        return super().matches(scope)
+
+
 def _mount_frontend(app: FastAPI) -> None:
     import plotly
 
@@ -86,4 +100,4 @@ def _mount_frontend(app: FastAPI) -> None:
     def plotly_bundle() -> FileResponse:
         return FileResponse(plotly_js, media_type="text/javascript")
 
-    app.mount("/", StaticFiles(directory=FRONTEND_DIR, html=True), name="frontend")
+    app.router.routes.append(DashboardMount("/", app=StaticFiles(directory=FRONTEND_DIR, html=True), name="frontend"))

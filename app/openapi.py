@@ -15,8 +15,9 @@ REF = "#/components/schemas/{model}"
 ERROR_REF = {"$ref": REF.format(model="ErrorDocument")}
 FASTAPI_ERROR_SCHEMAS = ("HTTPValidationError", "ValidationError")
 ERROR_DESCRIPTIONS = {
+    "400": "The body is not decodable (not UTF-8 JSON).",
     "401": "No API key, or a key that is not accepted (only when GEARVIB_API_KEYS is set).",
-    "404": "No such resource.",
+    "404": "No such resource (for a job: no stored design with its design_id).",
     "409": "The job has not succeeded: it has no result.",
     "413": "The request body is larger than GEARVIB_MAX_BODY_BYTES.",
     "422": "Invalid input; each entry names the field (loc) and the rule (msg).",
@@ -68,13 +69,13 @@ def _document_answers(path: str, method: str, operation: dict[str, Any]) -> None
     if "{" in path:
         codes.add("404")
     if "requestBody" in operation:
-        codes.add("413")
+        codes |= {"400", "413"}
     if operation.get("security"):
         codes.add("401")
     if path.endswith("/result"):
         codes.add("409")
     if path == "/api/v1/jobs" and method == "post":
-        codes.add("503")
+        codes |= {"404", "503"}
     if "422" in responses:
         responses["422"] = _error("422")
     for code in sorted(codes):

@@ -21,7 +21,7 @@ MAX_NAME_LENGTH = 200
 class Schema(BaseModel):
     """Every input schema: unknown keys and NaN/infinity are rejected."""
 
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, populate_by_name=True)
+    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, populate_by_name=True, strict=True)
 
 
 class ResultSchema(BaseModel):

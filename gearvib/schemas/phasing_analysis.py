@@ -6,9 +6,9 @@ target, gear ratio and ranking are how. Angles in degrees, mesh phases in mesh c
 in N and N·m, frames as in :mod:`gearvib.solver.planetary_mesh_waveform`.
 """
 
-from typing import Literal, Self
+from typing import Annotated, Literal, Self
 
-from pydantic import Field, model_validator
+from pydantic import Field, Strict, model_validator
 
 from gearvib.schemas.common import (
     MAX_LIST_ITEMS,
@@ -25,7 +25,8 @@ MIN_SUN_TEETH, MIN_PLANET_TEETH, MIN_RING_TEETH = 6, 6, 12
 Category = Literal["in-phase", "sequential-phase", "counter-phase", "out-of-phase"]
 LoadGroup = Literal["radial_force", "tilting_moment", "axial_thrust", "torque"]
 Member = Literal["sun", "ring", "carrier"]
-Vector3 = tuple[float, float, float]
+Vector3 = Annotated[tuple[float, float, float], Strict(False)]
+"""(x, y, z): a JSON array of three numbers (the numbers stay strict; a JSON array is not a tuple)."""
 
 
 class MeshLoadSamples(Schema):
