@@ -2,7 +2,10 @@
 released by gearvib 0.1.0 is upgraded in place with its data, concurrent openers migrate once."""
 
 import json
+import subprocess
+import sys
 import threading
+import time
 from collections.abc import Iterator
 from datetime import UTC, datetime
 from pathlib import Path
@@ -107,29 +110,52 @@ def test_released_store_is_upgraded_in_place_with_its_data(url: str) -> None:
     store.engine.dispose()
 
 
-def test_concurrent_openers_run_each_migration_once(url: str, statements: list[str]) -> None:
-    openers = 6
-    barrier = threading.Barrier(openers)
-    errors: list[BaseException] = []
+OPENER = """
+import sys, time
+from sqlalchemy import Engine, event
+ddl = []
+event.listen(Engine, "before_cursor_execute", lambda c, cur, statement, *a: ddl.append(statement.split()[:2]))
+from gearvib.jobs.store import JobStore
+while time.time() < float(sys.argv[2]):
+    time.sleep(0.001)
+JobStore(sys.argv[1])
+print(sum(words == ["CREATE", "TABLE"] for words in ddl), sum(words == ["ALTER", "TABLE"] for words in ddl))
+"""
+
+
+def test_processes_opening_the_store_at_once_migrate_it_once(url: str) -> None:
+    """The API, pool workers and Celery workers start together: one of them migrates."""
+    start_at = f"{time.time() + 3:.3f}"
+    openers = [
+        subprocess.Popen([sys.executable, "-c", OPENER, url, start_at], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        for _ in range(5)
+    ]
+    outcomes = [(p.wait(60), *p.communicate()) for p in openers]
+    assert [code for code, _, _ in outcomes] == [0] * 5, [err.decode()[-500:] for _, _, err in outcomes]
+    ddl = [tuple(map(int, out.split())) for _, out, _ in outcomes]
+    assert sorted(ddl) == [(0, 0)] * 4 + [(4, 1)], "one process creates alembic_version + 3 tables, adds attempts"
+    store = JobStore(url)
+    with store.engine.connect() as connection:
+        assert connection.execute(text("SELECT version_num FROM alembic_version")).scalars().all() == ["0002"]
+    assert schema_diff(store.engine) == []
+    store.engine.dispose()
+
+
+def test_threads_opening_the_store_at_once_migrate_it_once(url: str, statements: list[str]) -> None:
+    barrier = threading.Barrier(4)
     stores: list[JobStore] = []
 
     def open_store() -> None:
         barrier.wait()
-        try:
-            stores.append(JobStore(url))
-        except BaseException as error:  # noqa: BLE001 - reported by the assertion below
-            errors.append(error)
+        stores.append(JobStore(url))
 
-    threads = [threading.Thread(target=open_store) for _ in range(openers)]
+    threads = [threading.Thread(target=open_store) for _ in range(4)]
     for thread in threads:
         thread.start()
     for thread in threads:
         thread.join(60)
-    assert errors == [] and len(stores) == openers
+    assert len(stores) == 4, "an opener raised (see the thread exception warning)"
     assert sum(s.startswith("CREATE TABLE designs") for s in statements) == 1
-    assert sum(s.startswith("ALTER TABLE chunks ADD COLUMN attempts") for s in statements) == 1
-    with stores[0].engine.connect() as connection:
-        assert connection.execute(text("SELECT version_num FROM alembic_version")).scalars().all() == ["0002"]
     for store in stores:
         store.engine.dispose()
 
