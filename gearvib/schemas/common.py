@@ -16,6 +16,9 @@ MAX_LIST_ITEMS = 64
 """Entries of a structured list: modifications of a gear, planets, planet overrides, requirements."""
 MAX_NAME_LENGTH = 200
 """Characters of a name or a dotted parameter path."""
+MAX_STIFFNESS = 1e15
+"""Largest stiffness, N/m or N·m/rad: 10⁴ × the stiffest support in the examples (9·10¹⁰);
+beyond it a value is a unit slip or a stand-in for "rigid" that ruins the eigenproblem's scaling."""
 
 
 class Schema(BaseModel):

@@ -8,7 +8,13 @@ from typing import Annotated, Literal, Self
 from pydantic import Field, model_validator
 
 from gearvib.schemas.bearings import Bearings, Inertia
-from gearvib.schemas.common import MAX_LIST_ITEMS, MAX_NAME_LENGTH, MAX_SAMPLES, Schema
+from gearvib.schemas.common import (
+    MAX_LIST_ITEMS,
+    MAX_NAME_LENGTH,
+    MAX_SAMPLES,
+    MAX_STIFFNESS,
+    Schema,
+)
 from gearvib.schemas.modifications import Modification
 
 
@@ -44,8 +50,8 @@ class GivenStiffness(Schema):
     """Local stiffness per unit length k_c and bulk stiffness k_b (Eqs. 2.27–2.30)."""
 
     method: Literal["given"] = "given"
-    k_c_N_per_mm_per_um: float = Field(gt=0, description="Local stiffness per unit contact length, N/(mm·µm).")
-    k_b_N_per_um: float = Field(gt=0, description="Bulk stiffness, N/µm.")
+    k_c_N_per_mm_per_um: float = Field(gt=0, le=MAX_STIFFNESS * 1e-6, description="Local stiffness per unit contact length, N/(mm·µm).")
+    k_b_N_per_um: float = Field(gt=0, le=MAX_STIFFNESS * 1e-6, description="Bulk stiffness, N/µm.")
 
 
 class Iso6336Stiffness(Schema):

@@ -9,7 +9,7 @@ from typing import Literal, Self
 from pydantic import Field, field_validator, model_validator
 
 from gearvib.schemas.bearings import Bearings, Inertia
-from gearvib.schemas.common import MAX_LIST_ITEMS, MAX_NAME_LENGTH, Schema
+from gearvib.schemas.common import MAX_LIST_ITEMS, MAX_NAME_LENGTH, MAX_STIFFNESS, Schema
 
 PlanetSpacing = Literal["equal", "diametrically-opposed", "custom"]
 
@@ -19,8 +19,8 @@ class PlanetaryMesh(Schema):
 
     operating_pressure_angle_deg: float = Field(gt=5, lt=45, description="Transverse operating pressure angle, deg.")
     base_helix_angle_deg: float = Field(gt=-60, lt=60, description="Signed base helix angle ψ, deg.")
-    k_N_per_m: float = Field(gt=0, description="Translational mesh stiffness k, N/m.")
-    kappa_Nm_per_rad: float = Field(ge=0, description="Tilting (twist) mesh stiffness κ, N·m/rad.")
+    k_N_per_m: float = Field(gt=0, le=MAX_STIFFNESS, description="Translational mesh stiffness k, N/m.")
+    kappa_Nm_per_rad: float = Field(ge=0, le=MAX_STIFFNESS, description="Tilting (twist) mesh stiffness κ, N·m/rad.")
     center_of_stiffness_mm: float = Field(default=0.0, description="Axial centre of stiffness c, mm.")
 
 
