@@ -110,6 +110,21 @@ def test_released_store_is_upgraded_in_place_with_its_data(url: str) -> None:
     store.engine.dispose()
 
 
+def test_store_created_with_attempts_but_no_version_is_stamped_head(url: str, statements: list[str]) -> None:
+    """The development snapshot between 0.1.0 and migrations created today's tables with create_all."""
+    engine = make_engine(url)
+    metadata.create_all(engine)
+    statements.clear()
+    store = JobStore(url)
+    with store.engine.connect() as connection:
+        assert current_revision(connection) == head_revision()
+    assert not any(s.startswith(("ALTER", "DROP")) for s in statements)
+    created = [s for s in statements if s.startswith("CREATE")]
+    assert created and all("alembic_version" in s for s in created), created
+    engine.dispose()
+    store.engine.dispose()
+
+
 OPENER = """
 import sys, time
 from sqlalchemy import Engine, event
