@@ -7,11 +7,13 @@ service, write the JUnit report, exit non-zero when a check fails or something r
 DESIGN.json and BASELINE.json are design documents (gear pair or planetary set; the baseline may
 also be an earlier review job, --baseline-job ID); CHECKS.json is the list of review checks (or a
 whole review job spec, whose options are used). Exit codes: 0 pass, 1 failed check or regression,
-2 invalid input (the service's 422 is printed), 3 service or job failure.
+2 invalid input (the service's 422 is printed), 3 service or job failure. A service with API
+keys takes the key from $GEARVIB_API_KEY.
 """
 
 import argparse
 import json
+import os
 import sys
 import time
 from pathlib import Path
@@ -61,7 +63,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--junit", default="gearvib-review.xml", help="where to write the JUnit XML")
     parser.add_argument("--timeout", type=float, default=1800, help="seconds to wait for the review")
     args = parser.parse_args(argv)
-    with httpx.Client(base_url=args.url.rstrip("/"), timeout=30) as client:
+    key = os.environ.get("GEARVIB_API_KEY")
+    headers = {"X-API-Key": key} if key else {}
+    with httpx.Client(base_url=args.url.rstrip("/"), timeout=30, headers=headers) as client:
         try:
             posted = client.post("/api/v1/jobs", json=review_spec(args))
             if posted.status_code == 422:

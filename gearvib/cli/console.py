@@ -3,7 +3,11 @@
 import json
 import sys
 from pathlib import Path
-from typing import Any, NoReturn
+from typing import TYPE_CHECKING, Any, NoReturn
+
+if TYPE_CHECKING:
+    from gearvib.jobs.spec import JobSpecBase
+    from gearvib.jobs.store import JobStore
 
 EXIT_FAILED = 1
 EXIT_INVALID = 2
@@ -36,3 +40,24 @@ def stderr_progress(fraction: float, message: str = "") -> None:
     filled = int(30 * min(max(fraction, 0.0), 1.0))
     sys.stderr.write(f"\r[{'#' * filled}{'.' * (30 - filled)}] {100 * fraction:5.1f}% {message[:40]:<40}")
     sys.stderr.flush()
+
+
+def validated_spec(document: Any, store: "JobStore | None") -> "JobSpecBase":
+    """``document`` as a job spec with its ``design_id`` resolved in ``store`` and its input rules
+    checked; exit 2 with one line naming the field otherwise."""
+    from pydantic import ValidationError
+
+    from gearvib.jobs.input_errors import one_line, validation_errors
+    from gearvib.jobs.spec import parse_spec
+    from gearvib.jobs.submission import InputErrors, UnknownDesign, check_rules, resolve_design
+
+    try:
+        spec = resolve_design(parse_spec(document), store)
+        check_rules(spec)
+    except ValidationError as error:
+        fail(EXIT_INVALID, one_line(validation_errors(error)))
+    except InputErrors as error:
+        fail(EXIT_INVALID, one_line(error.errors))
+    except UnknownDesign as error:
+        fail(EXIT_INVALID, f"design_id: design {error} not found in the local store")
+    return spec

@@ -5,32 +5,25 @@ import json
 import sys
 from typing import Any
 
-from pydantic import ValidationError
-
-from gearvib.cli.console import EXIT_FAILED, EXIT_INVALID, fail, read_spec, silent, stderr_progress
+from gearvib.cli.console import (
+    EXIT_FAILED,
+    fail,
+    read_spec,
+    silent,
+    stderr_progress,
+    validated_spec,
+)
 
 
 def cmd_run(args: argparse.Namespace) -> None:
     """Run a job spec in this process and print its result."""
     from gearvib.config import get_settings
     from gearvib.jobs.inline import run_spec_inline
-    from gearvib.jobs.input_errors import one_line, validation_errors
-    from gearvib.jobs.spec import parse_spec
     from gearvib.jobs.store import JobStore
-    from gearvib.jobs.submission import InputErrors, UnknownDesign, check_rules, resolve_design
 
     document = read_spec(args.spec)
-    try:
-        spec = parse_spec(document)
-        store = JobStore(get_settings().job_store_url) if spec.design_id else None
-        spec = resolve_design(spec, store)
-        check_rules(spec)
-    except ValidationError as error:
-        fail(EXIT_INVALID, one_line(validation_errors(error)))
-    except InputErrors as error:
-        fail(EXIT_INVALID, one_line(error.errors))
-    except UnknownDesign as error:
-        fail(EXIT_INVALID, f"design_id: design {error} not found in the local store")
+    uses_store = isinstance(document, dict) and document.get("design_id") is not None
+    spec = validated_spec(document, JobStore(get_settings().job_store_url) if uses_store else None)
     progress = stderr_progress if args.progress else silent
     try:
         result = run_spec_inline(spec, progress)

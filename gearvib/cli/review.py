@@ -11,9 +11,15 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from pydantic import ValidationError
-
-from gearvib.cli.console import EXIT_FAILED, EXIT_INVALID, fail, read_spec, silent, stderr_progress
+from gearvib.cli.console import (
+    EXIT_FAILED,
+    EXIT_INVALID,
+    fail,
+    read_spec,
+    silent,
+    stderr_progress,
+    validated_spec,
+)
 
 
 def _review_document(path: str) -> dict[str, Any]:
@@ -31,22 +37,11 @@ def review_locally(document: dict[str, Any], progress: Any) -> dict[str, Any]:
     under the same idempotency hash are reused, new ones are stored; the review is stored too."""
     from gearvib.analyses.result_source import use_result_source
     from gearvib.config import get_settings
-    from gearvib.jobs.input_errors import one_line, validation_errors
     from gearvib.jobs.result_reuse import StoreResultSource
-    from gearvib.jobs.spec import parse_spec
     from gearvib.jobs.store import JobStore
-    from gearvib.jobs.submission import InputErrors, UnknownDesign, check_rules, resolve_design
 
     store = JobStore(get_settings().job_store_url)
-    try:
-        spec = resolve_design(parse_spec(document), store)
-        check_rules(spec)
-    except ValidationError as error:
-        fail(EXIT_INVALID, one_line(validation_errors(error)))
-    except InputErrors as error:
-        fail(EXIT_INVALID, one_line(error.errors))
-    except UnknownDesign as error:
-        fail(EXIT_INVALID, f"design_id: design {error} not found in the local store")
+    spec = validated_spec(document, store)
     source = StoreResultSource(store)
     try:
         with use_result_source(source):
@@ -59,25 +54,12 @@ def review_locally(document: dict[str, Any], progress: Any) -> dict[str, Any]:
 
 def review_remotely(document: dict[str, Any], url: str, timeout_s: float) -> dict[str, Any]:
     """Post the review to the service at ``url``, follow it, return its result."""
-    import httpx
+    from gearvib.cli.remote import run_remotely, service_client
 
-    from gearvib.cli.remote import follow_job
-    from gearvib.jobs.input_errors import one_line
-
-    with httpx.Client(base_url=url.rstrip("/"), timeout=30) as client:
-        try:
-            response = client.post("/api/v1/jobs", json=document)
-        except httpx.HTTPError as error:
-            fail(EXIT_FAILED, f"cannot reach {url}: {error}")
-        if response.status_code in (413, 422):
-            fail(EXIT_INVALID, one_line(response.json()["detail"]))
-        if response.status_code not in (200, 202):
-            fail(EXIT_FAILED, f"service answered {response.status_code}: {response.text[:200]}")
-        job = follow_job(client, response.json()["id"], timeout_s)
-        if job["status"] != "succeeded":
-            fail(EXIT_FAILED, f"review job {job['id']} {job['status']}: {job.get('error') or job['message']}")
-        print(f"review job {job['id']}", file=sys.stderr)
-        return client.get(f"/api/v1/jobs/{job['id']}/result").json()  # type: ignore[no-any-return]
+    with service_client(url) as client:
+        job_id, result = run_remotely(client, document, timeout_s)
+    print(f"review job {job_id}", file=sys.stderr)
+    return result
 
 
 def cmd_review(args: argparse.Namespace) -> None:
@@ -109,7 +91,7 @@ def register(commands: Any) -> None:
     )
     review.add_argument("spec", help="review job spec JSON file ('-' for stdin); 'analysis' may be left out")
     review.add_argument("--junit", metavar="FILE", help="write the report as JUnit XML")
-    review.add_argument("--url", help="run through the service at this base URL instead of locally")
+    review.add_argument("--url", help="run through the service at this base URL instead of locally (API key: $GEARVIB_API_KEY)")
     review.add_argument("--progress", action="store_true", help="show a progress bar on stderr (local runs)")
     review.add_argument("--timeout", type=float, default=3600, help="seconds to wait for a service job")
     review.set_defaults(handler=cmd_review)
