@@ -14,17 +14,60 @@ export class ApiError extends Error {
   }
 }
 
-async function request(method, path, body) {
+// API keys: a service started with GEARVIB_API_KEYS answers 401 to data requests without one.
+// The key is kept in localStorage and sent as a bearer token; on a 401 the dashboard asks for it
+// (once: a request whose key another request just replaced retries with the new key; after the
+// user cancels, it no longer asks until the page is reloaded).
+const KEY_STORAGE = "gearvib.apiKey";
+let keyDeclined = false;
+
+function storedKey() {
+  try {
+    return localStorage.getItem(KEY_STORAGE) ?? "";
+  } catch {
+    return "";
+  }
+}
+
+function askForKey(rejected) {
+  if (keyDeclined) return "";
+  const message = rejected
+    ? "The API key was not accepted. Enter a gearvib API key:"
+    : "This gearvib service needs an API key (gearvib keys new makes one):";
+  const key = (window.prompt(message, "") ?? "").trim();
+  if (!key) {
+    keyDeclined = true;
+    return "";
+  }
+  try {
+    localStorage.setItem(KEY_STORAGE, key);
+  } catch {
+    // private mode: the key lasts until the page is closed
+  }
+  return key;
+}
+
+async function send(method, path, body, key) {
   const init = { method, headers: { accept: "application/json" } };
+  if (key) init.headers.authorization = `Bearer ${key}`;
   if (body !== undefined) {
     init.headers["content-type"] = "application/json";
     init.body = JSON.stringify(body);
   }
-  let response;
   try {
-    response = await fetch(BASE + path, init);
+    return await fetch(BASE + path, init);
   } catch (error) {
     throw new ApiError(0, `cannot reach the service (${error.message})`);
+  }
+}
+
+async function request(method, path, body) {
+  const sent = storedKey();
+  let response = await send(method, path, body, sent);
+  if (response.status === 401) {
+    const current = storedKey();
+    const key = current && current !== sent ? current : askForKey(Boolean(sent));
+    if (key && key !== sent) response = await send(method, path, body, key);
   }
   if (response.status === 204) return null;
   const text = await response.text();
