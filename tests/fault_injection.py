@@ -1,33 +1,38 @@
 """Fault injection for the fault tests: worker processes found through /proc and killed, a
-private redis-server to stop and restart, slow sweeps to interrupt, chunk attempts read from
+private redis-server to stop and restart, a service with Celery workers on it, slow sweeps to interrupt, chunk attempts read from
 the store."""
 
 import os
 import signal
 import subprocess
+import sys
 import time
 from pathlib import Path
 from typing import Any
 
+import httpx
 import redis
 from sqlalchemy import select
-from support import load_example, wait_for
+from support import REPO, Service, free_port, load_example, service_env, wait_for
 
 from gearvib.jobs.store import JobStore, chunks
 
 
-def slow_sweep(points_per_chunk: int, chunks_per_sweep: int = 1) -> dict[str, Any]:
+def slow_sweep(points_per_chunk: int, chunks_per_sweep: int = 1, periods: int = 1000) -> dict[str, Any]:
     """A multiple-scales job whose numerical sweep bands each integrate ``points_per_chunk``
-    frequencies for 1000 periods of 2048 RK4 steps (a tolerance never met: about 0.2 s per
-    frequency on a free core), reporting progress after each. Chunks: one closed-form, then
-    ``chunks_per_sweep`` per sweep (up, down)."""
+    frequencies for ``periods`` periods of 2048 RK4 steps, reporting progress after each
+    frequency. The oscillator is so lightly damped (μ = 1e-6) and the tolerance so tight that
+    no frequency settles: each takes all its periods, about 0.2 s per 1000 on a free core, in
+    one call of compiled code.
+    Chunks: one closed-form, then ``chunks_per_sweep`` per sweep (up, down)."""
     spec = load_example("multiple-scales--fig4.4")
+    spec["design"]["mu"] = 1e-6
     options = spec["options"]
     span = options["Omega_max"] - options["Omega_min"]
-    total = points_per_chunk * chunks_per_sweep
     options.update(
-        numerical=True, numerical_bands=chunks_per_sweep, numerical_Omega_step=span / total,
-        numerical_overlap_Omega=0.0, steps_per_period=2048, max_periods=1000, settle_tolerance=1e-15,
+        points=50, numerical=True, numerical_bands=chunks_per_sweep,
+        numerical_Omega_step=span / (points_per_chunk * chunks_per_sweep), numerical_overlap_Omega=0.0,
+        steps_per_period=2048, max_periods=periods, settle_tolerance=1e-15,
     )
     spec["force"] = True
     return spec
@@ -104,6 +109,22 @@ def chunk_states(store: JobStore, job_id: str) -> list[str]:
         return [str(row.status) for row in rows]
 
 
+def running_sweep_chunks(store: JobStore, job_id: str) -> list[int]:
+    """Indices of the running chunks of ``job_id`` that are numerical sweep bands."""
+    return [i for i, state in enumerate(chunk_states(store, job_id)) if state == "running" and i > 0]
+
+
+def start_embedded(data: Path, workers: int, **settings: str) -> tuple[Service, JobStore]:
+    """An embedded service with ``workers`` processes (``settings`` added to its environment),
+    and its SQLite store opened directly."""
+    env = service_env(data, GEARVIB_LOCAL_WORKERS=str(workers), **settings)
+    service = Service(env, data / "serve.log").start()
+    assert service.process is not None
+    pid = service.process.pid
+    wait_for(lambda: len(chunk_processes(pid)) == workers, 60, service.log)
+    return service, JobStore(f"sqlite:///{data / 'gearvib.sqlite3'}")
+
+
 class RedisServer:
     """A private redis-server on ``port`` with an append-only file in ``directory``, so that
     queued messages survive its restart (the machine's Redis is never touched)."""
@@ -135,3 +156,69 @@ class RedisServer:
             self.process.terminate()
             self.process.wait(timeout=20)
             self.process = None
+
+
+class Worker:
+    """A ``gearvib worker`` node in its own process group (its pool processes are children)."""
+
+    def __init__(self, env: dict[str, str], log: Path, name: str, concurrency: int) -> None:
+        self.name = name
+        self.process = subprocess.Popen(
+            [sys.executable, "-m", "gearvib", "worker", "--concurrency", str(concurrency), "--hostname", f"{name}@%h"],
+            env=env, stdout=log.open("ab"), stderr=subprocess.STDOUT, cwd=REPO, start_new_session=True,
+        )
+
+    def pool(self) -> list[int]:
+        """PIDs of the node's pool processes."""
+        return children(self.process.pid)
+
+    def kill_node(self) -> None:
+        """SIGKILL the node and its pool at once, as a machine failure would."""
+        try:
+            os.killpg(self.process.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        self.process.wait(timeout=10)
+
+    def stop(self) -> None:
+        if self.process.poll() is None:
+            self.process.terminate()
+            try:
+                self.process.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                self.kill_node()
+
+
+class Cluster:
+    """A private redis-server, a PostgreSQL store, one service and the workers started on it."""
+
+    def __init__(self, data: Path, database_url: str, settings: dict[str, str]) -> None:
+        self.data = data
+        self.redis = RedisServer(free_port(), data).start()
+        self.env = service_env(
+            data, GEARVIB_BROKER_URL=self.redis.url, GEARVIB_DATABASE_URL=database_url, **settings
+        )
+        self.log = data / "workers.log"
+        self.service = Service(self.env, data / "serve.log").start()
+        self.store = JobStore(database_url)
+        self.workers: list[Worker] = []
+
+    def worker(self, name: str, concurrency: int = 1, **settings: str) -> Worker:
+        """Start a worker node (``settings`` added to its environment) and wait until the
+        service sees it with the others."""
+        node = Worker(self.env | settings, self.log, name, concurrency)
+        self.workers.append(node)
+        wanted = sum(w.process.poll() is None for w in self.workers)
+        wait_for(lambda: self.health()["broker"].get("workers", 0) >= wanted, 60, self.log)
+        wait_for(lambda: len(node.pool()) == concurrency, 30, self.log)
+        return node
+
+    def health(self) -> dict[str, Any]:
+        return httpx.get(f"{self.service.url}/health", timeout=10).json()  # type: ignore[no-any-return]
+
+    def close(self) -> None:
+        for node in self.workers:
+            node.stop()
+        self.service.stop()
+        self.redis.stop()
+        self.store.engine.dispose()

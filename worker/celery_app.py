@@ -17,14 +17,24 @@ TASK_RUN_CHUNK = "gearvib.run_chunk"
 BROKER_CONNECT_TIMEOUT_S = 2.0
 
 
+def check_limits(settings: Settings) -> None:
+    """Refuse time limits Celery would not apply as configured (ValueError naming the settings)."""
+    soft, hard, visibility = settings.task_soft_time_limit_s, settings.task_hard_time_limit_s, settings.visibility_timeout_s
+    if soft >= hard:
+        # Celery's prefork pool arms the hard limit only once the soft one has passed.
+        raise ValueError(
+            f"GEARVIB_TASK_SOFT_TIME_LIMIT_S ({soft}) must be below GEARVIB_TASK_HARD_TIME_LIMIT_S ({hard})"
+        )
+    if visibility <= hard:
+        raise ValueError(
+            f"GEARVIB_BROKER_VISIBILITY_TIMEOUT_S ({visibility}) must exceed GEARVIB_TASK_HARD_TIME_LIMIT_S "
+            f"({hard}): a chunk still running would be handed to a second worker"
+        )
+
+
 def transport_options(settings: Settings) -> dict[str, float | int]:
     """Redis transport options: redelivery of lost chunks, connection timeouts."""
     visibility = settings.visibility_timeout_s
-    if visibility <= settings.task_hard_time_limit_s:
-        raise ValueError(
-            f"GEARVIB_BROKER_VISIBILITY_TIMEOUT_S ({visibility}) must exceed GEARVIB_TASK_HARD_TIME_LIMIT_S "
-            f"({settings.task_hard_time_limit_s}): a chunk still running would be handed to a second worker"
-        )
     return {
         "visibility_timeout": visibility,
         "unacked_restore_interval": max(1, min(10, visibility // 4)),
@@ -38,6 +48,7 @@ def transport_options(settings: Settings) -> dict[str, float | int]:
 def make_celery() -> Celery:
     """A Celery app for the configured broker (``GEARVIB_BROKER_URL``)."""
     settings = get_settings()
+    check_limits(settings)
     app = Celery("gearvib", broker=settings.broker_url, include=["worker.tasks"])
     app.conf.update(
         task_acks_late=True,

@@ -46,10 +46,12 @@ def _soft_limit_reached(_signal: int, _frame: FrameType | None) -> None:
 
 
 def _serve_chunks(connection: Connection, store_url: str, soft_limit_s: float) -> None:
-    """A worker process: run each ``(job_id, idx)`` received, answer with its index."""
+    """A worker process: say it is ready, then run each ``(job_id, idx)`` received and answer
+    with its index."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C stops the service, which stops us
     signal.signal(signal.SIGALRM, _soft_limit_reached)
     store = JobStore(store_url)
+    connection.send(-1)
     while True:
         try:
             job_id, idx = connection.recv()
@@ -75,6 +77,17 @@ class _Process:
         )
         self.process.start()
         child.close()
+
+    def ready(self, stopping: threading.Event) -> bool:
+        """Wait until the process has started up (imports, store); False if it died first."""
+        try:
+            while not self.connection.poll(POLL_S):
+                if stopping.is_set() or not self.process.is_alive():
+                    return False
+            self.connection.recv()
+            return True
+        except (EOFError, OSError):
+            return False
 
     def stop(self) -> None:
         """Kill the process (it may be in the middle of a chunk) and reap it."""
@@ -148,7 +161,9 @@ class LocalRunner:
             if worker is None or not worker.process.is_alive():
                 worker = self._start_process(slot)
             if worker is None:
-                break
+                if not self._stopping.is_set():
+                    self._lost(task, None)
+                continue
             if not self._carry(worker, task):
                 worker.stop()
                 worker = None
@@ -159,7 +174,11 @@ class LocalRunner:
                 return None
             worker = _Process(self.store.url, self.soft_limit_s)
             self._processes[slot] = worker
-        return worker
+        if worker.ready(self._stopping):
+            return worker
+        log.error("a worker process died while starting (exit code %s)", worker.process.exitcode)
+        worker.stop()
+        return None
 
     def _carry(self, worker: _Process, task: Task) -> bool:
         """Run ``task`` in ``worker``; False when the process died or was killed."""

@@ -1,9 +1,14 @@
-"""The embedded service keeps jobs and designs across a restart, and resumes unfinished jobs."""
+"""Jobs and results survive a restart of the API process: the embedded service (SQLite) resumes
+unfinished jobs, stopped mid-chunk or left queued; the distributed service (PostgreSQL) is
+restarted while its Celery workers go on with a job."""
 
+from collections.abc import Iterator
 from pathlib import Path
 
 import httpx
-from support import Service, load_example, service_env, wait_for_job
+import pytest
+from fault_injection import Cluster, attempts, running_sweep_chunks, slow_sweep, start_embedded
+from support import Service, load_example, service_env, wait_for, wait_for_job
 
 from gearvib.jobs.spec import parse_spec, spec_hash
 from gearvib.jobs.store import JobStore
@@ -31,3 +36,54 @@ def test_jobs_survive_a_restart_and_queued_jobs_resume(tmp_path: Path) -> None:
             assert wait_for_job(client, orphan.id)["status"] == "succeeded", "a job left queued resumes"
     finally:
         second.stop()
+
+
+def test_embedded_service_restarted_mid_job_resumes_the_job(tmp_path: Path) -> None:
+    service, store = start_embedded(tmp_path, 1)
+    try:
+        with httpx.Client(base_url=service.url, timeout=30) as client:
+            job = client.post("/api/v1/jobs", json=slow_sweep(10)).json()
+            wait_for(lambda: running_sweep_chunks(store, job["id"]), 60, service.log)
+    finally:
+        service.stop()
+    assert store.get_job(job["id"]).status == "running", "stopped mid-job"
+    restarted, _ = start_embedded(tmp_path, 1)
+    try:
+        with httpx.Client(base_url=restarted.url, timeout=30) as client:
+            final = wait_for_job(client, job["id"])
+            assert final["status"] == "succeeded", final
+            assert max(attempts(store, job["id"])) == 2, "the interrupted chunk ran again"
+            assert len(client.get(f"/api/v1/jobs/{job['id']}/result").json()["numerical"]) > 0
+    finally:
+        restarted.stop()
+
+
+@pytest.fixture
+def cluster(tmp_path: Path, postgres_url: str) -> Iterator[Cluster]:
+    limits = {
+        "GEARVIB_BROKER_VISIBILITY_TIMEOUT_S": "60",
+        "GEARVIB_TASK_SOFT_TIME_LIMIT_S": "40",
+        "GEARVIB_TASK_HARD_TIME_LIMIT_S": "50",
+    }
+    running = Cluster(tmp_path, postgres_url, limits)
+    yield running
+    running.close()
+
+
+def test_distributed_service_restarted_while_workers_run(cluster: Cluster) -> None:
+    cluster.worker("one", concurrency=2)
+    with httpx.Client(base_url=cluster.service.url, timeout=30) as client:
+        done = client.post("/api/v1/jobs", json=load_example("geometry--table2.1-modified-helical")).json()
+        assert wait_for_job(client, done["id"])["status"] == "succeeded"
+        before = client.get(f"/api/v1/jobs/{done['id']}/result").text
+        job = client.post("/api/v1/jobs", json=slow_sweep(6, chunks_per_sweep=2)).json()
+        wait_for(lambda: running_sweep_chunks(cluster.store, job["id"]), 60, cluster.log)
+    cluster.service.stop()
+    wait_for(lambda: cluster.store.get_job(job["id"]).status == "succeeded", 120, cluster.log)
+    cluster.service = Service(cluster.env, cluster.data / "serve.log").start()
+    with httpx.Client(base_url=cluster.service.url, timeout=30) as client:
+        assert client.get(f"/api/v1/jobs/{job['id']}").json()["status"] == "succeeded"
+        assert len(client.get(f"/api/v1/jobs/{job['id']}/result").json()["numerical"]) > 0
+        assert client.get(f"/api/v1/jobs/{done['id']}/result").text == before
+        again = client.post("/api/v1/jobs", json=load_example("geometry--table2.1-unmodified-spur")).json()
+        assert wait_for_job(client, again["id"])["status"] == "succeeded"

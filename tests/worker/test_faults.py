@@ -5,28 +5,24 @@ under queued and running jobs, the embedded runner's process killed while other 
 The distributed tests run a private redis-server (append-only, so that queued messages survive
 its restart) and a fresh PostgreSQL database; the machine's Redis is never touched."""
 
-import os
-import signal
-import subprocess
-import sys
 import time
 from collections.abc import Iterator
 from pathlib import Path
-from typing import Any
 
 import httpx
 import pytest
 from fault_injection import (
-    RedisServer,
+    Cluster,
     attempts,
     busiest,
-    children,
     chunk_processes,
     chunk_states,
     kill,
+    running_sweep_chunks,
     slow_sweep,
+    start_embedded,
 )
-from support import REPO, Service, free_port, load_example, service_env, wait_for, wait_for_job
+from support import Service, load_example, wait_for, wait_for_job
 
 from gearvib.jobs.store import JobStore
 
@@ -41,21 +37,7 @@ LIMITS = {
 }
 
 
-def running_sweep_chunks(store: JobStore, job_id: str) -> list[int]:
-    """Indices of the running chunks of ``job_id`` that are numerical sweep bands."""
-    return [i for i, state in enumerate(chunk_states(store, job_id)) if state == "running" and i > 0]
-
-
 # embedded runner ---------------------------------------------------------------------------
-def start_embedded(data: Path, workers: int) -> tuple[Service, JobStore]:
-    """An embedded service with ``workers`` processes, and its SQLite store opened directly."""
-    service = Service(service_env(data, GEARVIB_LOCAL_WORKERS=str(workers)), data / "serve.log").start()
-    assert service.process is not None
-    pid = service.process.pid
-    wait_for(lambda: len(chunk_processes(pid)) == workers, 60, service.log)
-    return service, JobStore(f"sqlite:///{data / 'gearvib.sqlite3'}")
-
-
 @pytest.fixture
 def embedded(tmp_path: Path) -> Iterator[tuple[Service, JobStore]]:
     """An embedded service with two worker processes."""
@@ -113,72 +95,9 @@ def test_embedded_chunk_losing_its_process_every_time_fails_its_job(
 
 
 # Celery workers ----------------------------------------------------------------------------
-class Worker:
-    """A ``gearvib worker`` node in its own process group (its pool processes are children)."""
-
-    def __init__(self, env: dict[str, str], log: Path, name: str, concurrency: int) -> None:
-        self.name = name
-        self.process = subprocess.Popen(
-            [sys.executable, "-m", "gearvib", "worker", "--concurrency", str(concurrency), "--hostname", f"{name}@%h"],
-            env=env, stdout=log.open("ab"), stderr=subprocess.STDOUT, cwd=REPO, start_new_session=True,
-        )
-
-    def pool(self) -> list[int]:
-        """PIDs of the node's pool processes."""
-        return children(self.process.pid)
-
-    def kill_node(self) -> None:
-        """SIGKILL the node and its pool at once, as a machine failure would."""
-        try:
-            os.killpg(self.process.pid, signal.SIGKILL)
-        except ProcessLookupError:
-            pass
-        self.process.wait(timeout=10)
-
-    def stop(self) -> None:
-        if self.process.poll() is None:
-            self.process.terminate()
-            try:
-                self.process.wait(timeout=20)
-            except subprocess.TimeoutExpired:
-                self.kill_node()
-
-
-class Cluster:
-    """A private redis-server, a PostgreSQL store, one service and the workers started on it."""
-
-    def __init__(self, data: Path, database_url: str) -> None:
-        self.data = data
-        self.redis = RedisServer(free_port(), data).start()
-        self.env = service_env(data, GEARVIB_BROKER_URL=self.redis.url, GEARVIB_DATABASE_URL=database_url, **LIMITS)
-        self.log = data / "workers.log"
-        self.service = Service(self.env, data / "serve.log").start()
-        self.store = JobStore(database_url)
-        self.workers: list[Worker] = []
-
-    def worker(self, name: str, concurrency: int = 1) -> Worker:
-        """Start a worker node and wait until the service sees it (with the others)."""
-        node = Worker(self.env, self.log, name, concurrency)
-        self.workers.append(node)
-        wanted = sum(w.process.poll() is None for w in self.workers)
-        wait_for(lambda: self.health()["broker"].get("workers", 0) >= wanted, 60, self.log)
-        wait_for(lambda: len(node.pool()) == concurrency, 30, self.log)
-        return node
-
-    def health(self) -> dict[str, Any]:
-        return httpx.get(f"{self.service.url}/health", timeout=10).json()  # type: ignore[no-any-return]
-
-    def close(self) -> None:
-        for node in self.workers:
-            node.stop()
-        self.service.stop()
-        self.redis.stop()
-        self.store.engine.dispose()
-
-
 @pytest.fixture
 def cluster(tmp_path: Path, postgres_url: str) -> Iterator[Cluster]:
-    running = Cluster(tmp_path, postgres_url)
+    running = Cluster(tmp_path, postgres_url, LIMITS)
     yield running
     running.close()
 
