@@ -7,8 +7,10 @@ import signal
 import subprocess
 import sys
 import time
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
-from typing import Any
+from typing import Any, Self
 
 import httpx
 import redis
@@ -114,15 +116,19 @@ def running_sweep_chunks(store: JobStore, job_id: str) -> list[int]:
     return [i for i, state in enumerate(chunk_states(store, job_id)) if state == "running" and i > 0]
 
 
-def start_embedded(data: Path, workers: int, **settings: str) -> tuple[Service, JobStore]:
+@contextmanager
+def embedded_service(data: Path, workers: int, **settings: str) -> Iterator[tuple[Service, JobStore]]:
     """An embedded service with ``workers`` processes (``settings`` added to its environment),
-    and its SQLite store opened directly."""
+    and its SQLite store opened directly; stopped on exit."""
     env = service_env(data, GEARVIB_LOCAL_WORKERS=str(workers), **settings)
     service = Service(env, data / "serve.log").start()
-    assert service.process is not None
-    pid = service.process.pid
-    wait_for(lambda: len(chunk_processes(pid)) == workers, 60, service.log)
-    return service, JobStore(f"sqlite:///{data / 'gearvib.sqlite3'}")
+    try:
+        assert service.process is not None
+        pid = service.process.pid
+        wait_for(lambda: len(chunk_processes(pid)) == workers, 60, service.log)
+        yield service, JobStore(f"sqlite:///{data / 'gearvib.sqlite3'}")
+    finally:
+        service.stop()
 
 
 class RedisServer:
@@ -140,7 +146,11 @@ class RedisServer:
              "--appendonly", "yes", "--appendfsync", "always", "--dir", str(self.directory)],
             stdout=(self.directory / "redis.log").open("ab"), stderr=subprocess.STDOUT,
         )
-        wait_for(self.answers, 20, self.directory / "redis.log")
+        try:
+            wait_for(self.answers, 20, self.directory / "redis.log")
+        except AssertionError:
+            self.stop()
+            raise
         return self
 
     def answers(self) -> bool:
@@ -199,7 +209,11 @@ class Cluster:
             data, GEARVIB_BROKER_URL=self.redis.url, GEARVIB_DATABASE_URL=database_url, **settings
         )
         self.log = data / "workers.log"
-        self.service = Service(self.env, data / "serve.log").start()
+        try:
+            self.service = Service(self.env, data / "serve.log").start()
+        except AssertionError:
+            self.redis.stop()
+            raise
         self.store = JobStore(database_url)
         self.workers: list[Worker] = []
 
@@ -216,7 +230,10 @@ class Cluster:
     def health(self) -> dict[str, Any]:
         return httpx.get(f"{self.service.url}/health", timeout=10).json()  # type: ignore[no-any-return]
 
-    def close(self) -> None:
+    def __enter__(self) -> Self:
+        return self
+
+    def __exit__(self, *_: object) -> None:
         for node in self.workers:
             node.stop()
         self.service.stop()

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import httpx
 import pytest
-from fault_injection import Cluster, attempts, running_sweep_chunks, slow_sweep, start_embedded
+from fault_injection import Cluster, attempts, embedded_service, running_sweep_chunks, slow_sweep
 from support import Service, load_example, service_env, wait_for, wait_for_job
 
 from gearvib.jobs.spec import parse_spec, spec_hash
@@ -39,23 +39,15 @@ def test_jobs_survive_a_restart_and_queued_jobs_resume(tmp_path: Path) -> None:
 
 
 def test_embedded_service_restarted_mid_job_resumes_the_job(tmp_path: Path) -> None:
-    service, store = start_embedded(tmp_path, 1)
-    try:
-        with httpx.Client(base_url=service.url, timeout=30) as client:
-            job = client.post("/api/v1/jobs", json=slow_sweep(10)).json()
-            wait_for(lambda: running_sweep_chunks(store, job["id"]), 60, service.log)
-    finally:
-        service.stop()
+    with embedded_service(tmp_path, 1) as (service, store), httpx.Client(base_url=service.url, timeout=30) as client:
+        job = client.post("/api/v1/jobs", json=slow_sweep(6)).json()
+        wait_for(lambda: running_sweep_chunks(store, job["id"]), 60, service.log)
     assert store.get_job(job["id"]).status == "running", "stopped mid-job"
-    restarted, _ = start_embedded(tmp_path, 1)
-    try:
-        with httpx.Client(base_url=restarted.url, timeout=30) as client:
-            final = wait_for_job(client, job["id"])
-            assert final["status"] == "succeeded", final
-            assert max(attempts(store, job["id"])) == 2, "the interrupted chunk ran again"
-            assert len(client.get(f"/api/v1/jobs/{job['id']}/result").json()["numerical"]) > 0
-    finally:
-        restarted.stop()
+    with embedded_service(tmp_path, 1) as (service, _), httpx.Client(base_url=service.url, timeout=30) as client:
+        final = wait_for_job(client, job["id"])
+        assert final["status"] == "succeeded", final
+        assert max(attempts(store, job["id"])) == 2, "the interrupted chunk ran again"
+        assert len(client.get(f"/api/v1/jobs/{job['id']}/result").json()["numerical"]) > 0
 
 
 @pytest.fixture
@@ -65,9 +57,8 @@ def cluster(tmp_path: Path, postgres_url: str) -> Iterator[Cluster]:
         "GEARVIB_TASK_SOFT_TIME_LIMIT_S": "40",
         "GEARVIB_TASK_HARD_TIME_LIMIT_S": "50",
     }
-    running = Cluster(tmp_path, postgres_url, limits)
-    yield running
-    running.close()
+    with Cluster(tmp_path, postgres_url, limits) as running:
+        yield running
 
 
 def test_distributed_service_restarted_while_workers_run(cluster: Cluster) -> None:

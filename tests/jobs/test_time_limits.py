@@ -11,13 +11,13 @@ from typing import Any
 
 import httpx
 import pytest
-from fault_injection import Cluster, running_sweep_chunks, slow_sweep, start_embedded
+from fault_injection import Cluster, embedded_service, running_sweep_chunks, slow_sweep
 from support import load_example, wait_for, wait_for_job
 
 from gearvib.jobs.store import JobStore
 
 SOFT = {"GEARVIB_TASK_SOFT_TIME_LIMIT_S": "3", "GEARVIB_TASK_HARD_TIME_LIMIT_S": "60"}
-HARD = {"GEARVIB_TASK_SOFT_TIME_LIMIT_S": "10", "GEARVIB_TASK_HARD_TIME_LIMIT_S": "14"}
+HARD = {"GEARVIB_TASK_SOFT_TIME_LIMIT_S": "5", "GEARVIB_TASK_HARD_TIME_LIMIT_S": "7"}
 BROKER = {"GEARVIB_BROKER_VISIBILITY_TIMEOUT_S": "90", **SOFT}
 LONG_SWEEP = slow_sweep(150)
 """150 frequencies per sweep chunk: about 30 s on a free core, far past every limit here."""
@@ -55,36 +55,27 @@ def assert_cancel_frees_the_worker(client: httpx.Client, store: JobStore) -> Non
 
 
 SOFT_CASE = (SOFT, LONG_SWEEP, "exceeded the time limit of 3 s (GEARVIB_TASK_SOFT_TIME_LIMIT_S)")
-HARD_CASE = (HARD, STUCK_SWEEP, "exceeded the hard time limit of 14 s (GEARVIB_TASK_HARD_TIME_LIMIT_S)")
+HARD_CASE = (HARD, STUCK_SWEEP, "exceeded the hard time limit of 7 s (GEARVIB_TASK_HARD_TIME_LIMIT_S)")
 
 
 @pytest.mark.parametrize(("limits", "spec", "words"), [SOFT_CASE, HARD_CASE], ids=["soft", "hard"])
 def test_embedded_time_limits(tmp_path: Path, limits: dict[str, str], spec: dict[str, Any], words: str) -> None:
-    service, _ = start_embedded(tmp_path, 2, **limits)
-    try:
-        with httpx.Client(base_url=service.url, timeout=30) as client:
-            runtime = assert_fails_at_limit(client, spec, words)
-            print(f"embedded: failed {runtime:.2f} s after it started: {words}")
-            again = client.post("/api/v1/jobs", json=load_example("geometry--table2.1-unmodified-spur"))
-            assert wait_for_job(client, again.json()["id"])["status"] == "succeeded"
-    finally:
-        service.stop()
+    with embedded_service(tmp_path, 2, **limits) as (service, _), httpx.Client(base_url=service.url, timeout=30) as client:
+        runtime = assert_fails_at_limit(client, spec, words)
+        print(f"embedded: failed {runtime:.2f} s after it started: {words}")
+        again = client.post("/api/v1/jobs", json=load_example("geometry--table2.1-unmodified-spur"))
+        assert wait_for_job(client, again.json()["id"])["status"] == "succeeded"
 
 
 def test_embedded_cancel_stops_the_sweep_and_frees_the_worker(tmp_path: Path) -> None:
-    service, store = start_embedded(tmp_path, 1)
-    try:
-        with httpx.Client(base_url=service.url, timeout=30) as client:
-            assert_cancel_frees_the_worker(client, store)
-    finally:
-        service.stop()
+    with embedded_service(tmp_path, 1) as (service, store), httpx.Client(base_url=service.url, timeout=30) as client:
+        assert_cancel_frees_the_worker(client, store)
 
 
 @pytest.fixture
 def cluster(tmp_path: Path, postgres_url: str) -> Iterator[Cluster]:
-    running = Cluster(tmp_path, postgres_url, BROKER)
-    yield running
-    running.close()
+    with Cluster(tmp_path, postgres_url, BROKER) as running:
+        yield running
 
 
 def test_celery_time_limits(cluster: Cluster) -> None:

@@ -17,49 +17,48 @@ from fault_injection import (
     busiest,
     chunk_processes,
     chunk_states,
+    embedded_service,
     kill,
     running_sweep_chunks,
     slow_sweep,
-    start_embedded,
 )
 from support import Service, load_example, wait_for, wait_for_job
 
 from gearvib.jobs.store import JobStore
 
-VISIBILITY_S = 20
+VISIBILITY_S = 14
 """The broker's visibility timeout in these tests: a chunk lost with its node is handed out
 again after it (plus at most ``VISIBILITY_S // 4`` for the sweep); chunks stay well under the
 time limits, which stay under it."""
 LIMITS = {
     "GEARVIB_BROKER_VISIBILITY_TIMEOUT_S": str(VISIBILITY_S),
-    "GEARVIB_TASK_SOFT_TIME_LIMIT_S": "15",
-    "GEARVIB_TASK_HARD_TIME_LIMIT_S": "18",
+    "GEARVIB_TASK_SOFT_TIME_LIMIT_S": "10",
+    "GEARVIB_TASK_HARD_TIME_LIMIT_S": "12",
 }
 
 
 # embedded runner ---------------------------------------------------------------------------
 @pytest.fixture
 def embedded(tmp_path: Path) -> Iterator[tuple[Service, JobStore]]:
-    """An embedded service with two worker processes."""
-    service, store = start_embedded(tmp_path, 2)
-    yield service, store
-    service.stop()
+    """An embedded service with three worker processes: the two sweep chunks of a long job
+    and one of a short job submitted after it run at the same time."""
+    with embedded_service(tmp_path, 3) as running:
+        yield running
 
 
 @pytest.fixture
 def embedded_single(tmp_path: Path) -> Iterator[tuple[Service, JobStore]]:
     """An embedded service with one worker process: the process running a chunk is known."""
-    service, store = start_embedded(tmp_path, 1)
-    yield service, store
-    service.stop()
+    with embedded_service(tmp_path, 1) as running:
+        yield running
 
 
 def test_embedded_process_killed_mid_chunk_spares_the_other_job(embedded: tuple[Service, JobStore]) -> None:
     service, store = embedded
     assert service.process is not None
     with httpx.Client(base_url=service.url, timeout=30) as client:
-        first = client.post("/api/v1/jobs", json=slow_sweep(12)).json()
-        second = client.post("/api/v1/jobs", json=slow_sweep(13)).json()
+        first = client.post("/api/v1/jobs", json=slow_sweep(20)).json()
+        second = client.post("/api/v1/jobs", json=slow_sweep(6)).json()
         wait_for(lambda: running_sweep_chunks(store, first["id"]) and running_sweep_chunks(store, second["id"]), 60)
         kill(busiest(chunk_processes(service.process.pid)))
         assert client.get("/health").status_code == 200, "the service survives its worker process"
@@ -71,7 +70,7 @@ def test_embedded_process_killed_mid_chunk_spares_the_other_job(embedded: tuple[
         for job in (first, second):
             result = client.get(f"/api/v1/jobs/{job['id']}/result").json()
             assert len(result["numerical"]) > 0
-        assert len(chunk_processes(service.process.pid)) == 2, "the killed process was replaced"
+        assert len(chunk_processes(service.process.pid)) == 3, "the killed process was replaced"
 
 
 def test_embedded_chunk_losing_its_process_every_time_fails_its_job(
@@ -97,9 +96,8 @@ def test_embedded_chunk_losing_its_process_every_time_fails_its_job(
 # Celery workers ----------------------------------------------------------------------------
 @pytest.fixture
 def cluster(tmp_path: Path, postgres_url: str) -> Iterator[Cluster]:
-    running = Cluster(tmp_path, postgres_url, LIMITS)
-    yield running
-    running.close()
+    with Cluster(tmp_path, postgres_url, LIMITS) as running:
+        yield running
 
 
 def test_celery_pool_process_killed_mid_chunk_is_redelivered(cluster: Cluster) -> None:
