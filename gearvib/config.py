@@ -34,8 +34,12 @@ class Settings(BaseSettings):
     progress_interval_s: float = Field(default=0.25, gt=0)
     max_chunk_attempts: int = Field(default=3, ge=1)
     broker_visibility_timeout_s: int | None = Field(default=None, ge=1)
-    api_keys: str = ""
-    cors_origins: str = ""
+    api_keys: str = Field(
+        default="",
+        description="Comma-separated API keys, `sha256:<hex>` (from `gearvib keys new`) or plain; "
+        "non-empty turns key checks on (required to serve off the loopback interface).",
+    )
+    cors_origins: str = Field(default="", description="Comma-separated origins CORS allows (empty: no CORS headers).")
 
     @property
     def job_store_url(self) -> str:
