@@ -1,8 +1,8 @@
 """Jobs: submit, list, status, result, cancel."""
 
-from typing import Any
+from typing import Annotated, Any
 
-from fastapi import APIRouter, HTTPException, Response
+from fastapi import APIRouter, HTTPException, Query, Response
 
 from app.deps import JobDep, RunnerDep, StoreDep
 from app.errors import error_response, not_found
@@ -39,7 +39,7 @@ def create_job(spec: JobSpec, store: StoreDep, runner: RunnerDep, response: Resp
 
 
 @router.get("", response_model=list[JobStatus])
-def list_jobs(store: StoreDep, limit: int = 200) -> list[JobStatus]:
+def list_jobs(store: StoreDep, limit: Annotated[int, Query(ge=1, le=1000)] = 200) -> list[JobStatus]:
     """The newest jobs first."""
     return [job.to_status() for job in store.list_jobs(limit)]
 

@@ -133,7 +133,7 @@ class ImportCounts:
 
 
 def _as_utc(moment: datetime) -> datetime:
-    # SQLite hands back naive datetimes; the store writes UTC.
+    # A timestamp without an offset is UTC: the store writes UTC.
     return moment.astimezone(UTC) if moment.tzinfo else moment.replace(tzinfo=UTC)
 
 

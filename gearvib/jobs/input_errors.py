@@ -15,15 +15,16 @@ def without_union_tag(loc: tuple[Any, ...] | list[Any]) -> list[Any]:
     """``loc`` without the tags pydantic inserts for the job-spec and design unions.
 
     ``("body", "mesh", "design", "gear-pair", "torque_Nm")`` becomes
-    ``["body", "design", "torque_Nm"]``.
+    ``["body", "design", "torque_Nm"]``; a design-level rule's ``("body", "mesh", "design",
+    "gear-pair")`` becomes ``["body", "design"]``.
     """
     parts = list(loc)
     start = 1 if parts[:1] == ["body"] else 0
-    if len(parts) > start + 1 and parts[start] in REGISTRY:
+    if len(parts) > start and parts[start] in REGISTRY:
         del parts[start]
-    if len(parts) > start + 1 and parts[start] in DESIGN_KINDS:
+    if len(parts) > start and parts[start] in DESIGN_KINDS:
         del parts[start]
-    if len(parts) > start + 2 and parts[start] == "design" and parts[start + 1] in DESIGN_KINDS:
+    if len(parts) > start + 1 and parts[start] == "design" and parts[start + 1] in DESIGN_KINDS:
         del parts[start + 1]
     return parts
 

@@ -24,6 +24,7 @@ from sqlalchemy import (
     String,
     Table,
     Text,
+    TypeDecorator,
     create_engine,
     event,
     func,
@@ -37,6 +38,20 @@ from gearvib.jobs.migrations import migrate
 from gearvib.jobs.status import TERMINAL, JobRecord
 
 # The head schema; gearvib.jobs.migrations builds it revision by revision (a test compares them).
+
+
+class UTCDateTime(TypeDecorator[datetime]):
+    """A timezone-aware timestamp; SQLite hands them back naive, so they are read as UTC."""
+
+    impl = DateTime(timezone=True)
+    cache_ok = True
+
+    def process_result_value(self, value: datetime | None, dialect: Any) -> datetime | None:
+        if value is not None and value.tzinfo is None:
+            return value.replace(tzinfo=UTC)
+        return value
+
+
 metadata = MetaData()
 
 designs = Table(
@@ -46,8 +61,8 @@ designs = Table(
     Column("name", String(200), nullable=False),
     Column("kind", String(40), nullable=False),
     Column("body", JSON, nullable=False),
-    Column("created_at", DateTime(timezone=True), nullable=False),
-    Column("updated_at", DateTime(timezone=True), nullable=False),
+    Column("created_at", UTCDateTime(), nullable=False),
+    Column("updated_at", UTCDateTime(), nullable=False),
 )
 
 jobs = Table(
@@ -63,9 +78,9 @@ jobs = Table(
     Column("chunk_count", Integer, nullable=False),
     Column("cancel_requested", Boolean, nullable=False, default=False),
     Column("result", Text),
-    Column("created_at", DateTime(timezone=True), nullable=False),
-    Column("started_at", DateTime(timezone=True)),
-    Column("finished_at", DateTime(timezone=True)),
+    Column("created_at", UTCDateTime(), nullable=False),
+    Column("started_at", UTCDateTime()),
+    Column("finished_at", UTCDateTime()),
 )
 
 chunks = Table(

@@ -29,6 +29,8 @@ class PairGeometry:
     reference_radius_gear_m: float
     tip_radius_pinion_m: float
     tip_radius_gear_m: float
+    root_radius_pinion_m: float
+    root_radius_gear_m: float
     form_radius_pinion_m: float
     form_radius_gear_m: float
     operating_pressure_angle_rad: float
@@ -138,6 +140,8 @@ def pair_geometry(design: GearPairDesign) -> PairGeometry:
         reference_radius_gear_m=m * design.gear.teeth / 2,
         tip_radius_pinion_m=r_ap,
         tip_radius_gear_m=r_ag,
+        root_radius_pinion_m=design.pinion.root_diameter_mm * MM / 2,
+        root_radius_gear_m=design.gear.root_diameter_mm * MM / 2,
         form_radius_pinion_m=_form_radius(design.pinion, r_bp),
         form_radius_gear_m=_form_radius(design.gear, r_bg),
         operating_pressure_angle_rad=phi,
@@ -169,11 +173,28 @@ def meshing_violations(geometry: PairGeometry) -> list[tuple[tuple[str, ...], st
             (("pinion", "tip_diameter_mm"), "pinion tip circle reaches beyond the gear's base-circle tangency point (interference)")
         )
     if not problems:
+        problems += _root_clearance_violations(g)
+    if not problems:
         problems += _form_violations(g)
     if not problems and g.contact_ratio_transverse + g.contact_ratio_overlap < 1:
         problems.append(
             (("pinion", "tip_diameter_mm"), f"total contact ratio {g.contact_ratio_transverse + g.contact_ratio_overlap:.3f} is below 1: the gears do not mesh continuously")
         )
+    return problems
+
+
+def _root_clearance_violations(g: PairGeometry) -> list[tuple[tuple[str, ...], str]]:
+    """Each tip circle must clear the mating root circle: r_a + r_f,mate ≤ a."""
+    problems: list[tuple[tuple[str, ...], str]] = []
+    for name, tip, mate_root in (
+        ("pinion", g.tip_radius_pinion_m, g.root_radius_gear_m),
+        ("gear", g.tip_radius_gear_m, g.root_radius_pinion_m),
+    ):
+        if tip + mate_root > g.center_distance_m:
+            clearance_mm = (g.center_distance_m - tip - mate_root) / MM
+            problems.append(
+                ((name, "tip_diameter_mm"), f"tip circle cuts the mating root circle (tip-to-root clearance {clearance_mm:.3f} mm < 0)")
+            )
     return problems
 
 

@@ -156,18 +156,9 @@ CASES: list[tuple[str, Spec, list[str | int], str | None]] = [
 ]
 
 
-TAG_IN_LOC = pytest.mark.xfail(
-    strict=True,
-    reason="gearvib/jobs/input_errors.py without_union_tag keeps a union tag that ends the loc "
-    "(['body', 'design', 'gear-pair'] for a design-level rule); not this helper's file",
-)
-MODEL_LEVEL = {"two pressure angles", "force table deflections not ascending", "design and design_id",
-               "stored ring teeth do not close the set"}
-
-
 def params(cases: list[tuple[Any, ...]]) -> list[Any]:
-    """The cases as pytest params named by their first item; design-level rules marked."""
-    return [pytest.param(*case[1:], id=case[0], marks=[TAG_IN_LOC] if case[0] in MODEL_LEVEL else []) for case in cases]
+    """The cases as pytest params named by their first item."""
+    return [pytest.param(*case[1:], id=case[0]) for case in cases]
 
 
 def request_text(spec: Spec, token: str | None) -> str:
@@ -201,11 +192,6 @@ def test_refused_with_the_field_named_and_nothing_stored(
     assert stored(client) == before
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="gearvib/solver/involute.py meshing_violations has no tip-to-root clearance rule "
-    "(r_a,pinion + r_f,gear <= a); not this helper's file",
-)
 def test_a_pinion_tip_that_cuts_the_gear_root_is_refused(client: httpx.Client) -> None:
     spec = spec_from(PAIR, setter("design.pinion.tip_diameter_mm", 95.0))
     assert_names(client.post("/api/v1/jobs", json=spec), ["body", "design", "pinion", "tip_diameter_mm"])

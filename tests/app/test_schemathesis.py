@@ -16,7 +16,7 @@ from typing import Any
 import httpx
 import pytest
 import schemathesis
-from hypothesis import HealthCheck, reject, settings
+from hypothesis import HealthCheck, settings
 from schemathesis import checks
 from support import Service, service_env
 
@@ -48,7 +48,6 @@ CASES: Counter[str] = Counter()
 RESPONSES: Counter[str] = Counter()
 """Responses checked per method and path, including the checks' own probes (other methods)."""
 STATUSES: Counter[int] = Counter()
-SQLITE_INTEGER_MAX = 2**63 - 1
 
 
 def error_shape(ctx: Any, response: Any, case: Any) -> bool | None:
@@ -102,9 +101,8 @@ JOB_SUBMISSION = {"method": "POST", "path": "/api/v1/jobs"}
 
 
 def loaded(source: dict[str, Any], coverage: bool = True) -> Any:
-    """The document as a schemathesis schema; timestamp formats are the strict xfail below."""
+    """The document as a schemathesis schema."""
     schema = schemathesis.openapi.from_dict(source)
-    schema.config.checks.response_schema_conformance.validate_formats = False
     schema.config.phases.coverage.enabled = coverage
     return schema
 
@@ -114,12 +112,6 @@ job_api = loaded(OPEN_DOCUMENT, coverage=False).include(**JOB_SUBMISSION)  # cov
 keyed_api = loaded(KEYED_DOCUMENT, coverage=False)  # the open run covers the bodies; this one the keys
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="SQLite returns naive datetimes and JobRecord.from_row/DesignRecord keep them, so stored "
-    "timestamps are served without an offset (not RFC 3339 date-time); fix in gearvib/jobs/store.py "
-    "or status.py (not this helper's files)",
-)
 def test_stored_timestamps_carry_an_offset(open_service: Service) -> None:
     design = httpx.post(f"{open_service.url}/api/v1/designs", json={"kind": "hertz-contact", "excitation_amplitude": 0.1, "mu": 0.05})
     served = httpx.get(f"{open_service.url}/api/v1/designs/{design.json()['id']}").json()
@@ -131,17 +123,6 @@ def test_the_cases_come_from_the_served_documents(open_service: Service, keyed_s
     assert httpx.get(f"{keyed_service.url}/openapi.json").json() == KEYED_DOCUMENT
 
 
-def beyond_64_bit_limit(case: Any) -> bool:
-    """``GET /jobs?limit=`` past SQLite's integer range: the known 500 of the test below."""
-    limit = (case.query or {}).get("limit")
-    return case.path == "/api/v1/jobs" and isinstance(limit, int) and abs(limit) > SQLITE_INTEGER_MAX
-
-
-@pytest.mark.xfail(
-    strict=True,
-    reason="app/routes/jobs.py declares `limit: int = 200` without bounds (owned by helpers A/D "
-    "this session); fix: `limit: Annotated[int, Query(ge=1, le=1000)] = 200`",
-)
 def test_a_job_listing_limit_beyond_64_bits_is_refused(open_service: Service) -> None:
     response = httpx.get(f"{open_service.url}/api/v1/jobs", params={"limit": 2**63})
     assert response.status_code == 422
@@ -150,8 +131,6 @@ def test_a_job_listing_limit_beyond_64_bits_is_refused(open_service: Service) ->
 @open_api.parametrize()
 @settings(SETTINGS, max_examples=EXAMPLES_PER_OPERATION)
 def test_every_operation(case: Any, open_service: Service) -> None:
-    if beyond_64_bit_limit(case):
-        reject()
     CASES["open"] += 1
     case.call_and_validate(base_url=open_service.url, checks=CHECKS, additional_checks=[error_shape], timeout=30)
 
@@ -159,8 +138,6 @@ def test_every_operation(case: Any, open_service: Service) -> None:
 @job_api.parametrize()
 @settings(SETTINGS, max_examples=JOB_EXAMPLES)
 def test_job_submission(case: Any, open_service: Service) -> None:
-    if beyond_64_bit_limit(case):
-        reject()
     CASES["open"] += 1
     case.call_and_validate(base_url=open_service.url, checks=CHECKS, additional_checks=[error_shape], timeout=30)
 
@@ -168,8 +145,6 @@ def test_job_submission(case: Any, open_service: Service) -> None:
 @keyed_api.parametrize()
 @settings(SETTINGS, max_examples=KEYED_EXAMPLES_PER_OPERATION)
 def test_every_operation_with_keys(case: Any, keyed_service: Service) -> None:
-    if beyond_64_bit_limit(case):
-        reject()
     CASES["keyed"] += 1
     case.call_and_validate(
         base_url=keyed_service.url, headers={"Authorization": f"Bearer {API_KEY}"},
