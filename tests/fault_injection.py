@@ -235,7 +235,7 @@ class Cluster:
 
     def __exit__(self, *_: object) -> None:
         for node in self.workers:
-            node.stop()
+            node.kill_node()
         self.service.stop()
         self.redis.stop()
         self.store.engine.dispose()

@@ -57,7 +57,7 @@ def test_embedded_process_killed_mid_chunk_spares_the_other_job(embedded: tuple[
     service, store = embedded
     assert service.process is not None
     with httpx.Client(base_url=service.url, timeout=30) as client:
-        first = client.post("/api/v1/jobs", json=slow_sweep(20)).json()
+        first = client.post("/api/v1/jobs", json=slow_sweep(14)).json()
         second = client.post("/api/v1/jobs", json=slow_sweep(6)).json()
         wait_for(lambda: running_sweep_chunks(store, first["id"]) and running_sweep_chunks(store, second["id"]), 60)
         kill(busiest(chunk_processes(service.process.pid)))
