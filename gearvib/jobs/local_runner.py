@@ -135,11 +135,9 @@ class LocalRunner:
             self.submit(job_id, self.store.pending_chunks(job_id))
 
     def health(self) -> dict[str, Any]:
-        """Healthy while every slot is serving; ``workers`` counts live processes."""
-        with self._lock:
-            alive = sum(p.process.is_alive() for p in self._processes.values())
+        """Healthy while every slot is serving (a slot replaces a dead process itself)."""
         ok = not self._stopping.is_set() and all(slot.is_alive() for slot in self._slots)
-        return {"mode": self.name, "ok": ok, "workers": alive}
+        return {"mode": self.name, "ok": ok, "workers": self.workers}
 
     def shutdown(self) -> None:
         """Stop the slots and kill their processes; unfinished chunks resume on the next start."""
@@ -196,7 +194,8 @@ class LocalRunner:
                     self.store.fail_job(job_id, hard_limit_error(idx))
                     return False
             worker.connection.recv()
-            self._losses.pop(task, None)
+            with self._lock:
+                self._losses.pop(task, None)
             return True
         except (EOFError, OSError):
             if not self._stopping.is_set():
@@ -206,8 +205,9 @@ class LocalRunner:
     def _lost(self, task: Task, exitcode: int | None) -> None:
         """A process died running ``task``: queue it again, or fail its job past the limit."""
         job_id, idx = task
-        self._losses[task] += 1
-        losses = self._losses[task]
+        with self._lock:
+            self._losses[task] += 1
+            losses = self._losses[task]
         log.error("job %s chunk %d: its worker process died (exit code %s, loss %d)", job_id, idx, exitcode, losses)
         job = self.store.get_job(job_id)
         if job is None or job.status in TERMINAL:
