@@ -153,6 +153,10 @@ class RedisServer:
             raise
         return self
 
+    def queued(self, queue: str = "celery") -> int:
+        """Messages waiting in ``queue``."""
+        return int(redis.Redis.from_url(self.url).llen(queue))
+
     def answers(self) -> bool:
         """True when the server answers a PING."""
         try:

@@ -166,6 +166,8 @@ def test_broker_stopped_and_restarted_under_queued_and_running_jobs(cluster: Clu
         before = client.get(f"/api/v1/jobs/{done['id']}/result").text
         busy = client.post("/api/v1/jobs", json=slow_sweep(5, chunks_per_sweep=3)).json()
         wait_for(lambda: len(running_sweep_chunks(cluster.store, busy["id"])) == 2, 60, cluster.log)
+        queued = cluster.redis.queued()
+        assert queued > 0, "some chunks are still queued in the broker"
         cluster.redis.stop()
         start = time.monotonic()
         health = client.get("/health")
@@ -185,6 +187,7 @@ def test_broker_stopped_and_restarted_under_queued_and_running_jobs(cluster: Clu
         cluster.redis.start()
         final = wait_for_job(client, busy["id"], 120)
         assert final["status"] == "succeeded", final
+        print(f"broker back: the job with {queued} chunks queued during the outage succeeded")
         assert len(client.get(f"/api/v1/jobs/{busy['id']}/result").json()["numerical"]) > 0
         wait_for(lambda: client.get("/health").status_code == 200, 30)
         again = client.post("/api/v1/jobs", json=load_example("geometry--table2.1-unmodified-spur"))
