@@ -84,25 +84,34 @@ def execute_chunk(
     """Run chunk ``idx`` of ``job_id``; the process finishing the last chunk assembles.
 
     Safe to call twice for the same chunk (a redelivered Celery task): a finished chunk is not
-    counted again and only one caller assembles. ``time_limit_errors`` are the exceptions the
-    runner raises in this process at the soft time limit.
+    counted again and only one caller assembles — except that a retry finding the job left
+    assembling with every chunk done (its assembling process died) assembles it again, which
+    gives the same result. ``time_limit_errors`` are the exceptions the runner raises in this
+    process at the soft time limit.
     """
     job = store.get_job(job_id)
-    if job is None or job.status in TERMINAL or idx not in store.pending_chunks(job_id):
+    if job is None or job.status in TERMINAL:
+        return
+    pending = store.pending_chunks(job_id)
+    orphaned = job.status == "assembling" and not pending
+    if idx not in pending and not orphaned:
         return
     spec = parse_spec(job.spec)
     analysis = REGISTRY[spec.analysis]
     design, options = spec.design, spec.options
     settings = get_settings()
-    attempt = store.start_chunk(job_id, idx)
-    if attempt > settings.max_chunk_attempts:
+    if not orphaned and (attempt := store.start_chunk(job_id, idx)) > settings.max_chunk_attempts:
         store.fail_job(job_id, lost_chunk_error(idx, attempt - 1))
         return
     progress = StoreProgress(store, job_id, idx, settings.progress_interval_s)
     try:
         with use_result_source(StoreResultSource(store)):
-            output = analysis.run_chunk(design, options, store.chunk_descriptor(job_id, idx), progress)
-        if store.complete_chunk(job_id, idx, output) and store.claim_assembly(job_id):
+            if orphaned:
+                log.warning("job %s was left assembling by a process that died: assembling again", job_id)
+            else:
+                output = analysis.run_chunk(design, options, store.chunk_descriptor(job_id, idx), progress)
+                if not (store.complete_chunk(job_id, idx, output) and store.claim_assembly(job_id)):
+                    return
             result = analysis.assemble(design, options, store.chunk_results(job_id))
             store.finish_job(job_id, result.model_dump(mode="json"))
     except JobCancelled:

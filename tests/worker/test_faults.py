@@ -24,6 +24,9 @@ from fault_injection import (
 )
 from support import Service, load_example, wait_for, wait_for_job
 
+from gearvib.analyses import REGISTRY
+from gearvib.jobs.execution import execute_chunk
+from gearvib.jobs.spec import parse_spec, spec_hash
 from gearvib.jobs.store import JobStore
 
 VISIBILITY_S = 14
@@ -194,3 +197,20 @@ def test_broker_stopped_and_restarted_under_queued_and_running_jobs(cluster: Clu
         assert again.status_code == 202
         assert wait_for_job(client, again.json()["id"])["status"] == "succeeded"
         assert client.get(f"/api/v1/jobs/{done['id']}/result").text == before
+
+
+def test_a_job_left_assembling_by_a_dead_process_is_assembled_by_the_retry(tmp_path: Path) -> None:
+    """The process that finished the last chunk died while assembling: the chunk's retry (a
+    redelivered task, a requeued embedded chunk) assembles the job instead of leaving it running."""
+    store = JobStore(f"sqlite:///{tmp_path / 'jobs.sqlite3'}")
+    spec = parse_spec(load_example("geometry--table2.1-unmodified-spur"))
+    analysis = REGISTRY[spec.analysis]
+    descriptors = analysis.plan(spec.design, spec.options)
+    job = store.create_job(spec.analysis, spec.model_dump(mode="json"), spec_hash(spec), descriptors)
+    store.start_chunk(job.id, 0)
+    output = analysis.run_chunk(spec.design, spec.options, store.chunk_descriptor(job.id, 0), lambda *_: None)
+    assert store.complete_chunk(job.id, 0, output) and store.claim_assembly(job.id)
+    execute_chunk(store, job.id, 0)
+    assert store.get_job(job.id).status == "succeeded"
+    assert store.job_result(job.id)["contact_ratio_transverse"] > 1.4
+    assert attempts(store, job.id) == [1], "the finished chunk did not run again"
