@@ -1,9 +1,13 @@
 # gearvib distributed: Redis broker, PostgreSQL job store, the API and N workers.
+#   export GEARVIB_API_KEYS=sha256:...   # from `gearvib keys new`: the API listens on the network
 #   docker compose up --build --scale worker=4
 services:
   redis:
     image: redis:7-alpine
-    command: ["redis-server", "--save", "", "--appendonly", "no"]
+    # Append-only, so that chunks queued when Redis restarts are still there afterwards.
+    command: ["redis-server", "--save", "", "--appendonly", "yes", "--appendfsync", "everysec"]
+    volumes:
+      - redisdata:/data
     healthcheck:
       test: ["CMD", "redis-cli", "ping"]
       interval: 5s
@@ -32,6 +36,7 @@ services:
       GEARVIB_DATABASE_URL: postgresql+psycopg://gearvib:gearvib@postgres:5432/gearvib
       GEARVIB_TASK_SOFT_TIME_LIMIT_S: "3600"
       GEARVIB_TASK_HARD_TIME_LIMIT_S: "3900"
+      GEARVIB_API_KEYS: ${GEARVIB_API_KEYS:?set GEARVIB_API_KEYS (gearvib keys new) - the API listens on the network}
     ports:
       - "8000:8000"
     depends_on:
@@ -62,3 +67,4 @@ services:
 
 volumes:
   pgdata:
+  redisdata:
