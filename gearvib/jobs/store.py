@@ -358,10 +358,11 @@ class JobStore:
             return [json.loads(row.result) for row in rows]
 
     def finish_job(self, job_id: str, result: dict[str, Any]) -> None:
-        """Store the assembled result and mark the job succeeded."""
+        """Store the assembled result and mark the job succeeded, unless it was cancelled or
+        failed while it was being assembled."""
         with self.engine.begin() as connection:
             connection.execute(
-                update(jobs).where(jobs.c.id == job_id).values(
+                update(jobs).where(jobs.c.id == job_id, jobs.c.status == "assembling").values(
                     status="succeeded", result=json.dumps(finite_json(result), allow_nan=False),
                     message="done", finished_at=_now(),
                 )

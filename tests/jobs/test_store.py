@@ -70,3 +70,14 @@ def test_results_are_stored_as_strict_json(store: JobStore) -> None:
     assert store.claim_assembly(job.id)
     store.finish_job(job.id, {"clearance": float("inf"), "values": [1.0, float("nan")]})
     assert store.job_result_text(job.id) == '{"clearance": null, "values": [1.0, null]}'
+
+
+def test_a_cancel_during_assembly_is_not_overwritten(store: JobStore) -> None:
+    job = store.create_job("geometry", {}, "e" * 64, [{}])
+    store.complete_chunk(job.id, 0, {})
+    assert store.claim_assembly(job.id)
+    store.cancel_job(job.id)
+    store.finish_job(job.id, {"late": True})
+    ended = store.get_job(job.id)
+    assert ended is not None and ended.status == "cancelled"
+    assert store.job_result_text(job.id) is None
