@@ -51,12 +51,19 @@ def resolve_design(spec: JobSpecBase, store: JobStore | None) -> JobSpecBase:
 
 
 def check_rules(spec: JobSpecBase) -> None:
-    """Run the analysis's physical input rules; raises :class:`InputErrors`."""
+    """Run the analysis's physical input rules; raises :class:`InputErrors`.
+
+    Numbers so far out of physical range that the rules themselves overflow (a 1e300 mm tip
+    diameter) are refused as bad input naming the design, not reported as a server error.
+    """
     analysis = REGISTRY[spec.analysis]
     try:
         analysis.check(spec.design, spec.options)
     except InputRuleError as error:
         raise InputErrors(rule_errors(error)) from error
+    except ArithmeticError as error:
+        message = f"values out of the range the solver can handle ({type(error).__name__}: {error})"
+        raise InputErrors(rule_errors(InputRuleError(("design",), message))) from error
 
 
 def submit_job(store: JobStore, runner: Runner, spec: JobSpecBase) -> tuple[JobRecord, bool]:

@@ -153,6 +153,8 @@ CASES: list[tuple[str, Spec, list[str | int], str | None]] = [
     ("unknown analysis", spec_from(PAIR, setter("analysis", "stress")), ["body"], None),
     ("design and design_id", spec_from(PAIR, setter("design_id", "abc")), ["body"], None),
     ("0 for false", spec_from(PAIR, setter("force", 0)), ["body", "force"], None),
+    ("a tip diameter whose square overflows", spec_from(PAIR, setter("design.pinion.tip_diameter_mm", 1e300)),
+     ["body", "design"], None),
 ]
 
 
