@@ -25,10 +25,6 @@ from gearvib.jobs.store import JobStore
 log = logging.getLogger(__name__)
 
 
-class ChunkTimeLimit(Exception):
-    """Raised inside a chunk's process when its soft time limit has passed."""
-
-
 class RunnerUnavailable(RuntimeError):
     """A runner could not accept the chunks of job ``job_id`` (e.g. the broker is down)."""
 
@@ -78,8 +74,7 @@ class StoreProgress:
 
 
 def execute_chunk(
-    store: JobStore, job_id: str, idx: int,
-    time_limit_errors: tuple[type[BaseException], ...] = (ChunkTimeLimit,),
+    store: JobStore, job_id: str, idx: int, time_limit_errors: tuple[type[BaseException], ...] = (),
 ) -> None:
     """Run chunk ``idx`` of ``job_id``; the process finishing the last chunk assembles.
 
@@ -116,7 +111,9 @@ def execute_chunk(
             store.finish_job(job_id, result.model_dump(mode="json"))
     except JobCancelled:
         log.info("job %s chunk %d stopped: cancelled", job_id, idx)
-    except Exception as error:  # noqa: BLE001 - any solver failure is the job's failure
+    except Exception as error:  # any solver failure is the job's failure
+        if _raised_by(error, (SystemExit,)):
+            raise  # the process is being stopped (inside numba code): the chunk resumes later
         if _raised_by(error, time_limit_errors):
             log.error("job %s chunk %d stopped: soft time limit", job_id, idx)
             store.fail_job(job_id, soft_limit_error(idx))
