@@ -24,9 +24,13 @@ _bearer = HTTPBearer(auto_error=False, description="Authorization: Bearer <API k
 _header = APIKeyHeader(name="X-API-Key", auto_error=False, description="X-API-Key: <API key>")
 
 
+def _digest(key: str) -> bytes:
+    return hashlib.sha256(key.encode()).digest()
+
+
 def hash_key(key: str) -> str:
     """The ``sha256:<hex>`` entry of ``key`` for ``GEARVIB_API_KEYS``."""
-    return HASH_PREFIX + hashlib.sha256(key.encode()).hexdigest()
+    return HASH_PREFIX + _digest(key).hex()
 
 
 def new_key() -> str:
@@ -49,7 +53,7 @@ def key_digests(setting: str) -> tuple[bytes, ...]:
                 raise ValueError(f"GEARVIB_API_KEYS entry {position}: sha256: must be followed by 64 hex digits")
             digests.append(bytes.fromhex(hex_digest))
         else:
-            digests.append(hashlib.sha256(entry.encode()).digest())
+            digests.append(_digest(entry))
     return tuple(digests)
 
 
@@ -83,7 +87,7 @@ def key_dependency(digests: tuple[bytes, ...]) -> params.Depends:
         presented = bearer.credentials if bearer is not None else header
         if not presented:
             raise unauthorized("an API key is required: Authorization: Bearer <key> or X-API-Key: <key>")
-        digest = hashlib.sha256(presented.encode()).digest()
+        digest = _digest(presented)
         matched = False
         for accepted in digests:
             matched |= hmac.compare_digest(digest, accepted)

@@ -15,7 +15,7 @@ from typing import Any, Self
 import httpx
 import redis
 from sqlalchemy import select
-from support import REPO, Service, free_port, load_example, service_env, wait_for
+from support import REPO, Service, free_port, load_example, service_env, wait_for, wait_for_job
 
 from gearvib.jobs.store import JobStore, chunks
 
@@ -38,6 +38,13 @@ def slow_sweep(points_per_chunk: int, chunks_per_sweep: int = 1, periods: int = 
     )
     spec["force"] = True
     return spec
+
+
+def finished_job(client: httpx.Client) -> tuple[str, str]:
+    """A geometry job run to success before a fault: its id and its result as served."""
+    job = client.post("/api/v1/jobs", json=load_example("geometry--table2.1-modified-helical")).json()
+    assert wait_for_job(client, job["id"])["status"] == "succeeded"
+    return job["id"], client.get(f"/api/v1/jobs/{job['id']}/result").text
 
 
 def children(parent: int) -> list[int]:

@@ -27,7 +27,7 @@ from sqlalchemy import Connection, select
 from gearvib import __version__
 from gearvib.jobs.migrations import current_revision
 from gearvib.jobs.status import TERMINAL
-from gearvib.jobs.store import JobStore, chunks, designs, jobs
+from gearvib.jobs.store import JobStore, chunks, designs, jobs, result_text
 
 FORMAT: Literal["gearvib-backup"] = "gearvib-backup"
 FORMAT_VERSION: Literal[1] = 1
@@ -211,7 +211,7 @@ def import_backup(store: JobStore, document: Any) -> ImportCounts:
             connection.execute(jobs.insert(), [
                 {
                     **job.model_dump(exclude={"chunks", "result"}),
-                    "result": None if job.result is None else json.dumps(job.result, allow_nan=False),
+                    "result": None if job.result is None else result_text(job.result),
                 }
                 for job in new_jobs
             ])

@@ -15,7 +15,7 @@ from typing import Any
 
 import billiard
 from billiard.exceptions import SoftTimeLimitExceeded, TimeLimitExceeded, WorkerLostError
-from billiard.pool import RUN, Pool
+from billiard.pool import Pool
 
 from gearvib.config import get_settings
 from gearvib.jobs.execution import RunnerUnavailable, execute_chunk, hard_limit_error
@@ -62,7 +62,7 @@ class LocalRunner:
 
     def submit(self, job_id: str, chunk_indices: list[int]) -> None:
         """Queue the chunks on the pool."""
-        if self._stopping or self._pool._state != RUN:
+        if self._stopping:
             raise RunnerUnavailable(job_id, "the embedded runner is shutting down")
         for idx in chunk_indices:
             self._pool.apply_async(_run_chunk, (job_id, idx), error_callback=self._chunk_error(job_id, idx))
@@ -74,7 +74,7 @@ class LocalRunner:
 
     def health(self) -> dict[str, Any]:
         """Healthy while the pool runs (it replaces dead processes itself)."""
-        return {"mode": self.name, "ok": not self._stopping and self._pool._state == RUN, "workers": self.workers}
+        return {"mode": self.name, "ok": not self._stopping, "workers": self.workers}
 
     def shutdown(self) -> None:
         """Stop the pool and its processes; unfinished chunks resume on the next start."""

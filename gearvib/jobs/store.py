@@ -108,6 +108,11 @@ def finite_json(value: Any) -> Any:
     return value
 
 
+def result_text(result: dict[str, Any]) -> str:
+    """How a job's result is stored and served: strict JSON, non-finite numbers as null."""
+    return json.dumps(finite_json(result), allow_nan=False)
+
+
 def _now() -> datetime:
     return datetime.now(UTC)
 
@@ -363,7 +368,7 @@ class JobStore:
         with self.engine.begin() as connection:
             connection.execute(
                 update(jobs).where(jobs.c.id == job_id, jobs.c.status == "assembling").values(
-                    status="succeeded", result=json.dumps(finite_json(result), allow_nan=False),
+                    status="succeeded", result=result_text(result),
                     message="done", finished_at=_now(),
                 )
             )

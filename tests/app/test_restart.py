@@ -7,7 +7,14 @@ from pathlib import Path
 
 import httpx
 import pytest
-from fault_injection import Cluster, attempts, embedded_service, running_sweep_chunks, slow_sweep
+from fault_injection import (
+    Cluster,
+    attempts,
+    embedded_service,
+    finished_job,
+    running_sweep_chunks,
+    slow_sweep,
+)
 from support import Service, load_example, service_env, wait_for, wait_for_job
 
 from gearvib.jobs.spec import parse_spec, spec_hash
@@ -64,9 +71,7 @@ def cluster(tmp_path: Path, postgres_url: str) -> Iterator[Cluster]:
 def test_distributed_service_restarted_while_workers_run(cluster: Cluster) -> None:
     cluster.worker("one", concurrency=2)
     with httpx.Client(base_url=cluster.service.url, timeout=30) as client:
-        done = client.post("/api/v1/jobs", json=load_example("geometry--table2.1-modified-helical")).json()
-        assert wait_for_job(client, done["id"])["status"] == "succeeded"
-        before = client.get(f"/api/v1/jobs/{done['id']}/result").text
+        done, before = finished_job(client)
         job = client.post("/api/v1/jobs", json=slow_sweep(6, chunks_per_sweep=2)).json()
         wait_for(lambda: running_sweep_chunks(cluster.store, job["id"]), 60, cluster.log)
     cluster.service.stop()
@@ -75,6 +80,6 @@ def test_distributed_service_restarted_while_workers_run(cluster: Cluster) -> No
     with httpx.Client(base_url=cluster.service.url, timeout=30) as client:
         assert client.get(f"/api/v1/jobs/{job['id']}").json()["status"] == "succeeded"
         assert len(client.get(f"/api/v1/jobs/{job['id']}/result").json()["numerical"]) > 0
-        assert client.get(f"/api/v1/jobs/{done['id']}/result").text == before
+        assert client.get(f"/api/v1/jobs/{done}/result").text == before
         again = client.post("/api/v1/jobs", json=load_example("geometry--table2.1-unmodified-spur")).json()
         assert wait_for_job(client, again["id"])["status"] == "succeeded"

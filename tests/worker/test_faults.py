@@ -18,6 +18,7 @@ from fault_injection import (
     chunk_processes,
     chunk_states,
     embedded_service,
+    finished_job,
     kill,
     running_sweep_chunks,
     slow_sweep,
@@ -164,9 +165,7 @@ def test_celery_node_killed_mid_chunk_its_chunk_completes_on_the_other(cluster: 
 def test_broker_stopped_and_restarted_under_queued_and_running_jobs(cluster: Cluster) -> None:
     cluster.worker("one", concurrency=2)
     with httpx.Client(base_url=cluster.service.url, timeout=30) as client:
-        done = client.post("/api/v1/jobs", json=load_example("geometry--table2.1-modified-helical")).json()
-        assert wait_for_job(client, done["id"])["status"] == "succeeded"
-        before = client.get(f"/api/v1/jobs/{done['id']}/result").text
+        done, before = finished_job(client)
         busy = client.post("/api/v1/jobs", json=slow_sweep(5, chunks_per_sweep=3)).json()
         wait_for(lambda: len(running_sweep_chunks(cluster.store, busy["id"])) == 2, 60, cluster.log)
         queued = cluster.redis.queued()
@@ -185,7 +184,7 @@ def test_broker_stopped_and_restarted_under_queued_and_running_jobs(cluster: Clu
         assert set(entry) == {"loc", "msg", "type"} and "broker is unavailable" in entry["msg"]
         stored = [j for j in client.get("/api/v1/jobs").json() if j["id"] in entry["msg"]]
         assert [j["status"] for j in stored] == ["failed"], "a refused job is not left queued"
-        assert client.get(f"/api/v1/jobs/{done['id']}/result").text == before
+        assert client.get(f"/api/v1/jobs/{done}/result").text == before
         time.sleep(3)
         cluster.redis.start()
         final = wait_for_job(client, busy["id"], 120)
@@ -196,7 +195,7 @@ def test_broker_stopped_and_restarted_under_queued_and_running_jobs(cluster: Clu
         again = client.post("/api/v1/jobs", json=load_example("geometry--table2.1-unmodified-spur"))
         assert again.status_code == 202
         assert wait_for_job(client, again.json()["id"])["status"] == "succeeded"
-        assert client.get(f"/api/v1/jobs/{done['id']}/result").text == before
+        assert client.get(f"/api/v1/jobs/{done}/result").text == before
 
 
 def test_a_job_left_assembling_by_a_dead_process_is_assembled_by_the_retry(tmp_path: Path) -> None:
