@@ -14,9 +14,9 @@ import numpy as np
 
 from gearvib.schemas.gear_pair import GearPairDesign
 from gearvib.schemas.mesh_surrogate_analysis import SurrogateSettings
-from gearvib.solver.pair_model import build_pair_system
-from gearvib.solver.pair_response import prepare_response, sweep_band
-from gearvib.solver.surrogate_force import surrogate_force_kernel, surrogate_mesh
+from gearvib.solver.mesh.surrogate_force import surrogate_force_kernel, surrogate_mesh
+from gearvib.solver.pair.model import build_pair_system
+from gearvib.solver.pair.response import prepare_response, sweep_band
 
 EXAMPLE = Path(__file__).resolve().parent.parent / "examples" / "pair-response--table2.1-modified-helical.json"
 FREQUENCIES = list(np.linspace(300.0, 2000.0, 8))

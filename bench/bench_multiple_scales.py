@@ -20,9 +20,9 @@ import time
 
 import numpy as np
 
-from gearvib.solver.contact_oscillator_integration import sweep
-from gearvib.solver.multiple_scales import frequency_response
-from gearvib.solver.oscillator_parameters import OscillatorParameters
+from gearvib.solver.oscillator.integration import sweep
+from gearvib.solver.oscillator.multiple_scales import frequency_response
+from gearvib.solver.oscillator.parameters import OscillatorParameters
 
 FIG_4_4 = OscillatorParameters(
     alpha_0_0=2 / 3, alpha_0_1=2 / 75, alpha_2_0=0.25, alpha_3_0=-1 / 24, alpha_2_1=0.0,

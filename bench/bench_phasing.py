@@ -19,8 +19,8 @@ from gearvib.schemas.phasing_analysis import (
     PhasingSearchSpace,
 )
 from gearvib.schemas.planetary import PlanetaryDesign
-from gearvib.solver.phasing_rules import phasing_rules
-from gearvib.solver.planet_assembly import equal_angles
+from gearvib.solver.phasing.rules import phasing_rules
+from gearvib.solver.planetary.assembly import equal_angles
 
 EXAMPLES = Path(__file__).resolve().parent.parent / "examples"
 SEARCH = next(a for a in ANALYSES if a.name == "phasing-search")

@@ -18,10 +18,10 @@ os.environ.setdefault("OMP_NUM_THREADS", "1")
 os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 
 from gearvib.schemas.planetary import PlanetaryDesign
-from gearvib.solver.mode_classification import classify_modes
-from gearvib.solver.planetary_model import planetary_model
-from gearvib.solver.planetary_modes import planetary_modes
-from gearvib.solver.planetary_reduced import reduced_eigenvalues, reduced_modes
+from gearvib.solver.planetary.mode_classification import classify_modes
+from gearvib.solver.planetary.model import planetary_model
+from gearvib.solver.planetary.modes import planetary_modes
+from gearvib.solver.planetary.reduced import reduced_eigenvalues, reduced_modes
 
 EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "planetary-modes--table5.1-p5.json"
 

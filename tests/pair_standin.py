@@ -14,8 +14,8 @@ import numpy as np
 from numba import njit
 
 from gearvib.schemas.gear_pair import GearPairDesign
-from gearvib.solver.involute import pair_geometry
-from gearvib.solver.pair_system import (
+from gearvib.solver.mesh.involute import pair_geometry
+from gearvib.solver.pair.system import (
     MeshCycle,
     PairSystem,
     assemble_pair_system,

@@ -11,8 +11,8 @@ from math import cos, sin, tan
 
 import numpy as np
 
-from gearvib.solver.mode_classification import ROTATION_R as R
-from gearvib.solver.planetary_model import PlanetaryModel
+from gearvib.solver.planetary.mode_classification import ROTATION_R as R
+from gearvib.solver.planetary.model import PlanetaryModel
 
 
 def _fill(entries: dict[tuple[int, int], float], symmetric: bool) -> np.ndarray:

@@ -15,7 +15,7 @@ from gearvib.schemas.geometry_analysis import (
     PlanetaryGeometryResult,
 )
 from gearvib.schemas.planetary import PlanetaryDesign
-from gearvib.solver.involute import meshing_violations, pair_geometry
+from gearvib.solver.mesh.involute import meshing_violations, pair_geometry
 
 MM_PER_M = 1e3
 

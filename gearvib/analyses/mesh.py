@@ -20,12 +20,16 @@ from gearvib.schemas.mesh_analysis import (
     MeshSweepPoint,
     MeshSweepResult,
 )
-from gearvib.solver.contact_lines import face_overlap_m
-from gearvib.solver.involute import pair_geometry
-from gearvib.solver.mesh_cycle import MeshCycle, run_mesh_cycle
-from gearvib.solver.mesh_sweep import SweepSettings, sweep_point, varied_design
-from gearvib.solver.stiffness_estimate import N_PER_MM_UM, N_PER_UM, mesh_stiffness_constants
-from gearvib.solver.surface_modifications import flank_ranges, max_removal_m, tip_normal_thickness_m
+from gearvib.solver.mesh.contact_lines import face_overlap_m
+from gearvib.solver.mesh.cycle import MeshCycle, run_mesh_cycle
+from gearvib.solver.mesh.involute import pair_geometry
+from gearvib.solver.mesh.stiffness_estimate import N_PER_MM_UM, N_PER_UM, mesh_stiffness_constants
+from gearvib.solver.mesh.surface_modifications import (
+    flank_ranges,
+    max_removal_m,
+    tip_normal_thickness_m,
+)
+from gearvib.solver.mesh.sweep import SweepSettings, sweep_point, varied_design
 
 MM, UM = 1e3, 1e6
 

@@ -19,15 +19,15 @@ from gearvib.schemas.mesh_surrogate_analysis import (
     SurrogateQuantity,
     SurrogateValidation,
 )
-from gearvib.solver.mesh_force import PairMesh
-from gearvib.solver.mesh_surrogate import (
+from gearvib.solver.mesh.force import PairMesh
+from gearvib.solver.mesh.surrogate import (
     FITTED,
     fit_samples,
     merge_samples,
     surrogate_grid,
     surrogate_samples,
 )
-from gearvib.solver.surrogate_force import SurrogateMesh, validate_surrogate
+from gearvib.solver.mesh.surrogate_force import SurrogateMesh, validate_surrogate
 
 
 def check_surrogate(design: GearPairDesign, options: MeshSurrogateOptions) -> None:

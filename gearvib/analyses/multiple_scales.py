@@ -36,10 +36,21 @@ from gearvib.schemas.multiple_scales_analysis import (
     ValidityWarning,
     WarningKind,
 )
-from gearvib.solver.contact_oscillator_integration import sweep
-from gearvib.solver.force_expansion import ExpansionError, ForceExpansion, expand_force_table
-from gearvib.solver.gear_force_table import gear_oscillator
-from gearvib.solver.multiple_scales import (
+from gearvib.solver.oscillator.continuation import (
+    STATUS_CLOSED,
+    STATUS_FULL_LOSS,
+    STATUS_LEFT_RANGE,
+    STATUS_MAX_POINTS,
+    STATUS_STALLED,
+)
+from gearvib.solver.oscillator.force_expansion import (
+    ExpansionError,
+    ForceExpansion,
+    expand_force_table,
+)
+from gearvib.solver.oscillator.gear_force_table import gear_oscillator
+from gearvib.solver.oscillator.integration import sweep
+from gearvib.solver.oscillator.multiple_scales import (
     REGION_LABELS,
     FrequencyResponse,
     first_order_onset,
@@ -49,15 +60,8 @@ from gearvib.solver.multiple_scales import (
     onset_amplitude_printed,
     predicted_sweep,
 )
-from gearvib.solver.oscillator_parameters import OscillatorParameters
-from gearvib.solver.response_continuation import (
-    STATUS_CLOSED,
-    STATUS_FULL_LOSS,
-    STATUS_LEFT_RANGE,
-    STATUS_MAX_POINTS,
-    STATUS_STALLED,
-)
-from gearvib.solver.separation_function import separation_numerical
+from gearvib.solver.oscillator.parameters import OscillatorParameters
+from gearvib.solver.oscillator.separation_function import separation_numerical
 
 MultipleScalesDesign = design_union(NondimensionalInput, ForceTableInput, HertzContactInput, GearPairDesign)
 

@@ -28,20 +28,24 @@ from gearvib.schemas.pair_dynamics_analysis import (
     PairResponseResult,
     TwistModelResult,
 )
-from gearvib.solver.involute import pair_geometry
-from gearvib.solver.pair_integration import DEFAULT_STEPS_PER_PERIOD, MIN_STEPS_PER_MESH_CYCLE
-from gearvib.solver.pair_model import build_pair_system
-from gearvib.solver.pair_modes import (
+from gearvib.solver.mesh.involute import pair_geometry
+from gearvib.solver.mesh.surrogate_force import (
+    SurrogateMesh,
+    surrogate_force_kernel,
+    surrogate_mesh,
+)
+from gearvib.solver.pair.integration import DEFAULT_STEPS_PER_PERIOD, MIN_STEPS_PER_MESH_CYCLE
+from gearvib.solver.pair.model import build_pair_system
+from gearvib.solver.pair.modes import (
     PairMode,
     pair_modes,
     role_frequency,
     twist_spring,
     unconstrained_modes,
 )
-from gearvib.solver.pair_response import linear_point, prepare_response, sweep_band
-from gearvib.solver.pair_system import DOF_NAMES, PairSystem
-from gearvib.solver.surrogate_force import SurrogateMesh, surrogate_force_kernel, surrogate_mesh
-from gearvib.solver.twist_model import twist_model_of
+from gearvib.solver.pair.response import linear_point, prepare_response, sweep_band
+from gearvib.solver.pair.system import DOF_NAMES, PairSystem
+from gearvib.solver.pair.twist_model import twist_model_of
 
 _DOF_FIELD = {0: "kappa_tilt_Nm_per_rad", 1: "kappa_tilt_Nm_per_rad", 2: "kappa_rotation_Nm_per_rad",
               3: "k_radial_N_per_m", 4: "k_radial_N_per_m", 5: "k_axial_N_per_m"}

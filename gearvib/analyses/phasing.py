@@ -23,20 +23,20 @@ from gearvib.schemas.phasing_analysis import (
     VerificationResult,
 )
 from gearvib.schemas.planetary import PlanetaryDesign
-from gearvib.solver.phasing_rules import MEMBERS, PhasingRules, category_of, phasing_rules
-from gearvib.solver.phasing_search import Block, Criteria, Requirement, rank_order, search_block
-from gearvib.solver.phasing_verification import (
+from gearvib.solver.phasing.rules import MEMBERS, PhasingRules, category_of, phasing_rules
+from gearvib.solver.phasing.search import Block, Criteria, Requirement, rank_order, search_block
+from gearvib.solver.phasing.verification import (
     Verification,
     cancellation_summary,
     verify_phasing,
 )
-from gearvib.solver.planet_assembly import (
+from gearvib.solver.planetary.assembly import (
     assembly_condition,
     design_planet_angles,
     diametrically_opposed_angles,
     equal_angles,
 )
-from gearvib.solver.planetary_mesh_waveform import (
+from gearvib.solver.planetary.mesh_waveform import (
     MeshGeometry,
     carrier_radius_m,
     mesh_load_waveform,

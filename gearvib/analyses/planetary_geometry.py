@@ -7,14 +7,14 @@ import numpy as np
 from gearvib.schemas.geometry_analysis import PlanetaryGeometryResult
 from gearvib.schemas.planet_layout import AssemblyResult, PlacementResult, PlanetPhaseResult
 from gearvib.schemas.planetary import PlanetaryDesign
-from gearvib.solver.phasing_rules import PhasingRules, phasing_rules
-from gearvib.solver.planet_assembly import (
+from gearvib.solver.phasing.rules import PhasingRules, phasing_rules
+from gearvib.solver.planetary.assembly import (
     Assembly,
     assembly_condition,
     design_planet_angles,
     spacing_pattern,
 )
-from gearvib.solver.planetary_mesh_waveform import carrier_radius_m
+from gearvib.solver.planetary.mesh_waveform import carrier_radius_m
 
 
 def assembly_result(assembly: Assembly) -> AssemblyResult:

@@ -22,20 +22,24 @@ from gearvib.schemas.planetary_analysis import (
     SweepPoint,
     SweepTrack,
 )
-from gearvib.solver.mode_classification import classify_modes, count_types, frequency_groups
-from gearvib.solver.mode_tracking import SIGNATURE_DOFS, signature, track_groups
-from gearvib.solver.planetary_energy import kinetic_energy_fractions, strain_energy_fractions
-from gearvib.solver.planetary_gyroscopic import gyroscopic_modes
-from gearvib.solver.planetary_mass import body_mass_diagonal
-from gearvib.solver.planetary_model import (
+from gearvib.solver.planetary.energy import kinetic_energy_fractions, strain_energy_fractions
+from gearvib.solver.planetary.gyroscopic import gyroscopic_modes
+from gearvib.solver.planetary.mass import body_mass_diagonal
+from gearvib.solver.planetary.mode_classification import (
+    classify_modes,
+    count_types,
+    frequency_groups,
+)
+from gearvib.solver.planetary.model import (
     DOF_NAMES,
     PlanetaryModel,
     planet_center_in_frame,
     planetary_model,
 )
-from gearvib.solver.planetary_modes import planetary_modes, rigid_mask
-from gearvib.solver.planetary_reduced import reduced_applicable, reduced_modes
-from gearvib.solver.planetary_stiffness import planetary_springs, stiffness_matrix
+from gearvib.solver.planetary.modes import planetary_modes, rigid_mask
+from gearvib.solver.planetary.reduced import reduced_applicable, reduced_modes
+from gearvib.solver.planetary.stiffness import planetary_springs, stiffness_matrix
+from gearvib.solver.vibration.mode_tracking import SIGNATURE_DOFS, signature, track_groups
 
 MM = 1e3
 RPM = 2 * pi / 60
@@ -255,7 +259,7 @@ def _mode_entries(
 def _signatures(
     model: PlanetaryModel, frequencies: np.ndarray, shapes: np.ndarray, tolerance: float
 ) -> list[list[list[float]]]:
-    """Tracking signature of every frequency group (see :mod:`gearvib.solver.mode_tracking`)."""
+    """Tracking signature of every frequency group (see :mod:`gearvib.solver.vibration.mode_tracking`)."""
     weighted = shapes * np.sqrt(body_mass_diagonal(model))[:, None]
     out = []
     for members in frequency_groups(frequencies, tolerance):

@@ -24,11 +24,11 @@ from gearvib.schemas.planetary_response_analysis import (
     ResponsePeak,
     RuleCheck,
 )
-from gearvib.solver.phasing_rules import MEMBERS, Member, PhasingRules, phasing_rules
-from gearvib.solver.planet_assembly import design_planet_angles
-from gearvib.solver.planetary_mesh_waveform import ring_planet_geometry, sun_planet_geometry
-from gearvib.solver.planetary_model import planetary_model
-from gearvib.solver.planetary_response import (
+from gearvib.solver.phasing.rules import MEMBERS, Member, PhasingRules, phasing_rules
+from gearvib.solver.planetary.assembly import design_planet_angles
+from gearvib.solver.planetary.mesh_waveform import ring_planet_geometry, sun_planet_geometry
+from gearvib.solver.planetary.model import planetary_model
+from gearvib.solver.planetary.response import (
     CANCELLED_LEVEL,
     LOAD_GROUPS,
     MOTION_GROUPS,

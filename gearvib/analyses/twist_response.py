@@ -3,7 +3,7 @@
 Fan-out: one chunk per twist sample (a static mesh cycle with γ specified) and one reference
 chunk (free static solution: γ_s, the twist-moment harmonics, Eq. 3.20 from the 12-DOF mean
 mesh matrix). ``assemble`` fits the polynomials and evaluates the frequency–amplitude relation
-of :mod:`gearvib.solver.twist_vibration`.
+of :mod:`gearvib.solver.pair.twist_vibration`.
 """
 
 from math import degrees, radians
@@ -23,11 +23,11 @@ from gearvib.schemas.twist_response_analysis import (
     TwistStiffnessFitResult,
     TwistStiffnessSample,
 )
-from gearvib.solver.mesh_force import PairMesh
-from gearvib.solver.pair_bearings import bearing_matrix
-from gearvib.solver.pair_model import build_pair_system
-from gearvib.solver.twist_model import twist_model_of
-from gearvib.solver.twist_vibration import (
+from gearvib.solver.mesh.force import PairMesh
+from gearvib.solver.pair.bearings import bearing_matrix
+from gearvib.solver.pair.model import build_pair_system
+from gearvib.solver.pair.twist_model import twist_model_of
+from gearvib.solver.pair.twist_vibration import (
     fit_twist_stiffness,
     linear_twist_response,
     primary_resonance,

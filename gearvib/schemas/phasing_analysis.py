@@ -3,7 +3,7 @@
 ``phasing`` takes a planetary design; ``phasing-search`` takes a search space, which is its own
 design kind (``phasing-search-space``): the space of candidate sets is what is analysed, the
 target, gear ratio and ranking are how. Angles in degrees, mesh phases in mesh cycles, loads
-in N and N·m, frames as in :mod:`gearvib.solver.planetary_mesh_waveform`.
+in N and N·m, frames as in :mod:`gearvib.solver.planetary.mesh_waveform`.
 """
 
 from typing import Annotated, Literal, Self

@@ -1,7 +1,7 @@
 """Options and results of the ``planetary-response`` analysis (Sections 7.2.3–7.2.4, Chapter 6).
 
 Steady-state response of the Chapter 5 planetary model to phased transmission-error excitation,
-harmonic by harmonic of the mesh frequency (see :mod:`gearvib.solver.planetary_response`).
+harmonic by harmonic of the mesh frequency (see :mod:`gearvib.solver.planetary.response`).
 Amplitudes are single-sided: a harmonic x(t) = Re(X e^{jpωt}) has amplitude |X|. Loads are the
 dynamic generalized forces on a central member, moments about its mass centre, basis {E}.
 """

@@ -10,7 +10,7 @@ from gearvib.analyses.mesh_surrogate import check_surrogate
 from gearvib.jobs.inline import run_job_inline
 from gearvib.schemas.gear_pair import GearPairDesign
 from gearvib.schemas.mesh_surrogate_analysis import MeshSurrogateOptions
-from gearvib.solver.mesh_surrogate import FITTED, SurrogateBasis
+from gearvib.solver.mesh.surrogate import FITTED, SurrogateBasis
 
 
 def test_example_result_evaluates_client_side() -> None:

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 from frontend.browser_support import missing_panels, plot, run_view_with_plots
 
-from gearvib.solver.mesh_surrogate import SurrogateBasis, SurrogateFit
+from gearvib.solver.mesh.surrogate import SurrogateBasis, SurrogateFit
 
 
 def run_view(dashboard: Any, example: str, options: dict[str, str]) -> dict:

@@ -15,7 +15,7 @@ function bearingShare(mode) {
  * (B, r_p), B = (r_p + r_g) tan Φ; the gear centre lies r_g beyond the line, at (B, r_p + r_g),
  * a distance (r_p + r_g)/cos Φ = the centre distance from the pinion. This is the side for which
  * the x, z, φ and β coefficients of the mesh deflection row w (Eq. 2.1;
- * gearvib/solver/equivalent_stiffness.py) are the rigid-body kinematics of the two contact points:
+ * gearvib/solver/mesh/equivalent_stiffness.py) are the rigid-body kinematics of the two contact points:
  * +β_p and +β_g both compress the mesh, so R = −r_p/r_g (pair_inertia.speed_ratio).
  */
 export function meshFrame(bodies) {

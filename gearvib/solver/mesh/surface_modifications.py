@@ -1,0 +1,279 @@
+"""Initial separation h(b, c) from tooth surface modifications on both gears (Section 2.2.1).
+
+h > 0 is material removal; the mesh deflection takes −h cos ψ (ERRATA, sign of h). Profile
+modifications are functions of the modified gear's roll angle (pinion ε_p = b / r_bp, gear
+ε_g = (B − b) / r_bg), lead modifications of the axial position on that gear's face. Every
+modification in the schema is either a profile or a lead modification, so the summed h is
+separable, h(b, c) = h_profile(b) + h_lead(c); :class:`SeparationTables` tabulates both parts on
+fine uniform grids for the numba kernels. A mounting misalignment (rigid relative twist γ of the
+pinion about E2) adds A_p(b, c) γ / cos ψ (Eq. 2.2).
+
+All functions here work in SI: m, rad; amounts are converted from µm.
+"""
+
+from dataclasses import dataclass
+from math import cos, sin
+
+import numpy as np
+from numba import njit
+
+from gearvib.schemas.gear_pair import GearBody, GearPairDesign
+from gearvib.schemas.modifications import (
+    HelixSlope,
+    LeadCrown,
+    LeadEndRelief,
+    Modification,
+    ProfileCrown,
+    RootRelief,
+    TipRelief,
+)
+from gearvib.solver.mesh.contact_lines import ContactField, active_path_m, roll_angle_at_diameter
+from gearvib.solver.mesh.involute import DEG, MM, PairGeometry
+
+UM = 1e-6
+_EXPONENT = {"linear": 1.0, "parabolic": 2.0}
+
+
+@dataclass(frozen=True)
+class FlankRange:
+    """Roll angles (rad) of one gear's flank: start of active profile, tip, and the face span."""
+
+    sap_roll_rad: float
+    tip_roll_rad: float
+    face_lo_m: float
+    face_hi_m: float
+    face_offset_m: float
+
+
+def flank_ranges(design: GearPairDesign, geometry: PairGeometry) -> tuple[FlankRange, FlankRange]:
+    """(pinion, gear) flank ranges: the active profile in roll angle and the face in mesh c."""
+    g = geometry
+    b_start, b_end = active_path_m(g)
+    big_b = g.line_of_action_length_m
+    ranges = []
+    for body, sap_b, tip_radius, base_radius in (
+        (design.pinion, b_start, g.tip_radius_pinion_m, g.base_radius_pinion_m),
+        (design.gear, big_b - b_end, g.tip_radius_gear_m, g.base_radius_gear_m),
+    ):
+        offset = body.face_offset_mm * MM
+        ranges.append(
+            FlankRange(
+                sap_roll_rad=sap_b / base_radius,
+                tip_roll_rad=roll_angle_at_diameter(2 * tip_radius, base_radius),
+                face_lo_m=offset - body.face_width_mm * MM / 2,
+                face_hi_m=offset + body.face_width_mm * MM / 2,
+                face_offset_m=offset,
+            )
+        )
+    return ranges[0], ranges[1]
+
+
+def _start_roll(mod: TipRelief | RootRelief, base_radius_m: float) -> float:
+    if mod.start_roll_angle_deg is not None:
+        return mod.start_roll_angle_deg * DEG
+    return roll_angle_at_diameter((mod.start_diameter_mm or 0.0) * MM, base_radius_m)
+
+
+def profile_separation_m(
+    mods: list[Modification], roll_rad: np.ndarray, flank: FlankRange, base_radius_m: float
+) -> np.ndarray:
+    """Removal (m) of the profile modifications in ``mods`` at roll angles ``roll_rad``."""
+    h = np.zeros_like(roll_rad, dtype=float)
+    for mod in mods:
+        if isinstance(mod, TipRelief):
+            start = _start_roll(mod, base_radius_m)
+            span = max(flank.tip_roll_rad - start, 1e-12)
+            x = np.clip((roll_rad - start) / span, 0.0, None)
+            h += mod.amount_um * UM * x ** _EXPONENT[mod.shape]
+        elif isinstance(mod, RootRelief):
+            start = _start_roll(mod, base_radius_m)
+            end = flank.sap_roll_rad if mod.end_roll_angle_deg is None else mod.end_roll_angle_deg * DEG
+            span = max(start - end, 1e-12)
+            x = np.clip((start - roll_rad) / span, 0.0, None)
+            h += mod.amount_um * UM * x ** _EXPONENT[mod.shape]
+        elif isinstance(mod, ProfileCrown):
+            centre = (
+                0.5 * (flank.sap_roll_rad + flank.tip_roll_rad)
+                if mod.center_roll_angle_deg is None
+                else mod.center_roll_angle_deg * DEG
+            )
+            half = np.where(roll_rad >= centre, flank.tip_roll_rad - centre, centre - flank.sap_roll_rad)
+            h += mod.amount_um * UM * ((roll_rad - centre) / np.maximum(half, 1e-12)) ** 2
+    return h
+
+
+def lead_separation_m(mods: list[Modification], c_m: np.ndarray, flank: FlankRange) -> np.ndarray:
+    """Removal (m) of the lead modifications in ``mods`` at mesh axial positions ``c_m``."""
+    local = c_m - flank.face_offset_m
+    width = flank.face_hi_m - flank.face_lo_m
+    h = np.zeros_like(c_m, dtype=float)
+    for mod in mods:
+        if isinstance(mod, LeadCrown):
+            start = -width / 2 if mod.start_mm is None else mod.start_mm * MM
+            end = width / 2 if mod.end_mm is None else mod.end_mm * MM
+            centre, half, amount = 0.5 * (start + end), 0.5 * (end - start), mod.amount_um * UM
+            if mod.shape == "parabolic":
+                h += amount * ((local - centre) / half) ** 2
+            else:
+                radius = (half**2 + amount**2) / (2 * amount)
+                h += radius - np.sqrt(np.clip(radius**2 - (local - centre) ** 2, 0.0, None))
+        elif isinstance(mod, LeadEndRelief):
+            p = _EXPONENT[mod.shape]
+            length = mod.length_mm * MM
+            if mod.side in ("both", "start"):
+                x = np.clip((-width / 2 + length - local) / length, 0.0, None)
+                h += mod.amount_um * UM * x**p
+            if mod.side in ("both", "end"):
+                x = np.clip((local - width / 2 + length) / length, 0.0, None)
+                h += mod.amount_um * UM * x**p
+        elif isinstance(mod, HelixSlope):
+            h += mod.amount_um * UM * local / width
+    return h
+
+
+def separation_m(
+    design: GearPairDesign,
+    geometry: PairGeometry,
+    b_m: np.ndarray,
+    c_m: np.ndarray,
+    misalignment_rad: float = 0.0,
+) -> np.ndarray:
+    """Exact summed removal h (m) of both gears' modifications at plane-of-action points."""
+    pinion_flank, gear_flank = flank_ranges(design, geometry)
+    g = geometry
+    roll_p = b_m / g.base_radius_pinion_m
+    roll_g = (g.line_of_action_length_m - b_m) / g.base_radius_gear_m
+    h = (
+        profile_separation_m(design.pinion.modifications, roll_p, pinion_flank, g.base_radius_pinion_m)
+        + profile_separation_m(design.gear.modifications, roll_g, gear_flank, g.base_radius_gear_m)
+        + lead_separation_m(design.pinion.modifications, c_m, pinion_flank)
+        + lead_separation_m(design.gear.modifications, c_m, gear_flank)
+    )
+    if misalignment_rad:
+        h = h + misalignment_separation_m(design, geometry, b_m, c_m, misalignment_rad)
+    return h
+
+
+def misalignment_separation_m(
+    design: GearPairDesign, geometry: PairGeometry, b_m: np.ndarray, c_m: np.ndarray, twist_rad: float
+) -> np.ndarray:
+    """Separation of a rigid pinion pre-twist γ about E2: A_p γ / cos ψ, so that −h cos ψ = −A_p γ."""
+    psi = geometry.base_helix_angle_rad
+    e_p = (design.pinion.center_of_mass_mm + design.pinion.face_offset_mm) * MM
+    arm = (c_m - e_p) * cos(psi) + b_m * sin(psi)
+    return arm * twist_rad / cos(psi)
+
+
+@dataclass(frozen=True)
+class SeparationTables:
+    """h(b, c) = profile(b) + lead(c) on uniform grids, for :func:`table_separation`.
+
+    ``params`` = (b0, Δb, c0, Δc, pinion pre-twist γ, e_p, cos ψ, sin ψ).
+    """
+
+    params: np.ndarray
+    profile_m: np.ndarray
+    lead_m: np.ndarray
+
+    def evaluate(self, b_m: np.ndarray, c_m: np.ndarray) -> np.ndarray:
+        """h (m) at arrays of points, the same interpolation as :func:`table_separation`."""
+        p = self.params
+        b_grid = p[0] + p[1] * np.arange(self.profile_m.shape[0])
+        c_grid = p[2] + p[3] * np.arange(self.lead_m.shape[0])
+        h = np.interp(b_m, b_grid, self.profile_m) + np.interp(c_m, c_grid, self.lead_m)
+        if p[4] != 0.0:
+            h = h + ((c_m - p[5]) * p[6] + b_m * p[7]) * p[4] / p[6]
+        return h
+
+
+def separation_tables(
+    design: GearPairDesign,
+    geometry: PairGeometry,
+    field: ContactField,
+    misalignment_rad: float = 0.0,
+    points: int = 4001,
+) -> SeparationTables:
+    """Tabulate the profile and lead parts of h over the field of action."""
+    b_grid = np.linspace(field.b_start_m, field.b_end_m, points)
+    c_grid = np.linspace(field.c_lo_m, field.c_hi_m, points)
+    g = geometry
+    pinion_flank, gear_flank = flank_ranges(design, geometry)
+    profile = profile_separation_m(
+        design.pinion.modifications, b_grid / g.base_radius_pinion_m, pinion_flank, g.base_radius_pinion_m
+    ) + profile_separation_m(
+        design.gear.modifications,
+        (g.line_of_action_length_m - b_grid) / g.base_radius_gear_m,
+        gear_flank,
+        g.base_radius_gear_m,
+    )
+    lead = lead_separation_m(design.pinion.modifications, c_grid, pinion_flank) + lead_separation_m(
+        design.gear.modifications, c_grid, gear_flank
+    )
+    psi = geometry.base_helix_angle_rad
+    e_p = (design.pinion.center_of_mass_mm + design.pinion.face_offset_mm) * MM
+    params = np.array(
+        [
+            b_grid[0],
+            (b_grid[-1] - b_grid[0]) / (points - 1),
+            c_grid[0],
+            (c_grid[-1] - c_grid[0]) / (points - 1),
+            misalignment_rad,
+            e_p,
+            cos(psi),
+            sin(psi),
+        ]
+    )
+    return SeparationTables(params=params, profile_m=profile, lead_m=lead)
+
+
+@njit(cache=True)
+def _interpolate(table: np.ndarray, start: float, step: float, x: float) -> float:
+    if step <= 0.0:
+        return table[0]
+    u = (x - start) / step
+    last = table.shape[0] - 1
+    if u <= 0.0:
+        return table[0]
+    if u >= last:
+        return table[last]
+    i = int(u)
+    w = u - i
+    return (1.0 - w) * table[i] + w * table[i + 1]
+
+
+@njit(cache=True)
+def table_separation(
+    params: np.ndarray, profile: np.ndarray, lead: np.ndarray, b: float, c: float
+) -> float:
+    """h (m) at (b, c) from :class:`SeparationTables` arrays (linear interpolation)."""
+    h = _interpolate(profile, params[0], params[1], b) + _interpolate(lead, params[2], params[3], c)
+    if params[4] != 0.0:
+        h += ((c - params[5]) * params[6] + b * params[7]) * params[4] / params[6]
+    return h
+
+
+def max_removal_m(body: GearBody, flank: FlankRange, base_radius_m: float) -> float:
+    """Largest removal (m) of ``body``'s own modifications over its active flank."""
+    roll = np.linspace(flank.sap_roll_rad, flank.tip_roll_rad, 401)
+    c = np.linspace(flank.face_lo_m, flank.face_hi_m, 401)
+    profile = profile_separation_m(body.modifications, roll, flank, base_radius_m)
+    lead = lead_separation_m(body.modifications, c, flank)
+    return float(profile.max() + lead.max())
+
+
+def tip_normal_thickness_m(body: GearBody, base_radius_m: float, module_m: float, base_helix_rad: float) -> float:
+    """Normal tooth thickness at the tip circle (m), from the transverse thickness at the reference
+    circle (default half the transverse pitch)."""
+    reference_radius = module_m * body.teeth / 2
+    thickness = body.transverse_tooth_thickness_mm * MM if body.transverse_tooth_thickness_mm else np.pi * module_m / 2
+    tip_radius = body.tip_diameter_mm * MM / 2
+
+    def involute(radius: float) -> float:
+        alpha = np.arccos(min(base_radius_m / radius, 1.0))
+        return float(np.tan(alpha) - alpha)
+
+    transverse_tip = 2 * tip_radius * (
+        thickness / (2 * reference_radius) + involute(reference_radius) - involute(tip_radius)
+    )
+    base_helix_at_tip = np.arctan(np.tan(base_helix_rad) * tip_radius / base_radius_m)
+    return float(transverse_tip * np.cos(base_helix_at_tip))

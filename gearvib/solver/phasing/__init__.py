@@ -1,0 +1,1 @@
+"""Chapter 6: planet mesh-phasing rules, their numerical verification and the search for suppressing designs."""
