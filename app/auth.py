@@ -50,7 +50,9 @@ def key_digests(setting: str) -> tuple[bytes, ...]:
         if entry.startswith(HASH_PREFIX):
             hex_digest = entry.removeprefix(HASH_PREFIX)
             if len(hex_digest) != 64 or any(c not in "0123456789abcdefABCDEF" for c in hex_digest):
-                raise ValueError(f"GEARVIB_API_KEYS entry {position}: sha256: must be followed by 64 hex digits")
+                raise ValueError(
+                    f"GEARVIB_API_KEYS entry {position}: sha256: must be followed by 64 hex digits"
+                )
             digests.append(bytes.fromhex(hex_digest))
         else:
             digests.append(_digest(entry))
@@ -86,7 +88,9 @@ def key_dependency(digests: tuple[bytes, ...]) -> params.Depends:
     ) -> None:
         presented = bearer.credentials if bearer is not None else header
         if not presented:
-            raise unauthorized("an API key is required: Authorization: Bearer <key> or X-API-Key: <key>")
+            raise unauthorized(
+                "an API key is required: Authorization: Bearer <key> or X-API-Key: <key>"
+            )
         digest = _digest(presented)
         matched = False
         for accepted in digests:

@@ -46,8 +46,20 @@ class BodySizeLimit:
 
     async def _refuse(self, send: Send) -> None:
         body: dict[str, Any] = {
-            "detail": [{"loc": ["body"], "msg": f"request body exceeds {self.max_bytes} bytes", "type": "too_large"}]
+            "detail": [
+                {
+                    "loc": ["body"],
+                    "msg": f"request body exceeds {self.max_bytes} bytes",
+                    "type": "too_large",
+                }
+            ]
         }
         payload = json.dumps(body).encode()
-        await send({"type": "http.response.start", "status": 413, "headers": [(b"content-type", b"application/json")]})
+        await send(
+            {
+                "type": "http.response.start",
+                "status": 413,
+                "headers": [(b"content-type", b"application/json")],
+            }
+        )
         await send({"type": "http.response.body", "body": payload})

@@ -13,7 +13,11 @@ from gearvib.jobs.input_errors import without_union_tag
 from gearvib.jobs.submission import InputErrors
 
 HTTP_ERROR_KINDS = {
-    401: "unauthorized", 404: "not_found", 405: "method_not_allowed", 409: "conflict", 413: "too_large",
+    401: "unauthorized",
+    404: "not_found",
+    405: "method_not_allowed",
+    409: "conflict",
+    413: "too_large",
     503: "unavailable",
 }
 HTTP_ERROR_LOCS: dict[int, list[str | int]] = {401: ["header", "authorization"], 404: ["path"]}
@@ -37,7 +41,9 @@ def error_response(
     status: int, loc: list[str | int], msg: str, kind: str, headers: Mapping[str, str] | None = None
 ) -> JSONResponse:
     """A single-entry error document."""
-    return JSONResponse({"detail": [{"loc": loc, "msg": msg, "type": kind}]}, status_code=status, headers=headers)
+    return JSONResponse(
+        {"detail": [{"loc": loc, "msg": msg, "type": kind}]}, status_code=status, headers=headers
+    )
 
 
 def not_found(what: str, ident: str) -> HTTPException:
@@ -67,8 +73,11 @@ def install_error_handlers(app: FastAPI) -> None:
         if error.status_code == 405:
             headers["Allow"] = documented_methods(request) or headers.get("Allow", "")
         return error_response(
-            error.status_code, HTTP_ERROR_LOCS.get(error.status_code, ["request"]), str(error.detail),
-            HTTP_ERROR_KINDS.get(error.status_code, "http_error"), headers,
+            error.status_code,
+            HTTP_ERROR_LOCS.get(error.status_code, ["request"]),
+            str(error.detail),
+            HTTP_ERROR_KINDS.get(error.status_code, "http_error"),
+            headers,
         )
 
 
@@ -86,4 +95,6 @@ def documented_methods(request: Request) -> str:
 
 
 def _template_regex(template: str) -> str:
-    return "/".join("[^/]+" if part.startswith("{") else re.escape(part) for part in template.split("/"))
+    return "/".join(
+        "[^/]+" if part.startswith("{") else re.escape(part) for part in template.split("/")
+    )

@@ -72,7 +72,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     origins = cors_origins(settings.cors_origins)
     if origins:
         app.add_middleware(
-            CORSMiddleware, allow_origins=origins, allow_methods=["GET", "POST", "PUT", "DELETE"],
+            CORSMiddleware,
+            allow_origins=origins,
+            allow_methods=["GET", "POST", "PUT", "DELETE"],
             allow_headers=["Authorization", "X-API-Key", "Content-Type"],
             expose_headers=["Location", "WWW-Authenticate"],
         )
@@ -85,7 +87,8 @@ class DashboardMount(Mount):
 
     def matches(self, scope: Scope) -> tuple[Match, Scope]:
         if scope["type"] == "http" and (
-            scope["method"] not in ("GET", "HEAD") or get_route_path(scope).startswith(API_PREFIX + "/")
+            scope["method"] not in ("GET", "HEAD")
+            or get_route_path(scope).startswith(API_PREFIX + "/")
         ):
             return Match.NONE, {}
         return super().matches(scope)
@@ -100,4 +103,6 @@ def _mount_frontend(app: FastAPI) -> None:
     def plotly_bundle() -> FileResponse:
         return FileResponse(plotly_js, media_type="text/javascript")
 
-    app.router.routes.append(DashboardMount("/", app=StaticFiles(directory=FRONTEND_DIR, html=True), name="frontend"))
+    app.router.routes.append(
+        DashboardMount("/", app=StaticFiles(directory=FRONTEND_DIR, html=True), name="frontend")
+    )

@@ -31,7 +31,9 @@ def install_openapi(app: FastAPI) -> None:
     def openapi() -> dict[str, Any]:
         if app.openapi_schema:
             return app.openapi_schema
-        document = get_openapi(title=app.title, version=app.version, description=app.description, routes=app.routes)
+        document = get_openapi(
+            title=app.title, version=app.version, description=app.description, routes=app.routes
+        )
         mode: Literal["serialization"] = "serialization"
         models: list[tuple[type[BaseModel], Literal["serialization"]]] = [
             (analysis.result_model, mode) for analysis in REGISTRY.values()
@@ -47,7 +49,9 @@ def install_openapi(app: FastAPI) -> None:
         if result_path is not None:
             content = result_path["responses"]["200"].setdefault("content", {})
             content["application/json"] = {
-                "schema": {"oneOf": [ref for model, ref in refs.items() if model[0] is not ErrorDocument]}
+                "schema": {
+                    "oneOf": [ref for model, ref in refs.items() if model[0] is not ErrorDocument]
+                }
             }
         for path, item in document["paths"].items():
             for method, operation in item.items():
@@ -59,7 +63,10 @@ def install_openapi(app: FastAPI) -> None:
 
 
 def _error(code: str) -> dict[str, Any]:
-    return {"description": ERROR_DESCRIPTIONS[code], "content": {"application/json": {"schema": ERROR_REF}}}
+    return {
+        "description": ERROR_DESCRIPTIONS[code],
+        "content": {"application/json": {"schema": ERROR_REF}},
+    }
 
 
 def _document_answers(path: str, method: str, operation: dict[str, Any]) -> None:
@@ -81,7 +88,12 @@ def _document_answers(path: str, method: str, operation: dict[str, Any]) -> None
     for code in sorted(codes):
         responses.setdefault(code, _error(code))
     if path.endswith("/health"):
-        responses.setdefault("503", {"description": "Degraded: the job store or the broker is unreachable (same body)."})
+        responses.setdefault(
+            "503",
+            {"description": "Degraded: the job store or the broker is unreachable (same body)."},
+        )
     if path == "/api/v1/jobs" and method == "post":
         accepted = responses["202"]
-        responses.setdefault("200", {**accepted, "description": "An identical earlier job (no new job queued)."})
+        responses.setdefault(
+            "200", {**accepted, "description": "An identical earlier job (no new job queued)."}
+        )

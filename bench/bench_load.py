@@ -22,7 +22,9 @@ def main() -> None:
     parser.add_argument("--jobs", type=int, default=500)
     parser.add_argument("--clients", type=int, default=8)
     parser.add_argument("--workers", type=int, default=2, help="GEARVIB_LOCAL_WORKERS")
-    parser.add_argument("--database-url", default=None, help="an empty job store (default: a fresh SQLite)")
+    parser.add_argument(
+        "--database-url", default=None, help="an empty job store (default: a fresh SQLite)"
+    )
     args = parser.parse_args()
     with tempfile.TemporaryDirectory(prefix="gearvib-load-") as data:
         extra = {"GEARVIB_LOCAL_WORKERS": str(args.workers)}

@@ -23,7 +23,9 @@ from gearvib.solver.mesh.force import (
 from gearvib.solver.mesh.static_solution import solve_static
 from gearvib.solver.pair.bearings import bearing_matrix
 
-EXAMPLE = Path(__file__).resolve().parent.parent / "examples" / "mesh--table2.1-modified-helical.json"
+EXAMPLE = (
+    Path(__file__).resolve().parent.parent / "examples" / "mesh--table2.1-modified-helical.json"
+)
 
 
 def best_of(repeats: int, func) -> float:  # type: ignore[no-untyped-def]
@@ -36,7 +38,9 @@ def best_of(repeats: int, func) -> float:  # type: ignore[no-untyped-def]
 
 
 @njit
-def _kernel_loop(params: np.ndarray, profile: np.ndarray, lead: np.ndarray, q: np.ndarray, n: int) -> float:
+def _kernel_loop(
+    params: np.ndarray, profile: np.ndarray, lead: np.ndarray, q: np.ndarray, n: int
+) -> float:
     acc = 0.0
     for k in range(n):
         acc += generalized_force_kernel(params, profile, lead, q, k / n)[2]
@@ -51,12 +55,22 @@ def main() -> None:
 
     run_mesh_cycle(design, positions=4, mesh=mesh)
     warm = best_of(5, lambda: run_mesh_cycle(design, positions=64, mesh=mesh))
-    cold = best_of(3, lambda: [solve_static(mesh, bearings, 200.0, float(p), twist_rad=0.0) for p in positions])
-    free_twist = best_of(3, lambda: [solve_static(mesh, bearings, 200.0, float(p)) for p in positions])
+    cold = best_of(
+        3, lambda: [solve_static(mesh, bearings, 200.0, float(p), twist_rad=0.0) for p in positions]
+    )
+    free_twist = best_of(
+        3, lambda: [solve_static(mesh, bearings, 200.0, float(p)) for p in positions]
+    )
     print("mesh cycle, Table 2.1/2.2 helical pair, 64 positions, 40 segments/line, one core:")
-    print(f"  analysis path (warm-started contact state, with contact pattern): {warm * 1e3:8.1f} ms")
-    print(f"  every position from full contact, γ = 0 specified:                {cold * 1e3:8.1f} ms")
-    print(f"  every position from full contact, twist free on bearings:          {free_twist * 1e3:8.1f} ms")
+    print(
+        f"  analysis path (warm-started contact state, with contact pattern): {warm * 1e3:8.1f} ms"
+    )
+    print(
+        f"  every position from full contact, γ = 0 specified:                {cold * 1e3:8.1f} ms"
+    )
+    print(
+        f"  every position from full contact, twist free on bearings:          {free_twist * 1e3:8.1f} ms"
+    )
     print(f"  target < 500 ms: {'met' if max(warm, cold, free_twist) < 0.5 else 'NOT met'}")
 
     q = np.zeros(12)
@@ -66,12 +80,16 @@ def main() -> None:
     _kernel_loop(*mesh.kernel_args, q, 8)
     in_numba = best_of(5, lambda: _kernel_loop(*mesh.kernel_args, q, n)) / n
     from_python = best_of(3, lambda: [mesh.generalized_force(q, k / 200) for k in range(200)]) / 200
-    reference = best_of(3, lambda: [reference_generalized_force(mesh, q, k / 50) for k in range(50)]) / 50
+    reference = (
+        best_of(3, lambda: [reference_generalized_force(mesh, q, k / 50) for k in range(50)]) / 50
+    )
     print(f"generalized force g(q, position), {mesh.field.n_segments} segment slots:")
     print(f"  numba kernel inside @njit code: {in_numba * 1e6:8.2f} µs/call")
     print(f"  numba kernel called from Python: {from_python * 1e6:8.2f} µs/call")
     print(f"  plain-numpy reference (oracle):  {reference * 1e6:8.2f} µs/call")
-    print(f"  speed-up {reference / in_numba:6.1f}x inside numba, {reference / from_python:6.1f}x from Python (target ≥ 20x)")
+    print(
+        f"  speed-up {reference / in_numba:6.1f}x inside numba, {reference / from_python:6.1f}x from Python (target ≥ 20x)"
+    )
 
 
 if __name__ == "__main__":

@@ -18,7 +18,11 @@ from gearvib.solver.mesh.surrogate_force import surrogate_force_kernel, surrogat
 from gearvib.solver.pair.model import build_pair_system
 from gearvib.solver.pair.response import prepare_response, sweep_band
 
-EXAMPLE = Path(__file__).resolve().parent.parent / "examples" / "pair-response--table2.1-modified-helical.json"
+EXAMPLE = (
+    Path(__file__).resolve().parent.parent
+    / "examples"
+    / "pair-response--table2.1-modified-helical.json"
+)
 FREQUENCIES = list(np.linspace(300.0, 2000.0, 8))
 
 
@@ -30,7 +34,9 @@ def main() -> None:
     fit_s = time.perf_counter() - start
     setups = {
         "contact": prepare_response(system),
-        "surrogate": prepare_response(system, force_kernel=(surrogate_force_kernel, fast.kernel_args)),
+        "surrogate": prepare_response(
+            system, force_kernel=(surrogate_force_kernel, fast.kernel_args)
+        ),
     }
     timings, points = {}, {}
     for name, setup in setups.items():
@@ -41,15 +47,25 @@ def main() -> None:
     cycles = {name: sum(p.cycles for p in pts) for name, pts in points.items()}
     print(f"surrogate fit (default settings): {fit_s:.2f} s")
     for name in setups:
-        print(f"{name:9s}: {timings[name]:.2f} s for {len(FREQUENCIES)} points, {cycles[name]} mesh cycles "
-              f"({timings[name] / cycles[name] * 1e3:.2f} ms per cycle)")
-    print(f"speed ratio (sweep time contact / surrogate): {timings['contact'] / timings['surrogate']:.2f}")
-    per_cycle = (timings["contact"] / cycles["contact"]) / (timings["surrogate"] / cycles["surrogate"])
+        print(
+            f"{name:9s}: {timings[name]:.2f} s for {len(FREQUENCIES)} points, {cycles[name]} mesh cycles "
+            f"({timings[name] / cycles[name] * 1e3:.2f} ms per cycle)"
+        )
+    print(
+        f"speed ratio (sweep time contact / surrogate): {timings['contact'] / timings['surrogate']:.2f}"
+    )
+    per_cycle = (timings["contact"] / cycles["contact"]) / (
+        timings["surrogate"] / cycles["surrogate"]
+    )
     print(f"speed ratio per integrated mesh cycle: {per_cycle:.2f}")
-    print("f_mesh Hz | RMS DTE contact, surrogate µm (diff %) | RMS twist contact, surrogate deg (diff %)")
+    print(
+        "f_mesh Hz | RMS DTE contact, surrogate µm (diff %) | RMS twist contact, surrogate deg (diff %)"
+    )
     for c, s in zip(points["contact"], points["surrogate"]):
-        print(f"{c.mesh_frequency_Hz:8.1f} | {c.rms_dte_um:.3f}, {s.rms_dte_um:.3f} ({(s.rms_dte_um / c.rms_dte_um - 1) * 100:+.1f}) | "
-              f"{c.rms_twist_deg:.5f}, {s.rms_twist_deg:.5f} ({(s.rms_twist_deg / c.rms_twist_deg - 1) * 100:+.1f})")
+        print(
+            f"{c.mesh_frequency_Hz:8.1f} | {c.rms_dte_um:.3f}, {s.rms_dte_um:.3f} ({(s.rms_dte_um / c.rms_dte_um - 1) * 100:+.1f}) | "
+            f"{c.rms_twist_deg:.5f}, {s.rms_twist_deg:.5f} ({(s.rms_twist_deg / c.rms_twist_deg - 1) * 100:+.1f})"
+        )
 
 
 if __name__ == "__main__":

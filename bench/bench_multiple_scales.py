@@ -25,8 +25,17 @@ from gearvib.solver.oscillator.multiple_scales import frequency_response
 from gearvib.solver.oscillator.parameters import OscillatorParameters
 
 FIG_4_4 = OscillatorParameters(
-    alpha_0_0=2 / 3, alpha_0_1=2 / 75, alpha_2_0=0.25, alpha_3_0=-1 / 24, alpha_2_1=0.0,
-    phi_2_1=0.0, e_1=0.1, psi_1=0.0, mu=0.0082, q_1=0.0, rho_1=0.0,
+    alpha_0_0=2 / 3,
+    alpha_0_1=2 / 75,
+    alpha_2_0=0.25,
+    alpha_3_0=-1 / 24,
+    alpha_2_1=0.0,
+    phi_2_1=0.0,
+    e_1=0.1,
+    psi_1=0.0,
+    mu=0.0082,
+    q_1=0.0,
+    rho_1=0.0,
 )
 OMEGA_MIN, OMEGA_MAX, POINTS = 0.75, 1.1, 2000
 
@@ -55,21 +64,31 @@ def main() -> None:
         curve = frequency_response(FIG_4_4, OMEGA_MIN, OMEGA_MAX, points=POINTS)
         runs.append(time.perf_counter() - start)
     best, median = min(runs), statistics.median(runs)
-    print(f"second-order curve: {curve.omega.size} points, {int((~curve.stable).sum())} unstable "
-          f"({int(curve.stability_artefact.sum())} labelled artefact), "
-          f"{int(curve.branch.max()) + 1} branch(es), {curve.fold_indices.size} folds")
-    print(f"closed form: best {best * 1e3:.1f} ms, median {median * 1e3:.1f} ms of 5   (target < 200 ms)")
+    print(
+        f"second-order curve: {curve.omega.size} points, {int((~curve.stable).sum())} unstable "
+        f"({int(curve.stability_artefact.sum())} labelled artefact), "
+        f"{int(curve.branch.max()) + 1} branch(es), {curve.fold_indices.size} folds"
+    )
+    print(
+        f"closed form: best {best * 1e3:.1f} ms, median {median * 1e3:.1f} ms of 5   (target < 200 ms)"
+    )
     fine = np.linspace(OMEGA_MIN, OMEGA_MAX, POINTS)
     seconds, periods, unconverged, jumps = _sweeps(fine)
-    print(f"numerical sweeps up+down at the curve's resolution: {fine.size} frequencies each "
-          f"(ΔΩ = {fine[1] - fine[0]:.2e}), {periods} periods, {unconverged} not settled, "
-          f"jumps up {jumps[0]:.4f} / down {jumps[1]:.4f}: {seconds:.2f} s")
-    print(f"speed-up, same resolution: {seconds / best:.0f}x (best), {seconds / median:.0f}x (median)"
-          "   (target >= 100x)")
+    print(
+        f"numerical sweeps up+down at the curve's resolution: {fine.size} frequencies each "
+        f"(ΔΩ = {fine[1] - fine[0]:.2e}), {periods} periods, {unconverged} not settled, "
+        f"jumps up {jumps[0]:.4f} / down {jumps[1]:.4f}: {seconds:.2f} s"
+    )
+    print(
+        f"speed-up, same resolution: {seconds / best:.0f}x (best), {seconds / median:.0f}x (median)"
+        "   (target >= 100x)"
+    )
     coarse = OMEGA_MIN + 0.005 * np.arange(round((OMEGA_MAX - OMEGA_MIN) / 0.005) + 1)
     seconds, periods, unconverged, jumps = _sweeps(coarse)
-    print(f"reference, analysis default ΔΩ = 0.005: {coarse.size} frequencies each, {periods} periods, "
-          f"jumps up {jumps[0]:.3f} / down {jumps[1]:.3f}: {seconds:.2f} s, {seconds / best:.0f}x (best)")
+    print(
+        f"reference, analysis default ΔΩ = 0.005: {coarse.size} frequencies each, {periods} periods, "
+        f"jumps up {jumps[0]:.3f} / down {jumps[1]:.3f}: {seconds:.2f} s, {seconds / best:.0f}x (best)"
+    )
 
 
 if __name__ == "__main__":

@@ -20,7 +20,11 @@ from gearvib.analyses.pair_dynamics import ANALYSES
 from gearvib.schemas.gear_pair import GearPairDesign
 
 RESPONSE = next(a for a in ANALYSES if a.name == "pair-response")
-EXAMPLE = Path(__file__).resolve().parent.parent / "examples" / "pair-response--table2.1-modified-helical.json"
+EXAMPLE = (
+    Path(__file__).resolve().parent.parent
+    / "examples"
+    / "pair-response--table2.1-modified-helical.json"
+)
 
 
 def _spec(points: int) -> tuple[GearPairDesign, Any]:
@@ -76,7 +80,10 @@ def main() -> None:
     for sweep in ("up", "down"):
         pts = [p for p in result.points if p.sweep == sweep]
         twist = max((p for p in pts if p.mesh_frequency_Hz < 800), key=lambda p: p.rms_twist_deg)
-        sub = max((p for p in pts if 800 < p.mesh_frequency_Hz < 1500), key=lambda p: p.subharmonic_twist_deg)
+        sub = max(
+            (p for p in pts if 800 < p.mesh_frequency_Hz < 1500),
+            key=lambda p: p.subharmonic_twist_deg,
+        )
         dte = max((p for p in pts if p.mesh_frequency_Hz > 4000), key=lambda p: p.rms_dte_um)
         print(
             f"{sweep:>4}: twist peak {twist.mesh_frequency_Hz:.0f} Hz ({twist.rms_twist_deg * 1e3:.2f} mdeg), "

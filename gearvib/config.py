@@ -39,7 +39,9 @@ class Settings(BaseSettings):
         description="Comma-separated API keys, `sha256:<hex>` (from `gearvib keys new`) or plain; "
         "non-empty turns key checks on (required to serve off the loopback interface).",
     )
-    cors_origins: str = Field(default="", description="Comma-separated origins CORS allows (empty: no CORS headers).")
+    cors_origins: str = Field(
+        default="", description="Comma-separated origins CORS allows (empty: no CORS headers)."
+    )
 
     @property
     def job_store_url(self) -> str:

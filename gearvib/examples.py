@@ -12,5 +12,12 @@ def list_examples() -> list[dict[str, Any]]:
     found = []
     for path in sorted(EXAMPLES_DIR.glob("*--*.json")):
         analysis, case = path.stem.split("--", 1)
-        found.append({"name": path.stem, "analysis": analysis, "case": case, "spec": json.loads(path.read_text())})
+        found.append(
+            {
+                "name": path.stem,
+                "analysis": analysis,
+                "case": case,
+                "spec": json.loads(path.read_text()),
+            }
+        )
     return found

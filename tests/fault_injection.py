@@ -20,7 +20,9 @@ from support import REPO, Service, free_port, load_example, service_env, wait_fo
 from gearvib.jobs.store import JobStore, chunks
 
 
-def slow_sweep(points_per_chunk: int, chunks_per_sweep: int = 1, periods: int = 1000) -> dict[str, Any]:
+def slow_sweep(
+    points_per_chunk: int, chunks_per_sweep: int = 1, periods: int = 1000
+) -> dict[str, Any]:
     """A multiple-scales job whose numerical sweep bands each integrate ``points_per_chunk``
     frequencies for ``periods`` periods of 2048 RK4 steps, reporting progress after each
     frequency. The oscillator is so lightly damped (μ = 1e-6) and the tolerance so tight that
@@ -32,9 +34,14 @@ def slow_sweep(points_per_chunk: int, chunks_per_sweep: int = 1, periods: int = 
     options = spec["options"]
     span = options["Omega_max"] - options["Omega_min"]
     options.update(
-        points=50, numerical=True, numerical_bands=chunks_per_sweep,
-        numerical_Omega_step=span / (points_per_chunk * chunks_per_sweep), numerical_overlap_Omega=0.0,
-        steps_per_period=2048, max_periods=periods, settle_tolerance=1e-15,
+        points=50,
+        numerical=True,
+        numerical_bands=chunks_per_sweep,
+        numerical_Omega_step=span / (points_per_chunk * chunks_per_sweep),
+        numerical_overlap_Omega=0.0,
+        steps_per_period=2048,
+        max_periods=periods,
+        settle_tolerance=1e-15,
     )
     spec["force"] = True
     return spec
@@ -42,7 +49,9 @@ def slow_sweep(points_per_chunk: int, chunks_per_sweep: int = 1, periods: int = 
 
 def finished_job(client: httpx.Client) -> tuple[str, str]:
     """A geometry job run to success before a fault: its id and its result as served."""
-    job = client.post("/api/v1/jobs", json=load_example("geometry--table2.1-modified-helical")).json()
+    job = client.post(
+        "/api/v1/jobs", json=load_example("geometry--table2.1-modified-helical")
+    ).json()
     assert wait_for_job(client, job["id"])["status"] == "succeeded"
     return job["id"], client.get(f"/api/v1/jobs/{job['id']}/result").text
 
@@ -120,11 +129,15 @@ def chunk_states(store: JobStore, job_id: str) -> list[str]:
 
 def running_sweep_chunks(store: JobStore, job_id: str) -> list[int]:
     """Indices of the running chunks of ``job_id`` that are numerical sweep bands."""
-    return [i for i, state in enumerate(chunk_states(store, job_id)) if state == "running" and i > 0]
+    return [
+        i for i, state in enumerate(chunk_states(store, job_id)) if state == "running" and i > 0
+    ]
 
 
 @contextmanager
-def embedded_service(data: Path, workers: int, **settings: str) -> Iterator[tuple[Service, JobStore]]:
+def embedded_service(
+    data: Path, workers: int, **settings: str
+) -> Iterator[tuple[Service, JobStore]]:
     """An embedded service with ``workers`` processes (``settings`` added to its environment),
     and its SQLite store opened directly; stopped on exit."""
     env = service_env(data, GEARVIB_LOCAL_WORKERS=str(workers), **settings)
@@ -149,9 +162,23 @@ class RedisServer:
 
     def start(self) -> "RedisServer":
         self.process = subprocess.Popen(
-            ["redis-server", "--port", str(self.port), "--bind", "127.0.0.1", "--save", "",
-             "--appendonly", "yes", "--appendfsync", "always", "--dir", str(self.directory)],
-            stdout=(self.directory / "redis.log").open("ab"), stderr=subprocess.STDOUT,
+            [
+                "redis-server",
+                "--port",
+                str(self.port),
+                "--bind",
+                "127.0.0.1",
+                "--save",
+                "",
+                "--appendonly",
+                "yes",
+                "--appendfsync",
+                "always",
+                "--dir",
+                str(self.directory),
+            ],
+            stdout=(self.directory / "redis.log").open("ab"),
+            stderr=subprocess.STDOUT,
         )
         try:
             wait_for(self.answers, 20, self.directory / "redis.log")
@@ -185,8 +212,21 @@ class Worker:
     def __init__(self, env: dict[str, str], log: Path, name: str, concurrency: int) -> None:
         self.name = name
         self.process = subprocess.Popen(
-            [sys.executable, "-m", "gearvib", "worker", "--concurrency", str(concurrency), "--hostname", f"{name}@%h"],
-            env=env, stdout=log.open("ab"), stderr=subprocess.STDOUT, cwd=REPO, start_new_session=True,
+            [
+                sys.executable,
+                "-m",
+                "gearvib",
+                "worker",
+                "--concurrency",
+                str(concurrency),
+                "--hostname",
+                f"{name}@%h",
+            ],
+            env=env,
+            stdout=log.open("ab"),
+            stderr=subprocess.STDOUT,
+            cwd=REPO,
+            start_new_session=True,
         )
 
     def pool(self) -> list[int]:

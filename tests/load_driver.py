@@ -67,13 +67,19 @@ class LoadReport:
     def lines(self) -> list[str]:
         """The figures, one per line."""
         out = [
-            (f"jobs {len(self.job_ids)} ({len(set(self.job_ids))} distinct ids), requests {self.requests}, "
-            f"errors {len(self.errors)}, wall {self.wall_s:.1f} s, "
-            f"throughput {self.requests / self.wall_s:.0f} requests/s, "
-            f"{len(self.results) / self.wall_s:.1f} jobs/s"),
+            (
+                f"jobs {len(self.job_ids)} ({len(set(self.job_ids))} distinct ids), requests {self.requests}, "
+                f"errors {len(self.errors)}, wall {self.wall_s:.1f} s, "
+                f"throughput {self.requests / self.wall_s:.0f} requests/s, "
+                f"{len(self.results) / self.wall_s:.1f} jobs/s"
+            ),
             f"result reads before success answered 409: {self.results_refused_early}",
         ]
-        for name, values in (("submit", self.submit_s), ("status", self.status_s), ("result", self.result_s)):
+        for name, values in (
+            ("submit", self.submit_s),
+            ("status", self.status_s),
+            ("result", self.result_s),
+        ):
             p50, p95, top = percentiles(values)
             out.append(
                 f"{name:<6} n={len(values):>5}  p50 {1e3 * p50:6.1f} ms  p95 {1e3 * p95:6.1f} ms  max {1e3 * top:6.1f} ms"
@@ -84,13 +90,21 @@ class LoadReport:
 class _Client:
     """One client thread's share of the load."""
 
-    def __init__(self, base_url: str, specs: list[dict[str, Any]], report: LoadReport, lock: threading.Lock,
-                 deadline: float) -> None:
+    def __init__(
+        self,
+        base_url: str,
+        specs: list[dict[str, Any]],
+        report: LoadReport,
+        lock: threading.Lock,
+        deadline: float,
+    ) -> None:
         self.http = httpx.Client(base_url=base_url, timeout=30)
         self.specs, self.report, self.lock, self.deadline = specs, report, lock, deadline
         self.part = LoadReport()
 
-    def _timed(self, into: list[float], method: str, path: str, **kwargs: Any) -> httpx.Response | None:
+    def _timed(
+        self, into: list[float], method: str, path: str, **kwargs: Any
+    ) -> httpx.Response | None:
         start = time.perf_counter()
         try:
             response = self.http.request(method, path, **kwargs)
@@ -105,7 +119,9 @@ class _Client:
         if response is None:
             return None
         if response.status_code != 200:
-            self.part.errors.append(f"status of {job_id}: HTTP {response.status_code} {response.text[:200]}")
+            self.part.errors.append(
+                f"status of {job_id}: HTTP {response.status_code} {response.text[:200]}"
+            )
             return None
         return str(response.json()["status"])
 
@@ -122,7 +138,9 @@ class _Client:
             except ValueError as error:
                 self.part.errors.append(f"result of {job_id} is not complete JSON: {error}")
         else:
-            self.part.errors.append(f"result of {job_id}: HTTP {response.status_code} {response.text[:200]}")
+            self.part.errors.append(
+                f"result of {job_id}: HTTP {response.status_code} {response.text[:200]}"
+            )
 
     def run(self) -> None:
         ids: list[str] = []
@@ -131,7 +149,9 @@ class _Client:
             if response is None:
                 continue
             if response.status_code != 202:
-                self.part.errors.append(f"submit: HTTP {response.status_code} {response.text[:200]}")
+                self.part.errors.append(
+                    f"submit: HTTP {response.status_code} {response.text[:200]}"
+                )
                 continue
             job_id = response.json()["id"]
             ids.append(job_id)
@@ -159,7 +179,9 @@ class _Client:
             self.report.merge(self.part)
 
 
-def run_load(base_url: str, specs: list[dict[str, Any]], clients: int = 8, timeout_s: float = 150) -> LoadReport:
+def run_load(
+    base_url: str, specs: list[dict[str, Any]], clients: int = 8, timeout_s: float = 150
+) -> LoadReport:
     """Submit ``specs`` from ``clients`` threads (every job must be new: 202) and follow each job
     to success, reading its result along the way."""
     report, lock = LoadReport(), threading.Lock()

@@ -27,7 +27,14 @@ from gearvib.solver.pair.system import (
 @njit(cache=True)
 def standin_kernel(params, q, position):  # type: ignore[no-untyped-def]
     """params = (r_p, r_g, B, ψ, e_p, e_g, k_m0, k_m1, k_t0, k_t1, b0, b1, c1, e1)."""
-    r_p, r_g, big_b, psi, e_p, e_g = params[0], params[1], params[2], params[3], params[4], params[5]
+    r_p, r_g, big_b, psi, e_p, e_g = (
+        params[0],
+        params[1],
+        params[2],
+        params[3],
+        params[4],
+        params[5],
+    )
     phase = 2.0 * np.pi * position
     k_m = params[6] * (1.0 + params[7] * np.cos(phase))
     k_t = params[8] * (1.0 + params[9] * np.cos(phase))
@@ -76,7 +83,9 @@ class StandinMesh:
         phase = 2 * pi * position
         k_m = p[6] * (1 + p[7] * cos(phase))
         k_t = p[8] * (1 + p[9] * cos(phase))
-        w = deflection_row(p[0], p[1], p[2], p[3], p[10] + p[11] * sin(phase), p[12] * sin(phase), p[4], p[5])
+        w = deflection_row(
+            p[0], p[1], p[2], p[3], p[10] + p[11] * sin(phase), p[12] * sin(phase), p[4], p[5]
+        )
         twist = np.zeros(12)
         twist[1], twist[7] = 1.0, -1.0
         return k_m * np.outer(w, w) + k_t * np.outer(twist, twist)
@@ -108,10 +117,20 @@ def standin_mesh(
     b0 = g.base_radius_pinion_m * tan(g.operating_pressure_angle_rad)
     params = np.array(
         [
-            g.base_radius_pinion_m, g.base_radius_gear_m, g.line_of_action_length_m,
-            g.base_helix_angle_rad, design.pinion.center_of_mass_mm * 1e-3,
-            design.gear.center_of_mass_mm * 1e-3, k_m, k_m_fluctuation, k_t, k_t_fluctuation,
-            b0, b_shuttle_pitches * g.base_pitch_m, c_shuttle_m, separation_m,
+            g.base_radius_pinion_m,
+            g.base_radius_gear_m,
+            g.line_of_action_length_m,
+            g.base_helix_angle_rad,
+            design.pinion.center_of_mass_mm * 1e-3,
+            design.gear.center_of_mass_mm * 1e-3,
+            k_m,
+            k_m_fluctuation,
+            k_t,
+            k_t_fluctuation,
+            b0,
+            b_shuttle_pitches * g.base_pitch_m,
+            c_shuttle_m,
+            separation_m,
         ]
     )
     return StandinMesh(params, 2 * pi / design.pinion.teeth)
@@ -124,7 +143,9 @@ def bearing_matrix_from_rows(design: GearPairDesign) -> np.ndarray:
     return total
 
 
-def standin_system(design: GearPairDesign, positions: int = 24, **mesh_options: float) -> PairSystem:
+def standin_system(
+    design: GearPairDesign, positions: int = 24, **mesh_options: float
+) -> PairSystem:
     """The stand-in mesh with its exact static cycle (the mesh is linear while in contact)."""
     mesh = standin_mesh(design, **mesh_options)
     bearings = bearing_matrix_from_rows(design)
@@ -140,8 +161,12 @@ def standin_system(design: GearPairDesign, positions: int = 24, **mesh_options: 
         matrices.append(stiffness)
     mean = np.mean(matrices, axis=0)
     cycle = MeshCycle(
-        positions=phases, q_static=np.array(q_static), secant=mean, tangent=mean,
-        converged=np.ones(positions, dtype=bool), residual=np.zeros(positions),
+        positions=phases,
+        q_static=np.array(q_static),
+        secant=mean,
+        tangent=mean,
+        converged=np.ones(positions, dtype=bool),
+        residual=np.zeros(positions),
     )
     return assemble_pair_system(design, mesh, standin_kernel, bearings, cycle)
 
@@ -152,8 +177,13 @@ def table_2_1_design(helix_deg: float = 28.08, **changes: object) -> GearPairDes
         {"position_mm": -10.0, "k_radial_N_per_m": 1e8, "k_axial_N_per_m": 1e7},
         {"position_mm": 10.0, "k_radial_N_per_m": 1e8, "k_axial_N_per_m": 1e7},
     ]
-    body = {"face_width_mm": 20.0, "bearings": bearings, "mass_kg": 3.0,
-            "tilting_inertia_kg_m2": 0.008, "rotational_inertia_kg_m2": 0.016}
+    body = {
+        "face_width_mm": 20.0,
+        "bearings": bearings,
+        "mass_kg": 3.0,
+        "tilting_inertia_kg_m2": 0.008,
+        "rotational_inertia_kg_m2": 0.016,
+    }
     spec: dict[str, object] = {
         "transverse_module_mm": 3.0,
         "center_distance_mm": 88.9,
@@ -161,11 +191,20 @@ def table_2_1_design(helix_deg: float = 28.08, **changes: object) -> GearPairDes
         "base_helix_angle_deg": helix_deg,
         "torque_Nm": 200.0,
         "mesh_stiffness": {"method": "given", "k_c_N_per_mm_per_um": 256.0, "k_b_N_per_um": 4494.0},
-        "pinion": {**body, "teeth": 27, "tip_diameter_mm": 84.0, "root_diameter_mm": 70.612,
-                   "transverse_tooth_thickness_mm": 5.2253},
-        "gear": {**body, "teeth": 35, "tip_diameter_mm": 104.8, "root_diameter_mm": 91.5416,
-                 "transverse_tooth_thickness_mm": 4.764},
+        "pinion": {
+            **body,
+            "teeth": 27,
+            "tip_diameter_mm": 84.0,
+            "root_diameter_mm": 70.612,
+            "transverse_tooth_thickness_mm": 5.2253,
+        },
+        "gear": {
+            **body,
+            "teeth": 35,
+            "tip_diameter_mm": 104.8,
+            "root_diameter_mm": 91.5416,
+            "transverse_tooth_thickness_mm": 4.764,
+        },
     }
     spec.update(changes)
     return GearPairDesign.model_validate(spec)
-

@@ -41,10 +41,24 @@ class Service:
     def start(self) -> "Service":
         handle = self.log.open("ab")
         self.process = subprocess.Popen(
-            [sys.executable, "-m", "gearvib", "serve", "--port", str(self.port), "--log-level", "warning"],
-            env=self.env, stdout=handle, stderr=subprocess.STDOUT, cwd=REPO,
+            [
+                sys.executable,
+                "-m",
+                "gearvib",
+                "serve",
+                "--port",
+                str(self.port),
+                "--log-level",
+                "warning",
+            ],
+            env=self.env,
+            stdout=handle,
+            stderr=subprocess.STDOUT,
+            cwd=REPO,
         )
-        wait_for(lambda: httpx.get(f"{self.url}/health", timeout=1).status_code == 200, 60, self.log)
+        wait_for(
+            lambda: httpx.get(f"{self.url}/health", timeout=1).status_code == 200, 60, self.log
+        )
         return self
 
     def stop(self) -> None:
@@ -73,7 +87,13 @@ def wait_for(condition: Any, timeout_s: float, log: Path | None = None) -> None:
 
 def service_env(data_dir: Path, **extra: str) -> dict[str, str]:
     env = {k: v for k, v in os.environ.items() if not k.startswith("GEARVIB_")}
-    env.update({"GEARVIB_DATA_DIR": str(data_dir), "GEARVIB_LOCAL_WORKERS": "2", "GEARVIB_PROGRESS_INTERVAL_S": "0.05"})
+    env.update(
+        {
+            "GEARVIB_DATA_DIR": str(data_dir),
+            "GEARVIB_LOCAL_WORKERS": "2",
+            "GEARVIB_PROGRESS_INTERVAL_S": "0.05",
+        }
+    )
     env.update(extra)
     return env
 

@@ -9,10 +9,18 @@ import pytest
 from support import EXAMPLES, REPO, service_env
 
 
-def gearvib(*args: str, stdin: str | None = None, env: dict | None = None) -> subprocess.CompletedProcess[str]:
+def gearvib(
+    *args: str, stdin: str | None = None, env: dict | None = None
+) -> subprocess.CompletedProcess[str]:
     return subprocess.run(
-        [sys.executable, "-m", "gearvib", *args], check=False, input=stdin, capture_output=True, text=True,
-        cwd=REPO, timeout=600, env=env,
+        [sys.executable, "-m", "gearvib", *args],
+        check=False,
+        input=stdin,
+        capture_output=True,
+        text=True,
+        cwd=REPO,
+        timeout=600,
+        env=env,
     )
 
 
@@ -24,11 +32,19 @@ def test_every_example_runs(example: str) -> None:
 
 
 def test_invalid_input_is_one_line_and_exit_2(tmp_path: Path) -> None:
-    cases = ["{oops", '{"analysis": "geometry", "design": {"kind": "gear-pair"}}', '{"analysis": "nope", "design": {}}']
+    cases = [
+        "{oops",
+        '{"analysis": "geometry", "design": {"kind": "gear-pair"}}',
+        '{"analysis": "nope", "design": {}}',
+    ]
     for text in cases:
         done = gearvib("run", "-", stdin=text)
         assert done.returncode == 2, text
-        assert done.stdout == "" and done.stderr.count("\n") == 1 and done.stderr.startswith("gearvib: ")
+        assert (
+            done.stdout == ""
+            and done.stderr.count("\n") == 1
+            and done.stderr.startswith("gearvib: ")
+        )
     missing = gearvib("run", str(tmp_path / "absent.json"))
     assert missing.returncode == 2 and "cannot read" in missing.stderr
 
@@ -42,7 +58,9 @@ def test_geometry_rule_names_field() -> None:
 
 def test_analyses_lists_geometry() -> None:
     done = gearvib("analyses")
-    assert done.returncode == 0 and any(line.startswith("geometry ") for line in done.stdout.splitlines())
+    assert done.returncode == 0 and any(
+        line.startswith("geometry ") for line in done.stdout.splitlines()
+    )
 
 
 def test_worker_needs_a_broker(tmp_path: Path) -> None:
@@ -51,8 +69,16 @@ def test_worker_needs_a_broker(tmp_path: Path) -> None:
 
 
 def test_submit_follows_a_job_to_its_result(service) -> None:
-    done = gearvib("submit", str(EXAMPLES / "geometry--table2.1-unmodified-spur.json"), "--url", service.url)
+    done = gearvib(
+        "submit", str(EXAMPLES / "geometry--table2.1-unmodified-spur.json"), "--url", service.url
+    )
     assert done.returncode == 0, done.stderr
     assert json.loads(done.stdout)["contact_ratio_overlap"] == 0
-    bad = gearvib("submit", "-", "--url", service.url, stdin='{"analysis": "geometry", "design": {"kind": "gear-pair"}}')
+    bad = gearvib(
+        "submit",
+        "-",
+        "--url",
+        service.url,
+        stdin='{"analysis": "geometry", "design": {"kind": "gear-pair"}}',
+    )
     assert bad.returncode == 2 and "design.transverse_module_mm" in bad.stderr

@@ -19,7 +19,11 @@ BROKER_CONNECT_TIMEOUT_S = 2.0
 
 def check_limits(settings: Settings) -> None:
     """Refuse time limits Celery would not apply as configured (ValueError naming the settings)."""
-    soft, hard, visibility = settings.task_soft_time_limit_s, settings.task_hard_time_limit_s, settings.visibility_timeout_s
+    soft, hard, visibility = (
+        settings.task_soft_time_limit_s,
+        settings.task_hard_time_limit_s,
+        settings.visibility_timeout_s,
+    )
     if soft >= hard:
         # Celery's prefork pool arms the hard limit only once the soft one has passed.
         raise ValueError(
@@ -59,7 +63,12 @@ def make_celery() -> Celery:
         broker_transport_options=transport_options(settings),
         broker_connection_timeout=BROKER_CONNECT_TIMEOUT_S,
         broker_connection_retry_on_startup=True,
-        task_publish_retry_policy={"max_retries": 2, "interval_start": 0, "interval_step": 0.2, "interval_max": 0.5},
+        task_publish_retry_policy={
+            "max_retries": 2,
+            "interval_start": 0,
+            "interval_step": 0.2,
+            "interval_max": 0.5,
+        },
         task_ignore_result=True,
         task_serializer="json",
         accept_content=["json"],

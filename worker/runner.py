@@ -25,7 +25,9 @@ class CeleryRunner:
         """Whether the broker answers, and how many workers reply to a ping."""
         try:
             with celery_app.connection_for_write() as connection:
-                connection.ensure_connection(max_retries=1, interval_start=0, timeout=BROKER_CONNECT_TIMEOUT_S)
+                connection.ensure_connection(
+                    max_retries=1, interval_start=0, timeout=BROKER_CONNECT_TIMEOUT_S
+                )
         except Exception as error:  # noqa: BLE001 - any broker failure is "not ok"
             return {"mode": self.name, "ok": False, "error": str(error)}
         replies = celery_app.control.ping(timeout=0.5) or []

@@ -24,8 +24,14 @@ def run_chunk(job_id: str, idx: int) -> None:
 
 
 @signals.task_failure.connect
-def _hard_time_limit(sender: Any = None, exception: BaseException | None = None, args: Any = None, **_: Any) -> None:
+def _hard_time_limit(
+    sender: Any = None, exception: BaseException | None = None, args: Any = None, **_: Any
+) -> None:
     """The worker killed a chunk's process at the hard limit: the chunk's job fails, naming it."""
-    if getattr(sender, "name", None) == TASK_RUN_CHUNK and isinstance(exception, TimeLimitExceeded) and args:
+    if (
+        getattr(sender, "name", None) == TASK_RUN_CHUNK
+        and isinstance(exception, TimeLimitExceeded)
+        and args
+    ):
         job_id, idx = args
         _store().fail_job(job_id, hard_limit_error(int(idx)))

@@ -28,8 +28,12 @@ class StoredDesign(BaseModel):
     def of(cls, record: DesignRecord) -> "StoredDesign":
         """The served form of a stored design."""
         return cls(
-            id=record.id, name=record.name, kind=record.kind, design=record.body,
-            created_at=record.created_at, updated_at=record.updated_at,
+            id=record.id,
+            name=record.name,
+            kind=record.kind,
+            design=record.body,
+            created_at=record.created_at,
+            updated_at=record.updated_at,
         )
 
 

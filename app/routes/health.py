@@ -26,5 +26,10 @@ def health(store: StoreDep, runner: RunnerDep) -> JSONResponse:
     }
     broker = runner.health()
     ok = store_ok and broker["ok"]
-    body = {"status": "ok" if ok else "degraded", "version": SOLVER_VERSION, "job_store": job_store, "broker": broker}
+    body = {
+        "status": "ok" if ok else "degraded",
+        "version": SOLVER_VERSION,
+        "job_store": job_store,
+        "broker": broker,
+    }
     return JSONResponse(body, status_code=200 if ok else 503)

@@ -15,10 +15,16 @@ router = APIRouter(prefix="/jobs", tags=["jobs"])
 
 
 @router.post(
-    "", status_code=202, response_model=JobStatus,
-    responses={503: {"description": "The broker is down: the job was not queued (it is stored as failed)."}},
+    "",
+    status_code=202,
+    response_model=JobStatus,
+    responses={
+        503: {"description": "The broker is down: the job was not queued (it is stored as failed)."}
+    },
 )
-def create_job(spec: JobSpec, store: StoreDep, runner: RunnerDep, response: Response) -> JobStatus | Response:
+def create_job(
+    spec: JobSpec, store: StoreDep, runner: RunnerDep, response: Response
+) -> JobStatus | Response:
     """Queue a job (202). An identical earlier job (same analysis, design, options and solver
     version) is returned instead with 200, unless ``"force": true``. 503 when the runner cannot
     take the job; the job is then stored as failed, so that no job waits for a task that was
@@ -39,7 +45,9 @@ def create_job(spec: JobSpec, store: StoreDep, runner: RunnerDep, response: Resp
 
 
 @router.get("", response_model=list[JobStatus])
-def list_jobs(store: StoreDep, limit: Annotated[int, Query(ge=1, le=1000)] = 200) -> list[JobStatus]:
+def list_jobs(
+    store: StoreDep, limit: Annotated[int, Query(ge=1, le=1000)] = 200
+) -> list[JobStatus]:
     """The newest jobs first."""
     return [job.to_status() for job in store.list_jobs(limit)]
 
@@ -79,7 +87,10 @@ def cancel_job(job: JobDep, store: StoreDep) -> JobStatus:
 @router.get(
     "/{job_id}/junit",
     responses={
-        200: {"content": {"application/xml": {}}, "description": "JUnit XML of a review job: a testcase per check."},
+        200: {
+            "content": {"application/xml": {}},
+            "description": "JUnit XML of a review job: a testcase per check.",
+        },
         409: {"description": "The job has not succeeded, or is not a review."},
     },
 )
@@ -89,7 +100,10 @@ def get_job_junit(job: JobDep, store: StoreDep) -> Response:
     from gearvib.review.junit import render_junit
 
     if job.analysis != "review":
-        raise HTTPException(409, detail=f"job {job.id} is a {job.analysis} job; only review jobs have a JUnit report")
+        raise HTTPException(
+            409,
+            detail=f"job {job.id} is a {job.analysis} job; only review jobs have a JUnit report",
+        )
     result = store.job_result(job.id) if job.status == "succeeded" else None
     if result is None:
         raise HTTPException(409, detail=f"job {job.id} is {job.public_status}, it has no result")

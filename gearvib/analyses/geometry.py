@@ -23,7 +23,9 @@ MM_PER_M = 1e3
 GeometryDesign = design_union(GearPairDesign, PlanetaryDesign)
 
 
-class GeometryResult(RootModel[Annotated[PairGeometryResult | PlanetaryGeometryResult, Field(discriminator="kind")]]):
+class GeometryResult(
+    RootModel[Annotated[PairGeometryResult | PlanetaryGeometryResult, Field(discriminator="kind")]]
+):
     """The geometry of a gear pair or of a planetary set, by the design's ``kind``."""
 
 
@@ -68,7 +70,9 @@ def pair_geometry_result(design: GearPairDesign) -> PairGeometryResult:
         tip_roll_angle_gear_deg=degrees(g.roll_angle_gear(g.contact_start_m)),
         start_of_active_profile_diameter_pinion_mm=sap_p * MM_PER_M,
         start_of_active_profile_diameter_gear_mm=sap_g * MM_PER_M,
-        start_of_active_profile_roll_angle_pinion_deg=degrees(g.roll_angle_pinion(g.contact_start_m)),
+        start_of_active_profile_roll_angle_pinion_deg=degrees(
+            g.roll_angle_pinion(g.contact_start_m)
+        ),
         start_of_active_profile_roll_angle_gear_deg=degrees(g.roll_angle_gear(g.contact_end_m)),
         form_diameter_pinion_mm=2 * g.form_radius_pinion_m * MM_PER_M,
         form_diameter_gear_mm=2 * g.form_radius_gear_m * MM_PER_M,

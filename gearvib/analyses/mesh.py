@@ -34,13 +34,17 @@ from gearvib.solver.mesh.sweep import SweepSettings, sweep_point, varied_design
 MM, UM = 1e3, 1e6
 
 
-def check_mesh_design(design: GearPairDesign, location: tuple[str | int, ...] = ("design",)) -> None:
+def check_mesh_design(
+    design: GearPairDesign, location: tuple[str | int, ...] = ("design",)
+) -> None:
     """Reject pairs that do not mesh, faces that do not overlap, modifications deeper than the
     tooth and stiffness data that give non-positive stiffness (InputRuleError naming the field)."""
     check_pair(design)
     c_lo, c_hi = face_overlap_m(design)
     if c_hi <= c_lo:
-        raise InputRuleError((*location, "gear", "face_offset_mm"), "the pinion and gear faces do not overlap")
+        raise InputRuleError(
+            (*location, "gear", "face_offset_mm"), "the pinion and gear faces do not overlap"
+        )
     geometry = pair_geometry(design)
     for name, body, flank, base_radius in zip(
         ("pinion", "gear"),
@@ -50,7 +54,9 @@ def check_mesh_design(design: GearPairDesign, location: tuple[str | int, ...] = 
     ):
         if not body.modifications:
             continue
-        half_tip = 0.5 * tip_normal_thickness_m(body, base_radius, geometry.module_m, geometry.base_helix_angle_rad)
+        half_tip = 0.5 * tip_normal_thickness_m(
+            body, base_radius, geometry.module_m, geometry.base_helix_angle_rad
+        )
         removal = max_removal_m(body, flank, base_radius)
         if removal >= half_tip:
             deepest = int(np.argmax([abs(mod.amount_um) for mod in body.modifications]))
@@ -70,7 +76,9 @@ def check_mesh(design: GearPairDesign, options: MeshOptions) -> None:
     """Input rules of ``mesh``."""
     check_mesh_design(design)
     if options.pattern_position_index >= options.positions:
-        raise InputRuleError(("options", "pattern_position_index"), "must be smaller than positions")
+        raise InputRuleError(
+            ("options", "pattern_position_index"), "must be smaller than positions"
+        )
 
 
 def _arrays(cycle: MeshCycle) -> MeshCycleArrays:
@@ -138,7 +146,10 @@ def _summary(cycle: MeshCycle) -> MeshCycleSummary:
 
 
 def _lines(roll_deg: np.ndarray, face_mm: np.ndarray) -> list[ContactLineEnds]:
-    return [ContactLineEnds(roll_angle_pinion_deg=r.tolist(), face_position_mm=f.tolist()) for r, f in zip(roll_deg, face_mm)]
+    return [
+        ContactLineEnds(roll_angle_pinion_deg=r.tolist(), face_position_mm=f.tolist())
+        for r, f in zip(roll_deg, face_mm)
+    ]
 
 
 def _pattern(cycle: MeshCycle) -> ContactPatternResult:
@@ -199,7 +210,10 @@ _VALUE_RULES = {
     "mesh-deflection": (lambda v: 0 < v <= 200, "mesh deflection must be in (0, 200] µm"),
     "twist": (lambda v: -1 <= v <= 1, "relative twist must be within ±1 deg"),
     "face-width": (lambda v: 0 < v <= 2000, "face width must be in (0, 2000] mm"),
-    "modification-amplitude": (lambda v: 0 <= v <= 500, "modification amplitude must be in [0, 500] µm"),
+    "modification-amplitude": (
+        lambda v: 0 <= v <= 500,
+        "modification amplitude must be in [0, 500] µm",
+    ),
 }
 
 
@@ -229,20 +243,29 @@ def plan_sweep(design: GearPairDesign, options: MeshSweepOptions) -> list[JSONDi
     return [{"index": index, "value": value} for index, value in enumerate(options.values)]
 
 
-def run_sweep_chunk(design: GearPairDesign, options: MeshSweepOptions, chunk: JSONDict, progress: Progress) -> JSONDict:
+def run_sweep_chunk(
+    design: GearPairDesign, options: MeshSweepOptions, chunk: JSONDict, progress: Progress
+) -> JSONDict:
     """Mesh-period averages at one sweep value."""
     progress(0.0, f"{options.parameter} = {chunk['value']}")
-    point = sweep_point(design, options.parameter, float(chunk["value"]), _settings(options, options.positions))
+    point = sweep_point(
+        design, options.parameter, float(chunk["value"]), _settings(options, options.positions)
+    )
     progress(1.0, "done")
     return {"index": chunk["index"], **point}
 
 
-def assemble_sweep(design: GearPairDesign, options: MeshSweepOptions, results: list[JSONDict]) -> MeshSweepResult:
+def assemble_sweep(
+    design: GearPairDesign, options: MeshSweepOptions, results: list[JSONDict]
+) -> MeshSweepResult:
     """Points in the order of the values."""
     ordered = sorted(results, key=lambda r: r["index"])
     return MeshSweepResult(
         parameter=options.parameter,
-        points=[MeshSweepPoint.model_validate({k: v for k, v in r.items() if k != "index"}) for r in ordered],
+        points=[
+            MeshSweepPoint.model_validate({k: v for k, v in r.items() if k != "index"})
+            for r in ordered
+        ],
     )
 
 

@@ -34,7 +34,10 @@ def check_surrogate(design: GearPairDesign, options: MeshSurrogateOptions) -> No
     """The mesh rules of the design, and a fitted twist range within the meshing limits."""
     check_mesh_design(design)
     if abs(options.twist_min_deg) > 0.5 or abs(options.twist_max_deg) > 0.5:
-        raise InputRuleError(("options", "twist_max_deg"), "relative twists beyond ±0.5° separate whole contact lines")
+        raise InputRuleError(
+            ("options", "twist_max_deg"),
+            "relative twists beyond ±0.5° separate whole contact lines",
+        )
 
 
 def _mesh(design: GearPairDesign, options: MeshSurrogateOptions) -> PairMesh:
@@ -43,22 +46,34 @@ def _mesh(design: GearPairDesign, options: MeshSurrogateOptions) -> PairMesh:
 
 def plan_surrogate(design: GearPairDesign, options: MeshSurrogateOptions) -> list[JSONDict]:
     """One chunk per sampled relative twist."""
-    return [{"index": i, "twist_rad": float(t)} for i, t in enumerate(surrogate_grid(options).twists_rad)]
+    return [
+        {"index": i, "twist_rad": float(t)}
+        for i, t in enumerate(surrogate_grid(options).twists_rad)
+    ]
 
 
-def run_surrogate_chunk(design: GearPairDesign, options: MeshSurrogateOptions, chunk: JSONDict, progress: Progress) -> JSONDict:
+def run_surrogate_chunk(
+    design: GearPairDesign, options: MeshSurrogateOptions, chunk: JSONDict, progress: Progress
+) -> JSONDict:
     """Exact equivalent quantities at one twist on the deflection × phase grid."""
     grid = surrogate_grid(options)
     progress(0.0, f"twist {degrees(chunk['twist_rad']):.4f}°")
-    samples = surrogate_samples(_mesh(design, options), grid.deflections_m, float(chunk["twist_rad"]), grid.phases)
+    samples = surrogate_samples(
+        _mesh(design, options), grid.deflections_m, float(chunk["twist_rad"]), grid.phases
+    )
     progress(1.0, "done")
     return {"index": chunk["index"], **{name: values.tolist() for name, values in samples.items()}}
 
 
-def assemble_surrogate(design: GearPairDesign, options: MeshSurrogateOptions, results: list[JSONDict]) -> MeshSurrogateResult:
+def assemble_surrogate(
+    design: GearPairDesign, options: MeshSurrogateOptions, results: list[JSONDict]
+) -> MeshSurrogateResult:
     """Fit, then validate the fast mesh at random off-grid states."""
     grid = surrogate_grid(options)
-    parts = [{k: np.asarray(v) for k, v in r.items() if k != "index"} for r in sorted(results, key=lambda r: r["index"])]
+    parts = [
+        {k: np.asarray(v) for k, v in r.items() if k != "index"}
+        for r in sorted(results, key=lambda r: r["index"])
+    ]
     fit = fit_samples(merge_samples(parts), grid)
     mesh = _mesh(design, options)
     check = validate_surrogate(mesh, SurrogateMesh.from_mesh(fit, mesh), options.validation_states)

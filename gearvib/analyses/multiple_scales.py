@@ -63,7 +63,9 @@ from gearvib.solver.oscillator.multiple_scales import (
 from gearvib.solver.oscillator.parameters import OscillatorParameters
 from gearvib.solver.oscillator.separation_function import separation_numerical
 
-MultipleScalesDesign = design_union(NondimensionalInput, ForceTableInput, HertzContactInput, GearPairDesign)
+MultipleScalesDesign = design_union(
+    NondimensionalInput, ForceTableInput, HertzContactInput, GearPairDesign
+)
 
 _STATUS = {
     STATUS_LEFT_RANGE: "left the frequency range",
@@ -81,8 +83,16 @@ def _oscillator(design: Any, options: MultipleScalesOptions) -> tuple:
     if isinstance(design, HertzContactInput):
         a20, a30 = (2 / 7, -1 / 21) if design.boundary_matched else (1 / 4, -1 / 24)
         parameters = OscillatorParameters(
-            alpha_0_0=2 / 3, alpha_0_1=0.0, alpha_2_0=a20, alpha_3_0=a30, alpha_2_1=0.0,
-            phi_2_1=0.0, e_1=0.0, psi_1=0.0, mu=design.mu, q_1=2 * design.excitation_amplitude / 3,
+            alpha_0_0=2 / 3,
+            alpha_0_1=0.0,
+            alpha_2_0=a20,
+            alpha_3_0=a30,
+            alpha_2_1=0.0,
+            phi_2_1=0.0,
+            e_1=0.0,
+            psi_1=0.0,
+            mu=design.mu,
+            q_1=2 * design.excitation_amplitude / 3,
             rho_1=0.0,
         )
         return parameters, None, None, None, []
@@ -91,20 +101,30 @@ def _oscillator(design: Any, options: MultipleScalesOptions) -> tuple:
         return OscillatorParameters(**values), design.d_um, design.natural_frequency_Hz, None, []
     if isinstance(design, GearPairDesign):
         gear = gear_oscillator(
-            design, options.damping_ratio, phase_samples=options.gear_phase_samples,
+            design,
+            options.damping_ratio,
+            phase_samples=options.gear_phase_samples,
             deflection_samples=options.gear_deflection_samples,
-            window_fraction=options.expansion_window_fraction, fit_degree=options.fit_degree,
+            window_fraction=options.expansion_window_fraction,
+            fit_degree=options.fit_degree,
         )
         expansion, load, mass, damping, period = (
-            gear.expansion, gear.applied_force_N, gear.table.equivalent_mass_kg,
-            gear.damping_N_s_per_m, None,
+            gear.expansion,
+            gear.applied_force_N,
+            gear.table.equivalent_mass_kg,
+            gear.damping_N_s_per_m,
+            None,
         )
     else:
         expansion = expand_force_table(
-            np.asarray(design.deflection_um) * 1e-6, np.asarray(design.phase),
-            np.asarray(design.force_N), np.asarray(design.applied_force_N, dtype=float),
-            design.mass_kg, design.damping_N_s_per_m,
-            window_fraction=options.expansion_window_fraction, fit_degree=options.fit_degree,
+            np.asarray(design.deflection_um) * 1e-6,
+            np.asarray(design.phase),
+            np.asarray(design.force_N),
+            np.asarray(design.applied_force_N, dtype=float),
+            design.mass_kg,
+            design.damping_N_s_per_m,
+            window_fraction=options.expansion_window_fraction,
+            fit_degree=options.fit_degree,
         )
         load = float(np.mean(design.applied_force_N))
         mass, damping, period = design.mass_kg, design.damping_N_s_per_m, design.period_s
@@ -112,29 +132,51 @@ def _oscillator(design: Any, options: MultipleScalesOptions) -> tuple:
     report = _expansion_report(expansion, options, load, mass, damping, period)
     warnings = []
     if abs(expansion.alpha[1, 1]) > 0.1:
-        warnings.append(_warning("neglected-terms", f"α₁,₁ = {expansion.alpha[1, 1]:.3g}: the "
-                                 "linear stiffness fluctuation is not in the perturbation solution"))
+        warnings.append(
+            _warning(
+                "neglected-terms",
+                f"α₁,₁ = {expansion.alpha[1, 1]:.3g}: the "
+                "linear stiffness fluctuation is not in the perturbation solution",
+            )
+        )
     if expansion.higher_harmonic_fraction > 0.2 or expansion.fit_rms_relative > 0.02:
-        warnings.append(_warning("neglected-terms", "the table has strong harmonics r ≥ 2 or "
-                                 "terms beyond cubic that the solution neglects"))
+        warnings.append(
+            _warning(
+                "neglected-terms",
+                "the table has strong harmonics r ≥ 2 or "
+                "terms beyond cubic that the solution neglects",
+            )
+        )
     return expansion.parameters, expansion.d_m * 1e6, fn, report, warnings
 
 
 def _expansion_report(
-    expansion: ForceExpansion, options: MultipleScalesOptions, load: float, mass: float,
-    damping: float, period: float | None,
+    expansion: ForceExpansion,
+    options: MultipleScalesOptions,
+    load: float,
+    mass: float,
+    damping: float,
+    period: float | None,
 ) -> ExpansionReport:
     return ExpansionReport(
-        x_m_um=expansion.x_m_m * 1e6, g_0_um=(expansion.x_m_m - expansion.d_m) * 1e6,
-        d_um=expansion.d_m * 1e6, natural_frequency_Hz=expansion.omega_n_rad_per_s / (2 * math.pi),
+        x_m_um=expansion.x_m_m * 1e6,
+        g_0_um=(expansion.x_m_m - expansion.d_m) * 1e6,
+        d_um=expansion.d_m * 1e6,
+        natural_frequency_Hz=expansion.omega_n_rad_per_s / (2 * math.pi),
         window_um=(expansion.window_m[0] * 1e6, expansion.window_m[1] * 1e6),
-        points_in_window=expansion.points_in_window, fit_degree=options.fit_degree,
+        points_in_window=expansion.points_in_window,
+        fit_degree=options.fit_degree,
         fit_rms_relative=expansion.fit_rms_relative,
         higher_harmonic_fraction=expansion.higher_harmonic_fraction,
         mean_load_mismatch=expansion.mean_load_mismatch,
-        alpha=expansion.alpha.tolist(), alpha_phase_rad=expansion.alpha_phase_rad.tolist(),
-        Omega_at_table_period=2 * math.pi / period / expansion.omega_n_rad_per_s if period else None,
-        applied_force_N=load, mass_kg=mass, damping_N_s_per_m=damping,
+        alpha=expansion.alpha.tolist(),
+        alpha_phase_rad=expansion.alpha_phase_rad.tolist(),
+        Omega_at_table_period=2 * math.pi / period / expansion.omega_n_rad_per_s
+        if period
+        else None,
+        applied_force_N=load,
+        mass_kg=mass,
+        damping_N_s_per_m=damping,
     )
 
 
@@ -161,11 +203,18 @@ def check(design: Any, options: MultipleScalesOptions) -> None:
             ) from error
 
 
-def _curve(parameters: OscillatorParameters, options: MultipleScalesOptions, order: int) -> FrequencyResponse:
+def _curve(
+    parameters: OscillatorParameters, options: MultipleScalesOptions, order: int
+) -> FrequencyResponse:
     return frequency_response(
-        parameters, options.Omega_min, options.Omega_max, order=order, points=options.points,
+        parameters,
+        options.Omega_min,
+        options.Omega_max,
+        order=order,
+        points=options.points,
         printed_threshold=options.separation_threshold == "printed",
-        linear_tolerance=options.linear_tolerance, onset_band=options.onset_band,
+        linear_tolerance=options.linear_tolerance,
+        onset_band=options.onset_band,
     )
 
 
@@ -174,14 +223,22 @@ def _points(curve: FrequencyResponse, d_um: float | None, fn: float | None) -> l
     valid = (curve.second_order_ratio <= _STRONG) & (loss <= _LONG_LOSS)
     return [
         CurvePoint(
-            Omega=float(curve.omega[i]), amplitude=float(curve.amplitude[i]),
-            stable=bool(curve.stable[i]), gamma_rad=float(curve.gamma[i]),
-            growth_rate=float(curve.growth_rate[i]), oscillatory=bool(curve.oscillatory[i]),
-            Delta_0=float(curve.delta[i, 0]), Delta_1=float(curve.delta[i, 1]),
-            Delta_2=float(curve.delta[i, 2]), nu_1_rad=float(curve.delta[i, 3]),
-            nu_2_rad=float(curve.delta[i, 4]), region=int(curve.region[i]),
-            branch=int(curve.branch[i]), onset=bool(curve.onset[i]),
-            stability_artefact=bool(curve.stability_artefact[i]), valid=bool(valid[i]),
+            Omega=float(curve.omega[i]),
+            amplitude=float(curve.amplitude[i]),
+            stable=bool(curve.stable[i]),
+            gamma_rad=float(curve.gamma[i]),
+            growth_rate=float(curve.growth_rate[i]),
+            oscillatory=bool(curve.oscillatory[i]),
+            Delta_0=float(curve.delta[i, 0]),
+            Delta_1=float(curve.delta[i, 1]),
+            Delta_2=float(curve.delta[i, 2]),
+            nu_1_rad=float(curve.delta[i, 3]),
+            nu_2_rad=float(curve.delta[i, 4]),
+            region=int(curve.region[i]),
+            branch=int(curve.branch[i]),
+            onset=bool(curve.onset[i]),
+            stability_artefact=bool(curve.stability_artefact[i]),
+            valid=bool(valid[i]),
             amplitude_um=float(curve.amplitude[i] * d_um) if d_um else None,
             frequency_Hz=float(curve.omega[i] * fn) if fn else None,
         )
@@ -193,13 +250,21 @@ def _regions(curve: FrequencyResponse) -> list[RegionSpan]:
     spans = []
     start = 0
     for i in range(1, curve.omega.size + 1):
-        if i == curve.omega.size or curve.region[i] != curve.region[start] or (
-            curve.branch[i] != curve.branch[start]
+        if (
+            i == curve.omega.size
+            or curve.region[i] != curve.region[start]
+            or (curve.branch[i] != curve.branch[start])
         ):
             r = int(curve.region[start])
-            spans.append(RegionSpan(region=r, label=REGION_LABELS[r], branch=int(curve.branch[start]),
-                                    Omega_from=float(curve.omega[start]),
-                                    Omega_to=float(curve.omega[i - 1])))
+            spans.append(
+                RegionSpan(
+                    region=r,
+                    label=REGION_LABELS[r],
+                    branch=int(curve.branch[start]),
+                    Omega_from=float(curve.omega[start]),
+                    Omega_to=float(curve.omega[i - 1]),
+                )
+            )
             start = i
     return spans
 
@@ -210,10 +275,13 @@ def _artefact_warnings(curve: FrequencyResponse) -> list[ValidityWarning]:
     starts = np.nonzero(flags[1:] & ~flags[:-1])[0]
     ends = np.nonzero(flags[:-1] & ~flags[1:])[0]
     return [
-        _warning("stability-artefact", "oscillatory instability just past the onset of total "
-                 "contact loss: an artefact of ∂Δ/∂γ growing without bound as τ → π (numerical "
-                 "integration stays on this branch); read these points as stable",
-                 curve.omega[i:j])
+        _warning(
+            "stability-artefact",
+            "oscillatory instability just past the onset of total "
+            "contact loss: an artefact of ∂Δ/∂γ growing without bound as τ → π (numerical "
+            "integration stays on this branch); read these points as stable",
+            curve.omega[i:j],
+        )
         for i, j in zip(starts, ends)
     ]
 
@@ -225,8 +293,13 @@ def _separation_check(
         return None, []
     indices = np.unique(np.linspace(0, curve.omega.size - 1, count).astype(int))
     if curve.order == 2:
-        geometry: dict[str, Any] = {"alpha_0_0": parameters.alpha_0_0, "alpha_2_0": parameters.alpha_2_0,
-                        "alpha_3_0": parameters.alpha_3_0, "e_1": parameters.e_1, "psi_1": parameters.psi_1}
+        geometry: dict[str, Any] = {
+            "alpha_0_0": parameters.alpha_0_0,
+            "alpha_2_0": parameters.alpha_2_0,
+            "alpha_3_0": parameters.alpha_3_0,
+            "e_1": parameters.e_1,
+            "psi_1": parameters.psi_1,
+        }
     else:
         geometry = {"alpha_0_0": 0.0, "alpha_2_0": 0.0, "alpha_3_0": 0.0, "e_1": 0.0, "psi_1": 0.0}
     worst = np.zeros(3)
@@ -235,19 +308,30 @@ def _separation_check(
         s = separation_numerical(curve.amplitude[i], curve.gamma[i], **geometry)
         d0, d1, d2, nu1, nu2 = curve.delta[i]
         losses[k] = s.losses_per_period
-        worst = np.maximum(worst, [
-            abs(d0 - s.delta_0),
-            abs(d1 * np.exp(1j * nu1) - s.delta_1 * np.exp(1j * s.nu_1)),
-            abs(d2 * np.exp(1j * nu2) - s.delta_2 * np.exp(1j * s.nu_2)),
-        ])
+        worst = np.maximum(
+            worst,
+            [
+                abs(d0 - s.delta_0),
+                abs(d1 * np.exp(1j * nu1) - s.delta_1 * np.exp(1j * s.nu_1)),
+                abs(d2 * np.exp(1j * nu2) - s.delta_2 * np.exp(1j * s.nu_2)),
+            ],
+        )
     warnings = []
     many = curve.omega[indices[losses > 1]]
     if many.size:
-        warnings.append(_warning("multiple-contact-losses", "contact is lost more than once per "
-                                 "period: the closed form (4.38)–(4.39) does not apply", many))
+        warnings.append(
+            _warning(
+                "multiple-contact-losses",
+                "contact is lost more than once per "
+                "period: the closed form (4.38)–(4.39) does not apply",
+                many,
+            )
+        )
     check = SeparationCheck(
-        points_checked=int(indices.size), max_losses_per_period=int(losses.max()),
-        max_delta_0_difference=float(worst[0]), max_delta_1_difference=float(worst[1]),
+        points_checked=int(indices.size),
+        max_losses_per_period=int(losses.max()),
+        max_delta_0_difference=float(worst[0]),
+        max_delta_1_difference=float(worst[1]),
         max_delta_2_difference=float(worst[2]),
     )
     return check, warnings
@@ -257,53 +341,84 @@ def closed_form(design: Any, options: MultipleScalesOptions) -> MultipleScalesRe
     """Everything but the numerical sweeps."""
     parameters, d_um, fn, report, warnings = _oscillator(design, options)
     curve = _curve(parameters, options, options.order)
-    first = _curve(parameters, options, 1) if options.order == 2 and options.first_order_reference else None
+    first = (
+        _curve(parameters, options, 1)
+        if options.order == 2 and options.first_order_reference
+        else None
+    )
     loss = -curve.delta[:, 0]
     if np.any(curve.second_order_ratio > _STRONG):
-        warnings.append(_warning("strong-nonlinearity", "second-order corrections exceed half the "
-                                 "first-order terms: the small-nonlinearity ordering fails",
-                                 curve.omega[curve.second_order_ratio > _STRONG]))
+        warnings.append(
+            _warning(
+                "strong-nonlinearity",
+                "second-order corrections exceed half the "
+                "first-order terms: the small-nonlinearity ordering fails",
+                curve.omega[curve.second_order_ratio > _STRONG],
+            )
+        )
     if np.any(loss > _LONG_LOSS):
-        warnings.append(_warning("long-contact-loss", f"contact lost for more than {_LONG_LOSS:.0%}"
-                                 " of the period (Δ₀ is assumed small)", curve.omega[loss > _LONG_LOSS]))
+        warnings.append(
+            _warning(
+                "long-contact-loss",
+                f"contact lost for more than {_LONG_LOSS:.0%} of the period (Δ₀ is assumed small)",
+                curve.omega[loss > _LONG_LOSS],
+            )
+        )
     warnings += _artefact_warnings(curve)
     separation, more = _separation_check(parameters, curve, options.separation_check_points)
     warnings += more
     grid = _grid(options)
     jumps = []
-    sweeps: tuple[tuple[Literal["up", "down"], np.ndarray], ...] = (("up", grid), ("down", grid[::-1]))
+    sweeps: tuple[tuple[Literal["up", "down"], np.ndarray], ...] = (
+        ("up", grid),
+        ("down", grid[::-1]),
+    )
     for name, omegas in sweeps:
         for jump in predicted_sweep(curve, omegas)[2]:
             jumps.append(Jump(sweep=name, source="closed-form", **jump))
     printed = options.separation_threshold == "printed"
     onsets = [
         OnsetPoint(
-            Omega=float(curve.omega[i]), amplitude=float(curve.amplitude[i]),
+            Omega=float(curve.omega[i]),
+            amplitude=float(curve.amplitude[i]),
             amplitude_um=float(curve.amplitude[i] * d_um) if d_um else None,
             gamma_rad=float(curve.gamma[i]),
             amplitude_eq_4_40=onset_amplitude_printed(parameters, curve.gamma[i])
-            if printed and options.order == 2 else None,
+            if printed and options.order == 2
+            else None,
         )
         for i in np.nonzero(curve.onset)[0]
     ]
     linear_omega = np.linspace(options.Omega_min, options.Omega_max, 401)
     return MultipleScalesResult(
-        order=options.order, separation_threshold=options.separation_threshold,
+        order=options.order,
+        separation_threshold=options.separation_threshold,
         parameters={k: float(v) for k, v in parameters.__dict__.items()},
-        d_um=d_um, natural_frequency_Hz=fn, curve=_points(curve, d_um, fn),
+        d_um=d_um,
+        natural_frequency_Hz=fn,
+        curve=_points(curve, d_um, fn),
         first_order_curve=_points(first, d_um, fn) if first is not None else None,
         continuation_status=[_STATUS[s] for s in curve.statuses],
-        turning_points=[AmplitudePoint(Omega=float(curve.omega[i]), amplitude=float(curve.amplitude[i]))
-                        for i in curve.fold_indices],
+        turning_points=[
+            AmplitudePoint(Omega=float(curve.omega[i]), amplitude=float(curve.amplitude[i]))
+            for i in curve.fold_indices
+        ],
         onset_total_contact_loss=onsets,
         onset_total_contact_loss_first_order=[
             AmplitudePoint(Omega=o, amplitude=a, amplitude_um=a * d_um if d_um else None)
             for o, a in first_order_onset(parameters)
         ],
-        linear=[AmplitudePoint(Omega=float(o), amplitude=float(a)) for o, a in
-                zip(linear_omega, parameters.linear_amplitude(linear_omega))],
-        regions=_regions(curve), warnings=warnings, separation_check=separation, jumps=jumps,
-        expansion=report, numerical=None, deviation_by_region=None,
+        linear=[
+            AmplitudePoint(Omega=float(o), amplitude=float(a))
+            for o, a in zip(linear_omega, parameters.linear_amplitude(linear_omega))
+        ],
+        regions=_regions(curve),
+        warnings=warnings,
+        separation_check=separation,
+        jumps=jumps,
+        expansion=report,
+        numerical=None,
+        deviation_by_region=None,
     )
 
 
@@ -319,56 +434,96 @@ def plan(design: Any, options: MultipleScalesOptions) -> list[JSONDict]:
         bands = np.array_split(np.arange(_grid(options).size), options.numerical_bands)
         for name in ("up", "down"):
             for k, band in enumerate(bands if name == "up" else bands[::-1]):
-                chunks.append({"part": "sweep", "sweep": name, "band": k,
-                               "first": int(band[0]), "last": int(band[-1])})
+                chunks.append(
+                    {
+                        "part": "sweep",
+                        "sweep": name,
+                        "band": k,
+                        "first": int(band[0]),
+                        "last": int(band[-1]),
+                    }
+                )
     return chunks
 
 
-def _sweep_band(design: Any, options: MultipleScalesOptions, chunk: JSONDict, progress: Progress) -> JSONDict:
+def _sweep_band(
+    design: Any, options: MultipleScalesOptions, chunk: JSONDict, progress: Progress
+) -> JSONDict:
     parameters = _oscillator(design, options)[0]
     grid = _grid(options)
     up = chunk["sweep"] == "up"
-    band = grid[chunk["first"]: chunk["last"] + 1]
-    lead = grid[(grid >= band[0] - options.numerical_overlap_Omega) & (grid < band[0])] if up else \
-        grid[(grid <= band[-1] + options.numerical_overlap_Omega) & (grid > band[-1])]
+    band = grid[chunk["first"] : chunk["last"] + 1]
+    lead = (
+        grid[(grid >= band[0] - options.numerical_overlap_Omega) & (grid < band[0])]
+        if up
+        else grid[(grid <= band[-1] + options.numerical_overlap_Omega) & (grid > band[-1])]
+    )
     if chunk["band"] == 0:
         lead = lead[:0]
     omegas = np.concatenate([lead, band]) if up else np.concatenate([lead[::-1], band[::-1]])
     curve = _curve(parameters, options, options.order)
     sweep_grid = grid if up else grid[::-1]
-    _, positions, _ = predicted_sweep(curve, sweep_grid[: int(np.searchsorted(
-        sweep_grid if up else -sweep_grid, omegas[0] if up else -omegas[0])) + 1])
+    _, positions, _ = predicted_sweep(
+        curve,
+        sweep_grid[
+            : int(
+                np.searchsorted(sweep_grid if up else -sweep_grid, omegas[0] if up else -omegas[0])
+            )
+            + 1
+        ],
+    )
     position = positions[-1]
-    state = initial_state(parameters, float(omegas[0]), interpolate_along(curve.amplitude, position),
-                          interpolate_along(curve.gamma, position),
-                          interpolate_along(curve.delta[:, 0], position))
+    state = initial_state(
+        parameters,
+        float(omegas[0]),
+        interpolate_along(curve.amplitude, position),
+        interpolate_along(curve.gamma, position),
+        interpolate_along(curve.delta[:, 0], position),
+    )
     result = None
     states = []
     for k, omega in enumerate(omegas):
         progress(k / omegas.size, f"{chunk['sweep']} sweep, Ω = {omega:.4f}")
-        result = sweep(parameters, np.array([omega]), state, steps_per_period=options.steps_per_period,
-                       max_periods=options.max_periods, tolerance=options.settle_tolerance)
+        result = sweep(
+            parameters,
+            np.array([omega]),
+            state,
+            steps_per_period=options.steps_per_period,
+            max_periods=options.max_periods,
+            tolerance=options.settle_tolerance,
+        )
         state = result.final_state
         if k >= lead.size:
-            states.append({
-                "Omega": float(omega), "amplitude": float(result.amplitude[0]),
-                "sweep": chunk["sweep"],
-                "contact_loss_fraction": float(result.contact_loss_fraction[0]),
-                "losses_per_period": float(result.losses_per_period[0]),
-                "periods": int(result.periods[0]), "converged": bool(result.converged[0]),
-            })
+            states.append(
+                {
+                    "Omega": float(omega),
+                    "amplitude": float(result.amplitude[0]),
+                    "sweep": chunk["sweep"],
+                    "contact_loss_fraction": float(result.contact_loss_fraction[0]),
+                    "losses_per_period": float(result.losses_per_period[0]),
+                    "periods": int(result.periods[0]),
+                    "converged": bool(result.converged[0]),
+                }
+            )
     return {"part": "sweep", "sweep": chunk["sweep"], "points": states}
 
 
-def run_chunk(design: Any, options: MultipleScalesOptions, chunk: JSONDict, progress: Progress) -> JSONDict:
+def run_chunk(
+    design: Any, options: MultipleScalesOptions, chunk: JSONDict, progress: Progress
+) -> JSONDict:
     """The closed-form chunk or one band of a numerical sweep."""
     if chunk["part"] == "closed-form":
         progress(0.0, "closed-form curve")
-        return {"part": "closed-form", "result": closed_form(design, options).model_dump(mode="json")}
+        return {
+            "part": "closed-form",
+            "result": closed_form(design, options).model_dump(mode="json"),
+        }
     return _sweep_band(design, options, chunk, progress)
 
 
-def assemble(design: Any, options: MultipleScalesOptions, results: list[JSONDict]) -> MultipleScalesResult:
+def assemble(
+    design: Any, options: MultipleScalesOptions, results: list[JSONDict]
+) -> MultipleScalesResult:
     """The closed-form result with the numerical sweeps and their comparison merged in."""
     base = next(r["result"] for r in results if r["part"] == "closed-form")
     result = MultipleScalesResult.model_validate(base)
@@ -378,30 +533,47 @@ def assemble(design: Any, options: MultipleScalesOptions, results: list[JSONDict
     curve = _curve(parameters, options, options.order)
     numerical: list[NumericalPoint] = []
     for name in ("up", "down"):
-        points = sorted((p for r in results if r.get("sweep") == name for p in r["points"]),
-                        key=lambda p: p["Omega"], reverse=name == "down")
+        points = sorted(
+            (p for r in results if r.get("sweep") == name for p in r["points"]),
+            key=lambda p: p["Omega"],
+            reverse=name == "down",
+        )
         omegas = np.array([p["Omega"] for p in points])
         amplitudes, positions, predicted = predicted_sweep(curve, omegas)
         measured = np.array([p["amplitude"] for p in points])
         change = np.abs(np.diff(measured)) / np.maximum(measured[:-1], measured[1:])
         jumped = np.nonzero(change > 0.3)[0] + 1
         for i in jumped:
-            result.jumps.append(Jump(sweep=name, source="numerical", Omega=float(omegas[i]),
-                                     amplitude_from=float(measured[i - 1]),
-                                     amplitude_to=float(measured[i])))
-        apart = _apart(omegas, jumped, [j["Omega"] for j in predicted], options.numerical_Omega_step)
+            result.jumps.append(
+                Jump(
+                    sweep=name,
+                    source="numerical",
+                    Omega=float(omegas[i]),
+                    amplitude_from=float(measured[i - 1]),
+                    amplitude_to=float(measured[i]),
+                )
+            )
+        apart = _apart(
+            omegas, jumped, [j["Omega"] for j in predicted], options.numerical_Omega_step
+        )
         for k, (p, a, s) in enumerate(zip(points, amplitudes, positions)):
-            numerical.append(NumericalPoint(
-                **p, closed_form_amplitude=float(a),
-                relative_deviation=float((a - p["amplitude"]) / max(p["amplitude"], 1e-300)),
-                region=int(curve.region[round(s)]), same_branch=not apart[k],
-            ))
+            numerical.append(
+                NumericalPoint(
+                    **p,
+                    closed_form_amplitude=float(a),
+                    relative_deviation=float((a - p["amplitude"]) / max(p["amplitude"], 1e-300)),
+                    region=int(curve.region[round(s)]),
+                    same_branch=not apart[k],
+                )
+            )
     result.numerical = numerical
     result.deviation_by_region = _deviations(numerical)
     return result
 
 
-def _apart(omegas: np.ndarray, jumped: np.ndarray, predicted: list[float], step: float) -> np.ndarray:
+def _apart(
+    omegas: np.ndarray, jumped: np.ndarray, predicted: list[float], step: float
+) -> np.ndarray:
     """Points of a sweep lying between a numerical jump and the closed-form jump matched to it."""
     apart = np.zeros(omegas.size, dtype=bool)
     for i in jumped:
@@ -422,8 +594,15 @@ def _deviations(numerical: list[NumericalPoint]) -> list[RegionDeviation]:
         if not chosen:
             continue
         worst = max(chosen, key=lambda p: abs(p.relative_deviation))
-        out.append(RegionDeviation(region=region, max_relative_deviation=abs(worst.relative_deviation),
-                                   Omega=worst.Omega, sweep=worst.sweep, points=len(chosen)))
+        out.append(
+            RegionDeviation(
+                region=region,
+                max_relative_deviation=abs(worst.relative_deviation),
+                Omega=worst.Omega,
+                sweep=worst.sweep,
+                points=len(chosen),
+            )
+        )
     return out
 
 

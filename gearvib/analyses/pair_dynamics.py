@@ -47,8 +47,14 @@ from gearvib.solver.pair.response import linear_point, prepare_response, sweep_b
 from gearvib.solver.pair.system import DOF_NAMES, PairSystem
 from gearvib.solver.pair.twist_model import twist_model_of
 
-_DOF_FIELD = {0: "kappa_tilt_Nm_per_rad", 1: "kappa_tilt_Nm_per_rad", 2: "kappa_rotation_Nm_per_rad",
-              3: "k_radial_N_per_m", 4: "k_radial_N_per_m", 5: "k_axial_N_per_m"}
+_DOF_FIELD = {
+    0: "kappa_tilt_Nm_per_rad",
+    1: "kappa_tilt_Nm_per_rad",
+    2: "kappa_rotation_Nm_per_rad",
+    3: "k_radial_N_per_m",
+    4: "k_radial_N_per_m",
+    5: "k_axial_N_per_m",
+}
 
 
 @lru_cache(maxsize=4)
@@ -56,9 +62,13 @@ def _system(design_json: str, segments: int, positions: int) -> PairSystem:
     return build_pair_system(GearPairDesign.model_validate_json(design_json), segments, positions)
 
 
-def pair_system(design: GearPairDesign, options: PairModesOptions | PairResponseOptions) -> PairSystem:
+def pair_system(
+    design: GearPairDesign, options: PairModesOptions | PairResponseOptions
+) -> PairSystem:
     """The (per-process cached) equations of motion of ``design``."""
-    return _system(design.model_dump_json(), options.segments_per_line, options.positions_per_mesh_cycle)
+    return _system(
+        design.model_dump_json(), options.segments_per_line, options.positions_per_mesh_cycle
+    )
 
 
 def check_dynamics(design: GearPairDesign, options: PairModesOptions | PairResponseOptions) -> None:
@@ -93,28 +103,39 @@ def _mode_json(index: int, mode: PairMode, system: PairSystem) -> JSONDict:
         "k_m_energy_share": mode.k_m_share,
         "k_t_energy_share": mode.k_t_share,
         "bearing_energy": [
-            {"body": b.body, "index": b.index, "position_mm": b.position_mm,
-             **dict(zip(("x", "y", "z", "tilt", "twist", "rotation"), b.shares.tolist()))}
+            {
+                "body": b.body,
+                "index": b.index,
+                "position_mm": b.position_mm,
+                **dict(zip(("x", "y", "z", "tilt", "twist", "rotation"), b.shares.tolist())),
+            }
             for b in mode.bearing_energy
         ],
         "shape": (mode.shape * scale).tolist(),
     }
 
 
-def run_modes(design: GearPairDesign, options: PairModesOptions, progress: Progress) -> PairModesResult:
+def run_modes(
+    design: GearPairDesign, options: PairModesOptions, progress: Progress
+) -> PairModesResult:
     """Modes, energies, roles and the twist model at the operating torque."""
     system = pair_system(design, options)
     progress(0.5, "static mesh cycle solved")
     remove = options.remove_rigid_body_rotation
     modes = pair_modes(system, options.stiffness, remove)
-    by_kind = {kind: [m.frequency_Hz for m in pair_modes(system, kind, remove)] for kind in ("secant", "tangent")}
+    by_kind = {
+        kind: [m.frequency_Hz for m in pair_modes(system, kind, remove)]
+        for kind in ("secant", "tangent")
+    }
     mesh_matrix = system.cycle.mean_stiffness(options.stiffness)
     twist = twist_model_of(system.mass, mesh_matrix, system.bearings)
     g = pair_geometry(design)
     return PairModesResult(
         stiffness=options.stiffness,
         dof_names=list(DOF_NAMES),
-        modes=[ModeResult.model_validate(_mode_json(i + 1, m, system)) for i, m in enumerate(modes)],
+        modes=[
+            ModeResult.model_validate(_mode_json(i + 1, m, system)) for i, m in enumerate(modes)
+        ],
         frequencies_secant_Hz=by_kind["secant"],
         frequencies_tangent_Hz=by_kind["tangent"],
         twist_model=TwistModelResult(
@@ -131,16 +152,18 @@ def run_modes(design: GearPairDesign, options: PairModesOptions, progress: Progr
         ),
         removed_rigid_body_modes=12 - len(modes),
         static_converged=bool(system.cycle.converged.all()),
-        bodies=PairBodies.model_validate({
-            "center_distance_mm": g.center_distance_m * 1e3,
-            "base_radius_pinion_mm": g.base_radius_pinion_m * 1e3,
-            "base_radius_gear_mm": g.base_radius_gear_m * 1e3,
-            "tip_radius_pinion_mm": g.tip_radius_pinion_m * 1e3,
-            "tip_radius_gear_mm": g.tip_radius_gear_m * 1e3,
-            "face_width_mm": g.face_width_m * 1e3,
-            "operating_pressure_angle_deg": degrees(g.operating_pressure_angle_rad),
-            "base_helix_angle_deg": degrees(g.base_helix_angle_rad),
-        }),
+        bodies=PairBodies.model_validate(
+            {
+                "center_distance_mm": g.center_distance_m * 1e3,
+                "base_radius_pinion_mm": g.base_radius_pinion_m * 1e3,
+                "base_radius_gear_mm": g.base_radius_gear_m * 1e3,
+                "tip_radius_pinion_mm": g.tip_radius_pinion_m * 1e3,
+                "tip_radius_gear_mm": g.tip_radius_gear_m * 1e3,
+                "face_width_mm": g.face_width_m * 1e3,
+                "operating_pressure_angle_deg": degrees(g.operating_pressure_angle_rad),
+                "base_helix_angle_deg": degrees(g.base_helix_angle_rad),
+            }
+        ),
     )
 
 
@@ -158,15 +181,21 @@ def check_response(design: GearPairDesign, options: PairResponseOptions) -> None
     low, high = options.mesh_frequency_start_Hz, options.mesh_frequency_stop_Hz
     for index, f in enumerate(options.detail_frequencies_Hz):
         if not low <= f <= max(low, high):
-            raise InputRuleError(("options", "detail_frequencies_Hz", index), f"{f} Hz is outside the sweep")
+            raise InputRuleError(
+                ("options", "detail_frequencies_Hz", index), f"{f} Hz is outside the sweep"
+            )
 
 
 def _bands(frequencies: np.ndarray, options: PairResponseOptions) -> list[tuple[int, int]]:
     """Contiguous index ranges of about equal integration work (∝ steps per cycle ∝ 1/f)."""
     count = ceil(frequencies.size / options.points_per_band)
     work = np.maximum(1.0 / frequencies, 0.0)
-    edges = np.searchsorted(np.cumsum(work) / work.sum(), np.arange(1, count) / count, side="right") + 1
-    bounds = np.unique(np.concatenate([[0], np.clip(edges, 1, frequencies.size - 1), [frequencies.size]]))
+    edges = (
+        np.searchsorted(np.cumsum(work) / work.sum(), np.arange(1, count) / count, side="right") + 1
+    )
+    bounds = np.unique(
+        np.concatenate([[0], np.clip(edges, 1, frequencies.size - 1), [frequencies.size]])
+    )
     return [(int(a), int(b)) for a, b in pairwise(bounds)]
 
 
@@ -178,11 +207,12 @@ def plan_response(design: GearPairDesign, options: PairResponseOptions) -> list[
         chunks.append({"sweep": "linear"})
     bands = [
         {"sweep": sweep, "start": a, "stop": b}
-        for sweep in ("up", "down") if sweep in options.sweeps
+        for sweep in ("up", "down")
+        if sweep in options.sweeps
         for a, b in _bands(frequencies, options)
     ]
     # Heaviest bands first, so that a pool's workers finish together.
-    bands.sort(key=lambda c: -float(np.sum(1 / frequencies[c["start"]:c["stop"]])))
+    bands.sort(key=lambda c: -float(np.sum(1 / frequencies[c["start"] : c["stop"]])))
     return chunks + bands
 
 
@@ -190,15 +220,21 @@ def _detail_indices(frequencies: np.ndarray, options: PairResponseOptions) -> se
     return {int(np.argmin(np.abs(frequencies - f))) for f in options.detail_frequencies_Hz}
 
 
-def run_response_chunk(design: GearPairDesign, options: PairResponseOptions, chunk: JSONDict, progress: Progress) -> JSONDict:
+def run_response_chunk(
+    design: GearPairDesign, options: PairResponseOptions, chunk: JSONDict, progress: Progress
+) -> JSONDict:
     """A linear chunk or one band of a nonlinear sweep."""
     frequencies = sweep_frequencies(options)
     fast = response_surrogate(design, options) if chunk["sweep"] != "linear" else None
     setup = prepare_response(
-        pair_system(design, options), options.stiffness, options.damping_ratio,
-        options.include_speed_terms, None if fast is None else (surrogate_force_kernel, fast.kernel_args),
+        pair_system(design, options),
+        options.stiffness,
+        options.damping_ratio,
+        options.include_speed_terms,
+        None if fast is None else (surrogate_force_kernel, fast.kernel_args),
         steps_per_period=options.steps_per_period,
-        tolerance=options.steady_state_tolerance, max_cycles=options.max_cycles,
+        tolerance=options.steady_state_tolerance,
+        max_cycles=options.max_cycles,
     )
     fit = None if fast is None else fast.fit.rms_error
     if chunk["sweep"] == "linear":
@@ -218,9 +254,20 @@ def run_response_chunk(design: GearPairDesign, options: PairResponseOptions, chu
     warm_up = start - first if sweep == "up" else first - stop
     wanted = {order.index(i) for i in details if i in order[warm_up:]}
     band, detail = sweep_band(
-        setup, [float(frequencies[i]) for i in order], sweep, warm_up, wanted, options.start, progress
+        setup,
+        [float(frequencies[i]) for i in order],
+        sweep,
+        warm_up,
+        wanted,
+        options.start,
+        progress,
     )
-    return {"points": [p.__dict__ for p in band], "details": detail, "modes": _summary(setup), "surrogate_fit": fit}
+    return {
+        "points": [p.__dict__ for p in band],
+        "details": detail,
+        "modes": _summary(setup),
+        "surrogate_fit": fit,
+    }
 
 
 def _summary(setup: Any) -> JSONDict:
@@ -232,11 +279,18 @@ def _summary(setup: Any) -> JSONDict:
     }
 
 
-def assemble_response(design: GearPairDesign, options: PairResponseOptions, results: list[JSONDict]) -> PairResponseResult:
+def assemble_response(
+    design: GearPairDesign, options: PairResponseOptions, results: list[JSONDict]
+) -> PairResponseResult:
     """All points, linear first, then speed-up ascending and speed-down descending."""
     rank = {"linear": 0, "up": 1, "down": 2}
     points = [p for r in results for p in r["points"]]
-    points.sort(key=lambda p: (rank[p["sweep"]], p["mesh_frequency_Hz"] * (-1 if p["sweep"] == "down" else 1)))
+    points.sort(
+        key=lambda p: (
+            rank[p["sweep"]],
+            p["mesh_frequency_Hz"] * (-1 if p["sweep"] == "down" else 1),
+        )
+    )
     details = [d for r in results for d in r["details"]]
     return PairResponseResult(
         points=points,
@@ -253,7 +307,9 @@ def assemble_response(design: GearPairDesign, options: PairResponseOptions, resu
         ),
         unsteady_points=sum(not p["steady_state"] for p in points),
         mesh_model=options.mesh_model,
-        surrogate_fit_rms_relative_error=next((r["surrogate_fit"] for r in results if r.get("surrogate_fit")), None),
+        surrogate_fit_rms_relative_error=next(
+            (r["surrogate_fit"] for r in results if r.get("surrogate_fit")), None
+        ),
     )
 
 
@@ -263,11 +319,17 @@ def _surrogate(design_json: str, settings_json: str, segments: int) -> Surrogate
     return surrogate_mesh(design, SurrogateSettings.model_validate_json(settings_json), segments)
 
 
-def response_surrogate(design: GearPairDesign, options: PairResponseOptions) -> SurrogateMesh | None:
+def response_surrogate(
+    design: GearPairDesign, options: PairResponseOptions
+) -> SurrogateMesh | None:
     """The (per-process cached) fast mesh when ``mesh_model`` is 'surrogate', else None."""
     if options.mesh_model != "surrogate":
         return None
-    return _surrogate(design.model_dump_json(), (options.surrogate or SurrogateSettings()).model_dump_json(), options.segments_per_line)
+    return _surrogate(
+        design.model_dump_json(),
+        (options.surrogate or SurrogateSettings()).model_dump_json(),
+        options.segments_per_line,
+    )
 
 
 ANALYSES = [

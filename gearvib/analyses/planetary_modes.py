@@ -105,7 +105,9 @@ def _check_geometry(design: PlanetaryDesign, at: Loc) -> None:
         )
     for planet in geometry.assembly.planets:
         if not planet.assemblable:
-            field = _ASSEMBLY_FIELD.get(design.planet_spacing, ("design", "planet_angles_deg", planet.planet - 1))
+            field = _ASSEMBLY_FIELD.get(
+                design.planet_spacing, ("design", "planet_angles_deg", planet.planet - 1)
+            )
             _fail(
                 at,
                 field,
@@ -113,9 +115,14 @@ def _check_geometry(design: PlanetaryDesign, at: Loc) -> None:
                 f"{planet.angle_deg:.3f}° cannot be assembled (nearest {planet.nearest_angle_deg:.3f}°)",
             )
     if geometry.min_planet_tip_clearance_mm <= 0:
-        field = ("design", "planet_tip_diameter_mm") if design.planet_tip_diameter_mm else ("design", "planet_count")
+        field = (
+            ("design", "planet_tip_diameter_mm")
+            if design.planet_tip_diameter_mm
+            else ("design", "planet_count")
+        )
         _fail(
-            at, field,
+            at,
+            field,
             f"rule: adjacent planets collide (tip circles of {geometry.planet_tip_diameter_mm:.2f} mm overlap)",
         )
 

@@ -28,8 +28,10 @@ def check_review(design: Any, options: ReviewOptions) -> None:
     baseline = options.baseline_design
     if baseline is not None:
         if baseline.kind != design.kind:
-            raise InputRuleError(("options", "baseline_design", "kind"),
-                                 f"the baseline must be a {design.kind} design like the reviewed one")
+            raise InputRuleError(
+                ("options", "baseline_design", "kind"),
+                f"the baseline must be a {design.kind} design like the reviewed one",
+            )
         check_applies(baseline, options.checks, ("options", "baseline_design"))
 
 
@@ -44,7 +46,9 @@ def plan_review(design: Any, options: ReviewOptions) -> list[JSONDict]:
     return chunks
 
 
-def run_review_chunk(design: Any, options: ReviewOptions, chunk: JSONDict, progress: Progress) -> JSONDict:
+def run_review_chunk(
+    design: Any, options: ReviewOptions, chunk: JSONDict, progress: Progress
+) -> JSONDict:
     """One check on the design or the baseline design, or the baseline job's review result."""
     if chunk["role"] == "baseline-job":
         job_id = options.baseline_job_id
@@ -76,10 +80,14 @@ def assemble_review(design: Any, options: ReviewOptions, results: list[JSONDict]
     baseline: BaselineReport | None = None
     if options.baseline_design is not None:
         entries = _entries(results, "baseline")
-        baseline = BaselineReport(source="design", job_id=None, verdict=verdict(entries), checks=entries)
+        baseline = BaselineReport(
+            source="design", job_id=None, verdict=verdict(entries), checks=entries
+        )
     for stored in (r for r in results if r["role"] == "baseline-job"):
         review = ReviewResult.model_validate(stored["review"])
-        baseline = BaselineReport(source="job", job_id=stored["job_id"], verdict=review.verdict, checks=review.checks)
+        baseline = BaselineReport(
+            source="job", job_id=stored["job_id"], verdict=review.verdict, checks=review.checks
+        )
     return build_report(design.kind, design.name, _entries(results, "design"), options, baseline)
 
 

@@ -49,7 +49,8 @@ def twist_values_deg(options: TwistResponseOptions) -> np.ndarray:
 def plan(design: GearPairDesign, options: TwistResponseOptions) -> list[JSONDict]:
     """The reference chunk, then one chunk per twist sample."""
     return [{"kind": "reference"}] + [
-        {"kind": "twist", "index": i, "twist_deg": float(v)} for i, v in enumerate(twist_values_deg(options))
+        {"kind": "twist", "index": i, "twist_deg": float(v)}
+        for i, v in enumerate(twist_values_deg(options))
     ]
 
 
@@ -57,16 +58,28 @@ def _complex_pairs(values: np.ndarray) -> list[list[float]]:
     return [[float(v.real), float(v.imag)] for v in values.ravel()]
 
 
-def run_chunk(design: GearPairDesign, options: TwistResponseOptions, chunk: JSONDict, progress: Progress) -> JSONDict:
+def run_chunk(
+    design: GearPairDesign, options: TwistResponseOptions, chunk: JSONDict, progress: Progress
+) -> JSONDict:
     """A twist sample or the reference quantities."""
     mesh = PairMesh.from_design(design, options.segments_per_line)
     bearings = bearing_matrix(design)
     if chunk["kind"] == "twist":
-        sample = twist_sample(mesh, bearings, design.torque_Nm, radians(chunk["twist_deg"]), options.positions_per_mesh_cycle)
+        sample = twist_sample(
+            mesh,
+            bearings,
+            design.torque_Nm,
+            radians(chunk["twist_deg"]),
+            options.positions_per_mesh_cycle,
+        )
         progress(1.0, f"twist {chunk['twist_deg']:.4f} deg")
         return {
-            "index": chunk["index"], "twist_deg": chunk["twist_deg"], "secant": sample.secant.tolist(),
-            "tangent": sample.tangent.tolist(), "converged": sample.converged, "max_residual": sample.max_residual,
+            "index": chunk["index"],
+            "twist_deg": chunk["twist_deg"],
+            "secant": sample.secant.tolist(),
+            "tangent": sample.tangent.tolist(),
+            "converged": sample.converged,
+            "max_residual": sample.max_residual,
         }
     system = build_pair_system(design, options.segments_per_line, options.excitation_positions)
     progress(0.5, "free static solution")
@@ -88,15 +101,24 @@ def _complex(pairs: list[list[float]]) -> np.ndarray:
     return np.array([complex(a, b) for a, b in pairs]).reshape(-1, 2)
 
 
-def assemble(design: GearPairDesign, options: TwistResponseOptions, results: list[JSONDict]) -> TwistResponseResult:
+def assemble(
+    design: GearPairDesign, options: TwistResponseOptions, results: list[JSONDict]
+) -> TwistResponseResult:
     """Fit, reduce, and evaluate the backbone and the forced response."""
     reference = next(r for r in results if r.get("kind") == "reference")
     samples = sorted((r for r in results if r.get("kind") != "reference"), key=lambda r: r["index"])
     twists = np.radians([s["twist_deg"] for s in samples])
-    fit = fit_twist_stiffness(twists, np.array([s[options.stiffness] for s in samples]), options.polynomial_degree)
+    fit = fit_twist_stiffness(
+        twists, np.array([s[options.stiffness] for s in samples]), options.polynomial_degree
+    )
     gamma_s = reference["static_twist_rad"]
     oscillator = twist_oscillator(
-        fit, tuple(reference["inertias"]), tuple(reference["bearings"]), gamma_s, options.stiffness, options.damping_ratio
+        fit,
+        tuple(reference["inertias"]),
+        tuple(reference["bearings"]),
+        gamma_s,
+        options.stiffness,
+        options.damping_ratio,
     )
     mode = twist_mode(oscillator, options.damping_ratio)
     harmonics = _complex(reference["twist_moments"])
@@ -105,7 +127,9 @@ def assemble(design: GearPairDesign, options: TwistResponseOptions, results: lis
     first = harmonics[0]
 
     curve: list[TwistCurvePoint] = []
-    frequencies = np.linspace(options.mesh_frequency_start_Hz, options.mesh_frequency_stop_Hz, options.points)
+    frequencies = np.linspace(
+        options.mesh_frequency_start_Hz, options.mesh_frequency_stop_Hz, options.points
+    )
     multivalued: list[float] = []
     for f in frequencies:
         linear = degrees(linear_twist_response(oscillator, first, float(f)))
@@ -114,27 +138,43 @@ def assemble(design: GearPairDesign, options: TwistResponseOptions, results: lis
             multivalued.append(float(f))
         curve += [
             TwistCurvePoint(
-                mesh_frequency_Hz=float(f), twist_amplitude_deg=degrees(p.twist_amplitude_rad),
-                modal_amplitude_deg=degrees(p.modal_amplitude_rad), linear_twist_amplitude_deg=linear,
-                stable=p.stable, branch=b,
+                mesh_frequency_Hz=float(f),
+                twist_amplitude_deg=degrees(p.twist_amplitude_rad),
+                modal_amplitude_deg=degrees(p.modal_amplitude_rad),
+                linear_twist_amplitude_deg=linear,
+                stable=p.stable,
+                branch=b,
             )
             for b, p in enumerate(branch_points)
         ]
     peak = max(curve, key=lambda p: p.twist_amplitude_deg)
-    amplitudes = np.radians(np.linspace(0.0, 1.5 * max(peak.modal_amplitude_deg, options.twist_range_deg), options.backbone_points))
+    amplitudes = np.radians(
+        np.linspace(
+            0.0,
+            1.5 * max(peak.modal_amplitude_deg, options.twist_range_deg),
+            options.backbone_points,
+        )
+    )
     backbone = [
-        BackbonePoint(twist_amplitude_deg=degrees(a), frequency_Hz=None if np.isnan(w) else float(w / (2 * np.pi)))
+        BackbonePoint(
+            twist_amplitude_deg=degrees(a),
+            frequency_Hz=None if np.isnan(w) else float(w / (2 * np.pi)),
+        )
         for a, w in zip(amplitudes, mode.backbone_rad_s(amplitudes))
     ]
     warnings = [
         (
             "exploratory (Section 7.2.2): the quasi-static twist stiffnesses k(γ) let every other "
-        "degree of freedom re-equilibrate; for the Table 2.1/2.2 pair this reduction does not "
-        "reproduce the full 12-DOF resonance (pair-response: 487 Hz up / 472 Hz down at 2 % "
+            "degree of freedom re-equilibrate; for the Table 2.1/2.2 pair this reduction does not "
+            "reproduce the full 12-DOF resonance (pair-response: 487 Hz up / 472 Hz down at 2 % "
             "damping), so check a design with pair-response before relying on this curve"
         )
     ]
-    outside = [p.mesh_frequency_Hz for p in curve if abs(degrees(gamma_s)) + p.modal_amplitude_deg > options.twist_range_deg]
+    outside = [
+        p.mesh_frequency_Hz
+        for p in curve
+        if abs(degrees(gamma_s)) + p.modal_amplitude_deg > options.twist_range_deg
+    ]
     if outside:
         warnings.append(
             f"twist amplitude leaves the fitted range ±{options.twist_range_deg:g} deg between "
@@ -150,15 +190,21 @@ def assemble(design: GearPairDesign, options: TwistResponseOptions, results: lis
         static_twist_deg=degrees(gamma_s),
         samples=[
             TwistStiffnessSample(
-                twist_deg=s["twist_deg"], k_pt_Nm_per_rad=s[options.stiffness][0], k_gt_Nm_per_rad=s[options.stiffness][1],
-                k_ct_Nm_per_rad=s[options.stiffness][2], converged=s["converged"], max_residual=s["max_residual"],
+                twist_deg=s["twist_deg"],
+                k_pt_Nm_per_rad=s[options.stiffness][0],
+                k_gt_Nm_per_rad=s[options.stiffness][1],
+                k_ct_Nm_per_rad=s[options.stiffness][2],
+                converged=s["converged"],
+                max_residual=s["max_residual"],
             )
             for s in samples
         ],
         fits=[
             TwistStiffnessFitResult(
-                name=name, coefficients_Nm_per_rad=fit.coefficients[i].tolist(),
-                rms_relative_error=float(fit.rms_error[i]), max_relative_error=float(fit.max_error[i]),
+                name=name,
+                coefficients_Nm_per_rad=fit.coefficients[i].tolist(),
+                rms_relative_error=float(fit.rms_error[i]),
+                max_relative_error=float(fit.max_error[i]),
             )
             for i, name in enumerate(_NAMES)
         ],
@@ -169,8 +215,12 @@ def assemble(design: GearPairDesign, options: TwistResponseOptions, results: lis
         effective_cubic_coefficient=float(increment.coef[1]),
         excitation_harmonics=[
             TwistExcitationHarmonic(
-                order=n + 1, pinion_real_Nm=float(h[0].real), pinion_imag_Nm=float(h[0].imag),
-                gear_real_Nm=float(h[1].real), gear_imag_Nm=float(h[1].imag), modal_force_Nm=float(abs(mode.shape @ h)),
+                order=n + 1,
+                pinion_real_Nm=float(h[0].real),
+                pinion_imag_Nm=float(h[0].imag),
+                gear_real_Nm=float(h[1].real),
+                gear_imag_Nm=float(h[1].imag),
+                modal_force_Nm=float(abs(mode.shape @ h)),
             )
             for n, h in enumerate(harmonics)
         ],

@@ -17,7 +17,10 @@ def cmd_export(args: argparse.Namespace) -> None:
 
     store = JobStore(chosen_store_url(args))
     document = export_backup(
-        store, with_designs=args.only != "jobs", with_jobs=args.only != "designs", analyses=args.analysis
+        store,
+        with_designs=args.only != "jobs",
+        with_jobs=args.only != "designs",
+        analyses=args.analysis,
     )
     store.engine.dispose()
     text = json.dumps(document, allow_nan=False)
@@ -46,7 +49,10 @@ def cmd_import(args: argparse.Namespace) -> None:
     except BackupFormatError as error:
         fail(EXIT_INVALID, f"{args.file}: {error}")
     except SQLAlchemyError as error:
-        fail(EXIT_FAILED, f"import rolled back, nothing written: {type(error).__name__}: {error.args[0]}")
+        fail(
+            EXIT_FAILED,
+            f"import rolled back, nothing written: {type(error).__name__}: {error.args[0]}",
+        )
     finally:
         store.engine.dispose()
     print(counts.summary())
@@ -54,15 +60,26 @@ def cmd_import(args: argparse.Namespace) -> None:
 
 def register(commands: Any) -> None:
     """Add ``export`` and ``import``."""
-    export = commands.add_parser("export", help="write designs and finished jobs with results to a JSON backup")
+    export = commands.add_parser(
+        "export", help="write designs and finished jobs with results to a JSON backup"
+    )
     export.add_argument("file", help="backup file to write ('-' for stdout)")
-    export.add_argument("--only", choices=["designs", "jobs"], default=None, help="export only designs or only jobs")
-    export.add_argument("--analysis", action="append", default=None, metavar="NAME",
-                        help="export only jobs of this analysis (repeatable)")
+    export.add_argument(
+        "--only", choices=["designs", "jobs"], default=None, help="export only designs or only jobs"
+    )
+    export.add_argument(
+        "--analysis",
+        action="append",
+        default=None,
+        metavar="NAME",
+        help="export only jobs of this analysis (repeatable)",
+    )
     add_database_url(export)
     export.set_defaults(handler=cmd_export)
 
-    restore = commands.add_parser("import", help="add the designs and jobs of a backup not yet in the store")
+    restore = commands.add_parser(
+        "import", help="add the designs and jobs of a backup not yet in the store"
+    )
     restore.add_argument("file", help="backup file to read ('-' for stdin)")
     add_database_url(restore)
     restore.set_defaults(handler=cmd_import)

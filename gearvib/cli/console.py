@@ -26,9 +26,14 @@ def read_spec(path: str) -> Any:
     except OSError as error:
         fail(EXIT_INVALID, f"{path}: cannot read: {error.strerror}")
     try:
-        return json.loads(text, parse_constant=lambda name: fail(EXIT_INVALID, f"{path}: {name} is not allowed"))
+        return json.loads(
+            text, parse_constant=lambda name: fail(EXIT_INVALID, f"{path}: {name} is not allowed")
+        )
     except json.JSONDecodeError as error:
-        fail(EXIT_INVALID, f"{path}: malformed JSON: {error.msg} at line {error.lineno} column {error.colno}")
+        fail(
+            EXIT_INVALID,
+            f"{path}: malformed JSON: {error.msg} at line {error.lineno} column {error.colno}",
+        )
 
 
 def silent(fraction: float, message: str = "") -> None:
@@ -38,7 +43,9 @@ def silent(fraction: float, message: str = "") -> None:
 def stderr_progress(fraction: float, message: str = "") -> None:
     """A 30-character progress bar on stderr."""
     filled = int(30 * min(max(fraction, 0.0), 1.0))
-    sys.stderr.write(f"\r[{'#' * filled}{'.' * (30 - filled)}] {100 * fraction:5.1f}% {message[:40]:<40}")
+    sys.stderr.write(
+        f"\r[{'#' * filled}{'.' * (30 - filled)}] {100 * fraction:5.1f}% {message[:40]:<40}"
+    )
     sys.stderr.flush()
 
 

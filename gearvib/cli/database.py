@@ -11,7 +11,8 @@ from typing import Any
 def add_database_url(parser: argparse.ArgumentParser) -> None:
     """The ``--database-url`` option: which store a command works on."""
     parser.add_argument(
-        "--database-url", default=None,
+        "--database-url",
+        default=None,
         help="SQLAlchemy URL of the job store (default: GEARVIB_DATABASE_URL, else the SQLite "
         "store in GEARVIB_DATA_DIR)",
     )
@@ -65,7 +66,9 @@ def register(commands: Any) -> None:
     upgrade = actions.add_parser("upgrade", help="migrate the job store (default: to head)")
     upgrade.add_argument("revision", nargs="?", default="head")
     current = actions.add_parser("current", help="print the job store's schema revision")
-    back = actions.add_parser("downgrade", help="take the job store back to REVISION (0001 = gearvib 0.1.0)")
+    back = actions.add_parser(
+        "downgrade", help="take the job store back to REVISION (0001 = gearvib 0.1.0)"
+    )
     back.add_argument("revision")
     for parser, handler in ((upgrade, cmd_upgrade), (current, cmd_current), (back, cmd_downgrade)):
         add_database_url(parser)

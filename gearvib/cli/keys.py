@@ -33,5 +33,7 @@ def register(commands: Any) -> None:
     new = actions.add_parser("new", help="print a new random key and its sha256: entry")
     new.set_defaults(handler=cmd_keys_new)
     hashing = actions.add_parser("hash", help="print the sha256: entry of KEY")
-    hashing.add_argument("key", metavar="KEY", nargs="?", help="the key (default: one line of stdin)")
+    hashing.add_argument(
+        "key", metavar="KEY", nargs="?", help="the key (default: one line of stdin)"
+    )
     hashing.set_defaults(handler=cmd_keys_hash)

@@ -16,10 +16,14 @@ def service_client(url: str) -> Any:
     import httpx
 
     key = os.environ.get("GEARVIB_API_KEY")
-    return httpx.Client(base_url=url.rstrip("/"), timeout=30, headers={"X-API-Key": key} if key else {})
+    return httpx.Client(
+        base_url=url.rstrip("/"), timeout=30, headers={"X-API-Key": key} if key else {}
+    )
 
 
-def run_remotely(client: Any, document: dict[str, Any], timeout_s: float) -> tuple[str, dict[str, Any]]:
+def run_remotely(
+    client: Any, document: dict[str, Any], timeout_s: float
+) -> tuple[str, dict[str, Any]]:
     """Post ``document``, follow the job with a progress bar, return its id and result.
 
     Exit 2 with the service's one-line error for refused input, 1 when the job does not succeed.
@@ -69,9 +73,17 @@ def follow_job(client: Any, job_id: str, timeout_s: float) -> dict[str, Any]:
 
 def register(commands: Any) -> None:
     """Add ``submit`` to the subcommands."""
-    submit = commands.add_parser("submit", help="post a job spec to a service and wait for the result")
+    submit = commands.add_parser(
+        "submit", help="post a job spec to a service and wait for the result"
+    )
     submit.add_argument("spec", help="job spec JSON file ('-' for stdin)")
-    submit.add_argument("--url", default="http://127.0.0.1:8000", help="service base URL (API key: $GEARVIB_API_KEY)")
-    submit.add_argument("--force", action="store_true", help="run again even if an identical job exists")
+    submit.add_argument(
+        "--url",
+        default="http://127.0.0.1:8000",
+        help="service base URL (API key: $GEARVIB_API_KEY)",
+    )
+    submit.add_argument(
+        "--force", action="store_true", help="run again even if an identical job exists"
+    )
     submit.add_argument("--timeout", type=float, default=3600, help="seconds to wait for the job")
     submit.set_defaults(handler=cmd_submit)

@@ -28,7 +28,10 @@ def _review_document(path: str) -> dict[str, Any]:
         fail(EXIT_INVALID, f"{path}: a review job spec is a JSON object")
     document.setdefault("analysis", "review")
     if document["analysis"] != "review":
-        fail(EXIT_INVALID, f"analysis: gearvib review runs review job specs, not {document['analysis']!r}")
+        fail(
+            EXIT_INVALID,
+            f"analysis: gearvib review runs review job specs, not {document['analysis']!r}",
+        )
     return document
 
 
@@ -45,7 +48,9 @@ def review_locally(document: dict[str, Any], progress: Any) -> dict[str, Any]:
     source = StoreResultSource(store)
     try:
         with use_result_source(source):
-            sourced = source.result({**spec.model_dump(mode="json", exclude={"design_id"}), "force": True}, progress)
+            sourced = source.result(
+                {**spec.model_dump(mode="json", exclude={"design_id"}), "force": True}, progress
+            )
     except Exception as error:  # noqa: BLE001 - a failed review is exit 1 with its message
         fail(EXIT_FAILED, f"review failed: {type(error).__name__}: {error}")
     print(f"review stored as job {sourced.job_id}", file=sys.stderr)
@@ -80,18 +85,31 @@ def cmd_review(args: argparse.Namespace) -> None:
         print(f"regression: {regression['message']}", file=sys.stderr)
     if result["verdict"] != "pass" or regressions:
         failed = [entry["name"] for entry in result["checks"] if not entry["passed"]]
-        fail(EXIT_FAILED, f"review {'failed: ' + ', '.join(failed) if failed else 'passed'}"
-             f"{f'; {len(regressions)} regressions' if regressions else ''}")
+        fail(
+            EXIT_FAILED,
+            f"review {'failed: ' + ', '.join(failed) if failed else 'passed'}"
+            f"{f'; {len(regressions)} regressions' if regressions else ''}",
+        )
 
 
 def register(commands: Any) -> None:
     """Add ``review`` to the subcommands."""
     review = commands.add_parser(
-        "review", help="review a design: checks with a pass/fail verdict (exit 1 on a failure or regression)"
+        "review",
+        help="review a design: checks with a pass/fail verdict (exit 1 on a failure or regression)",
     )
-    review.add_argument("spec", help="review job spec JSON file ('-' for stdin); 'analysis' may be left out")
+    review.add_argument(
+        "spec", help="review job spec JSON file ('-' for stdin); 'analysis' may be left out"
+    )
     review.add_argument("--junit", metavar="FILE", help="write the report as JUnit XML")
-    review.add_argument("--url", help="run through the service at this base URL instead of locally (API key: $GEARVIB_API_KEY)")
-    review.add_argument("--progress", action="store_true", help="show a progress bar on stderr (local runs)")
-    review.add_argument("--timeout", type=float, default=3600, help="seconds to wait for a service job")
+    review.add_argument(
+        "--url",
+        help="run through the service at this base URL instead of locally (API key: $GEARVIB_API_KEY)",
+    )
+    review.add_argument(
+        "--progress", action="store_true", help="show a progress bar on stderr (local runs)"
+    )
+    review.add_argument(
+        "--timeout", type=float, default=3600, help="seconds to wait for a service job"
+    )
     review.set_defaults(handler=cmd_review)

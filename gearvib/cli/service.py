@@ -32,10 +32,18 @@ def cmd_worker(args: argparse.Namespace) -> None:
     from gearvib.config import get_settings
 
     if not get_settings().broker_url:
-        fail(EXIT_INVALID, "GEARVIB_BROKER_URL is not set: a worker needs a broker (e.g. redis://127.0.0.1:6379/0)")
+        fail(
+            EXIT_INVALID,
+            "GEARVIB_BROKER_URL is not set: a worker needs a broker (e.g. redis://127.0.0.1:6379/0)",
+        )
     from worker.celery_app import celery_app
 
-    argv = ["worker", f"--loglevel={args.log_level}", f"--concurrency={args.concurrency}", "--pool=prefork"]
+    argv = [
+        "worker",
+        f"--loglevel={args.log_level}",
+        f"--concurrency={args.concurrency}",
+        "--pool=prefork",
+    ]
     if args.hostname:
         argv.append(f"--hostname={args.hostname}")
     celery_app.worker_main(argv)
@@ -45,7 +53,9 @@ def register(commands: Any) -> None:
     """Add ``serve`` and ``worker`` to the subcommands."""
     serve = commands.add_parser("serve", help="serve the API and dashboard")
     serve.add_argument(
-        "--host", default="127.0.0.1", help="bind address; any non-loopback address needs GEARVIB_API_KEYS"
+        "--host",
+        default="127.0.0.1",
+        help="bind address; any non-loopback address needs GEARVIB_API_KEYS",
     )
     serve.add_argument("--port", type=int, default=8000)
     serve.add_argument("--log-level", default="info")

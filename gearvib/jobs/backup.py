@@ -108,7 +108,10 @@ class Backup(_Entry):
 
     @model_validator(mode="after")
     def _unique_ids(self) -> "Backup":
-        for kind, ids in (("design", [d.id for d in self.designs]), ("job", [j.id for j in self.jobs])):
+        for kind, ids in (
+            ("design", [d.id for d in self.designs]),
+            ("job", [j.id for j in self.jobs]),
+        ):
             repeated = [item for item, count in Counter(ids).items() if count > 1]
             if repeated:
                 raise ValueError(f"{kind} id {repeated[0]} appears more than once")
@@ -138,23 +141,40 @@ def _as_utc(moment: datetime) -> datetime:
 
 
 def export_backup(
-    store: JobStore, with_designs: bool = True, with_jobs: bool = True, analyses: list[str] | None = None
+    store: JobStore,
+    with_designs: bool = True,
+    with_jobs: bool = True,
+    analyses: list[str] | None = None,
 ) -> dict[str, Any]:
     """The backup document of ``store``; ``analyses`` limits the jobs to those analyses."""
     with store.engine.connect() as connection:
-        design_rows = connection.execute(select(designs).order_by(designs.c.created_at)).all() if with_designs else []
-        job_rows = connection.execute(_finished_jobs(analyses).order_by(jobs.c.created_at)).all() if with_jobs else []
+        design_rows = (
+            connection.execute(select(designs).order_by(designs.c.created_at)).all()
+            if with_designs
+            else []
+        )
+        job_rows = (
+            connection.execute(_finished_jobs(analyses).order_by(jobs.c.created_at)).all()
+            if with_jobs
+            else []
+        )
         job_chunks = _chunks_of(connection, analyses) if with_jobs else {}
         revision = current_revision(connection)
     backup = Backup(
-        format=FORMAT, format_version=FORMAT_VERSION, gearvib_version=__version__, schema_revision=revision,
+        format=FORMAT,
+        format_version=FORMAT_VERSION,
+        gearvib_version=__version__,
+        schema_revision=revision,
         exported_at=datetime.now(UTC),
         designs=[BackupDesign.model_validate(dict(row._mapping)) for row in design_rows],
         jobs=[
-            BackupJob.model_validate({
-                **row._mapping, "result": None if row.result is None else json.loads(row.result),
-                "chunks": job_chunks.get(row.id, []),
-            })
+            BackupJob.model_validate(
+                {
+                    **row._mapping,
+                    "result": None if row.result is None else json.loads(row.result),
+                    "chunks": job_chunks.get(row.id, []),
+                }
+            )
             for row in job_rows
         ],
     )
@@ -166,15 +186,30 @@ def _finished_jobs(analyses: list[str] | None) -> Any:
     return query.where(jobs.c.analysis.in_(analyses)) if analyses else query
 
 
-def _chunks_of(connection: Connection, analyses: list[str] | None) -> dict[str, list[dict[str, Any]]]:
+def _chunks_of(
+    connection: Connection, analyses: list[str] | None
+) -> dict[str, list[dict[str, Any]]]:
     """The chunks (without results) of the finished jobs, by job id."""
     finished = _finished_jobs(analyses).with_only_columns(jobs.c.id).scalar_subquery()
-    columns = [chunks.c.job_id, chunks.c.idx, chunks.c.descriptor, chunks.c.status, chunks.c.progress,
-               chunks.c.message, chunks.c.attempts]
-    query = select(*columns).where(chunks.c.job_id.in_(finished)).order_by(chunks.c.job_id, chunks.c.idx)
+    columns = [
+        chunks.c.job_id,
+        chunks.c.idx,
+        chunks.c.descriptor,
+        chunks.c.status,
+        chunks.c.progress,
+        chunks.c.message,
+        chunks.c.attempts,
+    ]
+    query = (
+        select(*columns)
+        .where(chunks.c.job_id.in_(finished))
+        .order_by(chunks.c.job_id, chunks.c.idx)
+    )
     grouped: dict[str, list[dict[str, Any]]] = {}
     for row in connection.execute(query):
-        grouped.setdefault(row.job_id, []).append({k: v for k, v in row._mapping.items() if k != "job_id"})
+        grouped.setdefault(row.job_id, []).append(
+            {k: v for k, v in row._mapping.items() if k != "job_id"}
+        )
     return grouped
 
 
@@ -208,16 +243,27 @@ def import_backup(store: JobStore, document: Any) -> ImportCounts:
         if new_designs:
             connection.execute(designs.insert(), [d.model_dump() for d in new_designs])
         if new_jobs:
-            connection.execute(jobs.insert(), [
-                {
-                    **job.model_dump(exclude={"chunks", "result"}),
-                    "result": None if job.result is None else result_text(job.result),
-                }
-                for job in new_jobs
-            ])
-            connection.execute(chunks.insert(), [
-                {**chunk.model_dump(), "job_id": job.id, "result": None} for job in new_jobs for chunk in job.chunks
-            ])
+            connection.execute(
+                jobs.insert(),
+                [
+                    {
+                        **job.model_dump(exclude={"chunks", "result"}),
+                        "result": None if job.result is None else result_text(job.result),
+                    }
+                    for job in new_jobs
+                ],
+            )
+            connection.execute(
+                chunks.insert(),
+                [
+                    {**chunk.model_dump(), "job_id": job.id, "result": None}
+                    for job in new_jobs
+                    for chunk in job.chunks
+                ],
+            )
     return ImportCounts(
-        len(new_designs), len(backup.designs) - len(new_designs), len(new_jobs), len(backup.jobs) - len(new_jobs)
+        len(new_designs),
+        len(backup.designs) - len(new_designs),
+        len(new_jobs),
+        len(backup.jobs) - len(new_jobs),
     )

@@ -74,7 +74,10 @@ class StoreProgress:
 
 
 def execute_chunk(
-    store: JobStore, job_id: str, idx: int, time_limit_errors: tuple[type[BaseException], ...] = (),
+    store: JobStore,
+    job_id: str,
+    idx: int,
+    time_limit_errors: tuple[type[BaseException], ...] = (),
 ) -> None:
     """Run chunk ``idx`` of ``job_id``; the process finishing the last chunk assembles.
 
@@ -102,9 +105,13 @@ def execute_chunk(
     try:
         with use_result_source(StoreResultSource(store)):
             if orphaned:
-                log.warning("job %s was left assembling by a process that died: assembling again", job_id)
+                log.warning(
+                    "job %s was left assembling by a process that died: assembling again", job_id
+                )
             else:
-                output = analysis.run_chunk(design, options, store.chunk_descriptor(job_id, idx), progress)
+                output = analysis.run_chunk(
+                    design, options, store.chunk_descriptor(job_id, idx), progress
+                )
                 if not (store.complete_chunk(job_id, idx, output) and store.claim_assembly(job_id)):
                     return
             result = analysis.assemble(design, options, store.chunk_results(job_id))

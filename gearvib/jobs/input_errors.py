@@ -32,7 +32,11 @@ def without_union_tag(loc: tuple[Any, ...] | list[Any]) -> list[Any]:
 def validation_errors(error: ValidationError, prefix: tuple[str | int, ...] = ()) -> ErrorList:
     """The entries of a pydantic ValidationError, with ``prefix`` before each location."""
     return [
-        {"loc": [*prefix, *without_union_tag(entry["loc"])], "msg": entry["msg"], "type": entry["type"]}
+        {
+            "loc": [*prefix, *without_union_tag(entry["loc"])],
+            "msg": entry["msg"],
+            "type": entry["type"],
+        }
         for entry in error.errors(include_url=False, include_context=False, include_input=False)
     ]
 

@@ -65,7 +65,9 @@ class LocalRunner:
         if self._stopping:
             raise RunnerUnavailable(job_id, "the embedded runner is shutting down")
         for idx in chunk_indices:
-            self._pool.apply_async(_run_chunk, (job_id, idx), error_callback=self._chunk_error(job_id, idx))
+            self._pool.apply_async(
+                _run_chunk, (job_id, idx), error_callback=self._chunk_error(job_id, idx)
+            )
 
     def resume(self) -> None:
         """Restart the pending chunks of jobs left queued or running by an earlier process."""
@@ -86,12 +88,20 @@ class LocalRunner:
             # billiard hands over an ExceptionInfo: ``type`` is the exception's class
             kind = getattr(info, "type", type(info))
             if self._stopping:
-                log.info("job %s chunk %d stopped with the service: it resumes on the next start", job_id, idx)
+                log.info(
+                    "job %s chunk %d stopped with the service: it resumes on the next start",
+                    job_id,
+                    idx,
+                )
             elif issubclass(kind, WorkerLostError):
                 log.error("job %s chunk %d: its worker process died", job_id, idx)
                 self.submit(job_id, [idx])
             elif issubclass(kind, TimeLimitExceeded):
-                log.error("job %s chunk %d passed the hard time limit: its process was killed", job_id, idx)
+                log.error(
+                    "job %s chunk %d passed the hard time limit: its process was killed",
+                    job_id,
+                    idx,
+                )
                 self.store.fail_job(job_id, hard_limit_error(idx))
             else:
                 log.error("job %s chunk %d: the pool failed to run it: %s", job_id, idx, info)

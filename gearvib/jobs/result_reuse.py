@@ -29,7 +29,9 @@ class StoreResultSource:
             return SourcedResult(stored, job_id, True)
         result = run_spec_inline(parsed, progress)
         document = parsed.model_dump(mode="json", exclude={"design_id", "force"})
-        return SourcedResult(result, self.store.record_job(parsed.analysis, document, digest, result), False)
+        return SourcedResult(
+            result, self.store.record_job(parsed.analysis, document, digest, result), False
+        )
 
     def job_result(self, job_id: str) -> SourcedResult:
         """The result of the stored job ``job_id``."""

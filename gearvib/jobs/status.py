@@ -59,8 +59,15 @@ class JobRecord:
         """The served form."""
         progress = 1.0 if self.status == "succeeded" else min(self.progress, 0.99)
         return JobStatus(
-            id=self.id, analysis=self.analysis, status=self.public_status, progress=progress,
-            message=self.message, error=self.error, chunk_count=self.chunk_count,
-            spec_hash=self.spec_hash, created_at=self.created_at, started_at=self.started_at,
+            id=self.id,
+            analysis=self.analysis,
+            status=self.public_status,
+            progress=progress,
+            message=self.message,
+            error=self.error,
+            chunk_count=self.chunk_count,
+            spec_hash=self.spec_hash,
+            created_at=self.created_at,
+            started_at=self.started_at,
             finished_at=self.finished_at,
         )

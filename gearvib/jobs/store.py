@@ -188,7 +188,12 @@ class JobStore:
 
     def replace_design(self, design_id: str, body: dict[str, Any]) -> DesignRecord | None:
         """Replace the body of ``design_id``; None when it does not exist."""
-        values = {"body": body, "name": body.get("name", ""), "kind": body["kind"], "updated_at": _now()}
+        values = {
+            "body": body,
+            "name": body.get("name", ""),
+            "kind": body["kind"],
+            "updated_at": _now(),
+        }
         with self.engine.begin() as connection:
             changed = connection.execute(
                 update(designs).where(designs.c.id == design_id).values(**values)
@@ -198,7 +203,9 @@ class JobStore:
     def delete_design(self, design_id: str) -> bool:
         """Delete ``design_id``; False when it does not exist."""
         with self.engine.begin() as connection:
-            return bool(connection.execute(designs.delete().where(designs.c.id == design_id)).rowcount)
+            return bool(
+                connection.execute(designs.delete().where(designs.c.id == design_id)).rowcount
+            )
 
     # jobs ----------------------------------------------------------------------------------
     def create_job(
@@ -209,15 +216,28 @@ class JobStore:
         with self.engine.begin() as connection:
             connection.execute(
                 jobs.insert().values(
-                    id=job_id, spec_hash=digest, analysis=analysis, spec=spec, status="queued",
-                    message="queued", chunk_count=len(descriptors), cancel_requested=False,
+                    id=job_id,
+                    spec_hash=digest,
+                    analysis=analysis,
+                    spec=spec,
+                    status="queued",
+                    message="queued",
+                    chunk_count=len(descriptors),
+                    cancel_requested=False,
                     created_at=_now(),
                 )
             )
             connection.execute(
                 chunks.insert(),
                 [
-                    {"job_id": job_id, "idx": i, "descriptor": d, "status": "queued", "progress": 0.0, "message": ""}
+                    {
+                        "job_id": job_id,
+                        "idx": i,
+                        "descriptor": d,
+                        "status": "queued",
+                        "progress": 0.0,
+                        "message": "",
+                    }
                     for i, d in enumerate(descriptors)
                 ],
             )
@@ -239,11 +259,14 @@ class JobStore:
         """The id of the newest succeeded job with this spec hash."""
         with self.engine.connect() as connection:
             return connection.execute(  # type: ignore[no-any-return]
-                select(jobs.c.id).where(jobs.c.spec_hash == digest, jobs.c.status == "succeeded")
+                select(jobs.c.id)
+                .where(jobs.c.spec_hash == digest, jobs.c.status == "succeeded")
                 .order_by(jobs.c.created_at.desc())
             ).scalar()
 
-    def record_job(self, analysis: str, spec: dict[str, Any], digest: str, result: dict[str, Any]) -> str:
+    def record_job(
+        self, analysis: str, spec: dict[str, Any], digest: str, result: dict[str, Any]
+    ) -> str:
         """Store a job computed elsewhere (inside another job) as succeeded; returns its id."""
         job = self.create_job(analysis, spec, digest, [{}])
         self.start_chunk(job.id, 0)
@@ -259,7 +282,9 @@ class JobStore:
             if row is None:
                 return None
             progress = connection.execute(
-                select(func.coalesce(func.sum(chunks.c.progress), 0.0)).where(chunks.c.job_id == job_id)
+                select(func.coalesce(func.sum(chunks.c.progress), 0.0)).where(
+                    chunks.c.job_id == job_id
+                )
             ).scalar_one()
         return JobRecord.from_row(dict(row._mapping), float(progress))
 
@@ -301,7 +326,9 @@ class JobStore:
     def unfinished_jobs(self) -> list[str]:
         """Ids of queued or running jobs (to resume after a restart of the embedded service)."""
         with self.engine.connect() as connection:
-            rows = connection.execute(select(jobs.c.id).where(jobs.c.status.in_(["queued", "running"])))
+            rows = connection.execute(
+                select(jobs.c.id).where(jobs.c.status.in_(["queued", "running"]))
+            )
             return [row.id for row in rows]
 
     # chunk life cycle ----------------------------------------------------------------------
@@ -310,11 +337,13 @@ class JobStore:
         where = (chunks.c.job_id == job_id, chunks.c.idx == idx)
         with self.engine.begin() as connection:
             connection.execute(
-                update(chunks).where(*where, chunks.c.status != "done")
+                update(chunks)
+                .where(*where, chunks.c.status != "done")
                 .values(status="running", attempts=chunks.c.attempts + 1)
             )
             connection.execute(
-                update(jobs).where(jobs.c.id == job_id, jobs.c.status == "queued")
+                update(jobs)
+                .where(jobs.c.id == job_id, jobs.c.status == "queued")
                 .values(status="running", started_at=_now(), message="running")
             )
             return int(connection.execute(select(chunks.c.attempts).where(*where)).scalar_one())
@@ -324,12 +353,17 @@ class JobStore:
         share = min(max(fraction, 0.0), 1.0) / self._chunk_count(job_id)
         with self.engine.begin() as connection:
             connection.execute(
-                update(chunks).where(chunks.c.job_id == job_id, chunks.c.idx == idx, chunks.c.status != "done")
+                update(chunks)
+                .where(chunks.c.job_id == job_id, chunks.c.idx == idx, chunks.c.status != "done")
                 .values(progress=share, message=message)
             )
             if message:
                 connection.execute(update(jobs).where(jobs.c.id == job_id).values(message=message))
-            return bool(connection.execute(select(jobs.c.cancel_requested).where(jobs.c.id == job_id)).scalar())
+            return bool(
+                connection.execute(
+                    select(jobs.c.cancel_requested).where(jobs.c.id == job_id)
+                ).scalar()
+            )
 
     def complete_chunk(self, job_id: str, idx: int, result: dict[str, Any]) -> bool:
         """Store a chunk's result; True when every chunk of the job is now done."""
@@ -337,7 +371,8 @@ class JobStore:
         share = 1.0 / self._chunk_count(job_id)
         with self.engine.begin() as connection:
             connection.execute(
-                update(chunks).where(chunks.c.job_id == job_id, chunks.c.idx == idx, chunks.c.status != "done")
+                update(chunks)
+                .where(chunks.c.job_id == job_id, chunks.c.idx == idx, chunks.c.status != "done")
                 .values(status="done", progress=share, result=text)
             )
             remaining = connection.execute(
@@ -349,7 +384,8 @@ class JobStore:
         """Atomically move a job from running to assembling; exactly one caller gets True."""
         with self.engine.begin() as connection:
             changed = connection.execute(
-                update(jobs).where(jobs.c.id == job_id, jobs.c.status.in_(["queued", "running"]))
+                update(jobs)
+                .where(jobs.c.id == job_id, jobs.c.status.in_(["queued", "running"]))
                 .values(status="assembling", message="assembling")
             ).rowcount
         return changed == 1
@@ -367,9 +403,13 @@ class JobStore:
         failed while it was being assembled."""
         with self.engine.begin() as connection:
             connection.execute(
-                update(jobs).where(jobs.c.id == job_id, jobs.c.status == "assembling").values(
-                    status="succeeded", result=result_text(result),
-                    message="done", finished_at=_now(),
+                update(jobs)
+                .where(jobs.c.id == job_id, jobs.c.status == "assembling")
+                .values(
+                    status="succeeded",
+                    result=result_text(result),
+                    message="done",
+                    finished_at=_now(),
                 )
             )
         self._drop_chunk_results(job_id)
@@ -381,7 +421,9 @@ class JobStore:
     def cancel_job(self, job_id: str) -> JobRecord | None:
         """Request cancellation; a job that has not ended is marked cancelled at once."""
         with self.engine.begin() as connection:
-            connection.execute(update(jobs).where(jobs.c.id == job_id).values(cancel_requested=True))
+            connection.execute(
+                update(jobs).where(jobs.c.id == job_id).values(cancel_requested=True)
+            )
         self._end(job_id, "cancelled", None)
         return self.get_job(job_id)
 
@@ -389,14 +431,19 @@ class JobStore:
         """End a job that has not ended, and with it the chunks that have not finished."""
         with self.engine.begin() as connection:
             ended = connection.execute(
-                update(jobs).where(jobs.c.id == job_id, jobs.c.status.not_in(list(TERMINAL))).values(
-                    status=status, error=error, message=status if error is None else error,
+                update(jobs)
+                .where(jobs.c.id == job_id, jobs.c.status.not_in(list(TERMINAL)))
+                .values(
+                    status=status,
+                    error=error,
+                    message=status if error is None else error,
                     finished_at=_now(),
                 )
             ).rowcount
             if ended:
                 connection.execute(
-                    update(chunks).where(chunks.c.job_id == job_id, chunks.c.status != "done")
+                    update(chunks)
+                    .where(chunks.c.job_id == job_id, chunks.c.status != "done")
                     .values(status=status)
                 )
 
@@ -406,5 +453,7 @@ class JobStore:
 
     def _chunk_count(self, job_id: str) -> int:
         with self.engine.connect() as connection:
-            count = connection.execute(select(jobs.c.chunk_count).where(jobs.c.id == job_id)).scalar()
+            count = connection.execute(
+                select(jobs.c.chunk_count).where(jobs.c.id == job_id)
+            ).scalar()
         return max(int(count or 1), 1)

@@ -51,27 +51,53 @@ def _dynamic(design: Any, check: Any) -> list[JSON]:
 
 
 CHECKS: dict[str, CheckKind] = {
-    "resonance": CheckKind(GEAR_PAIR + PLANETARY, "margin_percent", "%", ">=", modal_checks.resonance, _modes),
+    "resonance": CheckKind(
+        GEAR_PAIR + PLANETARY, "margin_percent", "%", ">=", modal_checks.resonance, _modes
+    ),
     "transmission-error": CheckKind(
-        GEAR_PAIR, "peak_to_peak_limit_um", "µm", "<=", mesh_checks.transmission_error,
+        GEAR_PAIR,
+        "peak_to_peak_limit_um",
+        "µm",
+        "<=",
+        mesh_checks.transmission_error,
         lambda d, c: mesh_checks.operating_specs(d, c.torques_Nm),
     ),
     "contact-pattern": CheckKind(
-        GEAR_PAIR, "centre_tolerance_mm", "mm", "<=", mesh_checks.contact_pattern,
+        GEAR_PAIR,
+        "centre_tolerance_mm",
+        "mm",
+        "<=",
+        mesh_checks.contact_pattern,
         lambda d, c: mesh_checks.operating_specs(d, c.torques_Nm, c.misalignments_deg),
     ),
     "twist-moment": CheckKind(
-        GEAR_PAIR, "limit_percent_of_torque", "% of torque", "<=", mesh_checks.twist_moment,
+        GEAR_PAIR,
+        "limit_percent_of_torque",
+        "% of torque",
+        "<=",
+        mesh_checks.twist_moment,
         lambda d, c: mesh_checks.operating_specs(d, c.torques_Nm),
     ),
-    "twist-mode": CheckKind(GEAR_PAIR, "margin_percent", "%", ">=", modal_checks.twist_mode, _modes),
-    "dynamic-response": CheckKind(GEAR_PAIR, "limit_um", "µm", "<=", modal_checks.dynamic_response, _dynamic),
+    "twist-mode": CheckKind(
+        GEAR_PAIR, "margin_percent", "%", ">=", modal_checks.twist_mode, _modes
+    ),
+    "dynamic-response": CheckKind(
+        GEAR_PAIR, "limit_um", "µm", "<=", modal_checks.dynamic_response, _dynamic
+    ),
     "phasing": CheckKind(
-        PLANETARY, "max_relative_level", "relative level", "<=", planetary_checks.phasing,
+        PLANETARY,
+        "max_relative_level",
+        "relative level",
+        "<=",
+        planetary_checks.phasing,
         lambda d, c: [planetary_checks.phasing_spec(d, c)],
     ),
     "assembly": CheckKind(
-        PLANETARY, "max_deviation_deg", "deg", "<=", planetary_checks.assembly,
+        PLANETARY,
+        "max_deviation_deg",
+        "deg",
+        "<=",
+        planetary_checks.assembly,
         lambda d, c: [planetary_checks.assembly_spec(d)],
     ),
 }
@@ -106,10 +132,14 @@ def check_applies(design: Any, checks: list[Any], design_location: tuple[str | i
             except InputRuleError as error:
                 if error.loc[:1] == ("design",):
                     raise InputRuleError((*design_location, *error.loc[1:]), error.msg) from error
-                raise InputRuleError(("options", "checks", index), f"{parsed.analysis}: {error}") from error
+                raise InputRuleError(
+                    ("options", "checks", index), f"{parsed.analysis}: {error}"
+                ) from error
 
 
-def evaluate_check(name: str, design: Any, check: Any, progress: Callable[[float, str], None]) -> CheckEntry:
+def evaluate_check(
+    name: str, design: Any, check: Any, progress: Callable[[float, str], None]
+) -> CheckEntry:
     """Run one check on ``design``: its verdict with every result it read. A sub-analysis that
     fails makes the check fail with ``details.error`` (measured null) instead of the review."""
     from gearvib.analyses.base import JobCancelled
@@ -122,8 +152,13 @@ def evaluate_check(name: str, design: Any, check: Any, progress: Callable[[float
         raise
     except Exception as error:  # noqa: BLE001 - reported as the check's error
         where = reader.reading or "the check"
-        verdict = Verdict(False, None, None, f"not evaluated: {where} failed: {type(error).__name__}: {error}",
-                          {"error": True})
+        verdict = Verdict(
+            False,
+            None,
+            None,
+            f"not evaluated: {where} failed: {type(error).__name__}: {error}",
+            {"error": True},
+        )
     progress(1.0, f"{name}: {'passed' if verdict.passed else 'failed'}")
     return CheckEntry(
         name=name,

@@ -17,7 +17,10 @@ def _figure(value: float | None) -> str:
 
 
 def _origin(entry: CheckEntry) -> str:
-    jobs = ", ".join(f"{s.analysis} {s.job_id or '(not stored)'}{' reused' if s.reused else ''}" for s in entry.sources)
+    jobs = ", ".join(
+        f"{s.analysis} {s.job_id or '(not stored)'}{' reused' if s.reused else ''}"
+        for s in entry.sources
+    )
     return f"from {jobs}" if jobs else "no analysis read"
 
 
@@ -35,19 +38,38 @@ def render_junit(result: ReviewResult | dict[str, Any], timestamp: datetime | No
     review = result if isinstance(result, ReviewResult) else ReviewResult.model_validate(result)
     when = (timestamp or datetime.now(UTC)).strftime("%Y-%m-%dT%H:%M:%S")
     errors = sum(bool(entry.details.get("error")) for entry in review.checks)
-    suite = ET.Element("testsuite", {
-        "name": f"gearvib review: {review.design_name or review.design_kind}",
-        "timestamp": when, "hostname": "gearvib", "tests": str(len(review.checks)),
-        "failures": str(review.failed - errors), "errors": str(errors), "skipped": "0", "time": "0",
-    })
+    suite = ET.Element(
+        "testsuite",
+        {
+            "name": f"gearvib review: {review.design_name or review.design_kind}",
+            "timestamp": when,
+            "hostname": "gearvib",
+            "tests": str(len(review.checks)),
+            "failures": str(review.failed - errors),
+            "errors": str(errors),
+            "skipped": "0",
+            "time": "0",
+        },
+    )
     properties = ET.SubElement(suite, "properties")
-    values = {"verdict": review.verdict, "design_kind": review.design_kind, "design_name": review.design_name}
+    values = {
+        "verdict": review.verdict,
+        "design_kind": review.design_kind,
+        "design_name": review.design_name,
+    }
     if review.comparison is not None and review.baseline is not None:
-        values |= {"baseline": review.baseline.job_id or "design", "regressions": str(len(review.comparison.regressions))}
+        values |= {
+            "baseline": review.baseline.job_id or "design",
+            "regressions": str(len(review.comparison.regressions)),
+        }
     for name, value in values.items():
         ET.SubElement(properties, "property", {"name": name, "value": value})
     for entry in review.checks:
-        case = ET.SubElement(suite, "testcase", {"name": entry.name, "classname": f"gearvib.review.{entry.check}", "time": "0"})
+        case = ET.SubElement(
+            suite,
+            "testcase",
+            {"name": entry.name, "classname": f"gearvib.review.{entry.check}", "time": "0"},
+        )
         if not entry.passed:
             tag = "error" if entry.details.get("error") else "failure"
             failure = ET.SubElement(case, tag, {"message": entry.explanation, "type": entry.check})
@@ -58,4 +80,6 @@ def render_junit(result: ReviewResult | dict[str, Any], timestamp: datetime | No
     ET.SubElement(suite, "system-out").text = _summary(review)
     ET.SubElement(suite, "system-err")
     ET.indent(suite)
-    return '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(suite, encoding="unicode") + "\n"
+    return (
+        '<?xml version="1.0" encoding="UTF-8"?>\n' + ET.tostring(suite, encoding="unicode") + "\n"
+    )

@@ -50,7 +50,9 @@ def _where(point: JSON) -> str:
     return f"{point['torque_Nm']:g} N·m, γ = {point['relative_twist_deg']:g}°"
 
 
-def transmission_error(design: GearPairDesign, check: TransmissionErrorCheck, reader: Reader) -> Verdict:
+def transmission_error(
+    design: GearPairDesign, check: TransmissionErrorCheck, reader: Reader
+) -> Verdict:
     """Peak-to-peak static transmission error (summary.peak_to_peak_ste_um) and the amplitudes of
     its first harmonics (FFT of mesh_cycle.ste_um) at every torque; the worst torque decides."""
     worst: tuple[float, JSON, ResultOrigin] | None = None
@@ -61,18 +63,29 @@ def transmission_error(design: GearPairDesign, check: TransmissionErrorCheck, re
         if worst is None or ptp > worst[0]:
             worst = (ptp, point, origin)
         amplitudes = ste_harmonics_um(result["mesh_cycle"]["ste_um"], len(check.harmonic_limits_um))
-        for order, (amplitude, limit) in enumerate(zip(amplitudes, check.harmonic_limits_um, strict=True), 1):
+        for order, (amplitude, limit) in enumerate(
+            zip(amplitudes, check.harmonic_limits_um, strict=True), 1
+        ):
             key = f"harmonic_{order}_um"
             details[key] = max(float(details.get(key) or 0.0), amplitude)
             if amplitude > limit:
-                harmonic_failures.append(f"harmonic {order} is {amplitude:.3g} µm > {limit:g} µm at {_where(point)}")
+                harmonic_failures.append(
+                    f"harmonic {order} is {amplitude:.3g} µm > {limit:g} µm at {_where(point)}"
+                )
     assert worst is not None
     ptp, point, origin = worst
-    reasons = [(f"peak-to-peak STE {ptp:.3g} µm at {_where(point)} "
-               f"{'exceeds' if ptp > check.peak_to_peak_limit_um else 'within'} {check.peak_to_peak_limit_um:g} µm")]
+    reasons = [
+        (
+            f"peak-to-peak STE {ptp:.3g} µm at {_where(point)} "
+            f"{'exceeds' if ptp > check.peak_to_peak_limit_um else 'within'} {check.peak_to_peak_limit_um:g} µm"
+        )
+    ]
     return Verdict(
-        ptp <= check.peak_to_peak_limit_um and not harmonic_failures, ptp, origin,
-        "; ".join(reasons + harmonic_failures), {**details, "torque_Nm": point["torque_Nm"]},
+        ptp <= check.peak_to_peak_limit_um and not harmonic_failures,
+        ptp,
+        origin,
+        "; ".join(reasons + harmonic_failures),
+        {**details, "torque_Nm": point["torque_Nm"]},
     )
 
 
@@ -110,7 +123,9 @@ def contact_pattern(design: GearPairDesign, check: ContactPatternCheck, reader: 
         if edge > check.edge_load_limit_percent:
             failures.append(f"edge loading {edge:.0f} % of peak at {_where(point)}")
         if contact <= check.min_contact_percent:
-            failures.append(f"contact {'lost totally' if contact == 0 else f'down to {contact:.0f} %'} at {_where(point)}")
+            failures.append(
+                f"contact {'lost totally' if contact == 0 else f'down to {contact:.0f} %'} at {_where(point)}"
+            )
     assert worst is not None
     offset, point, origin = worst
     explanation = "; ".join(failures) or (
@@ -118,9 +133,16 @@ def contact_pattern(design: GearPairDesign, check: ContactPatternCheck, reader: 
         f"contact ≥ {contact_min:.0f} % of the nominal line length"
     )
     return Verdict(
-        not failures, offset, origin, explanation,
-        {"edge_load_percent": edge_max, "min_contact_percent": contact_min,
-         "torque_Nm": point["torque_Nm"], "relative_twist_deg": point["relative_twist_deg"]},
+        not failures,
+        offset,
+        origin,
+        explanation,
+        {
+            "edge_load_percent": edge_max,
+            "min_contact_percent": contact_min,
+            "torque_Nm": point["torque_Nm"],
+            "relative_twist_deg": point["relative_twist_deg"],
+        },
     )
 
 
@@ -130,14 +152,20 @@ def twist_moment(design: GearPairDesign, check: TwistMomentCheck, reader: Reader
     worst: tuple[float, JSON, ResultOrigin, str] | None = None
     for point, result, origin in _points(reader, operating_specs(design, check.torques_Nm)):
         for body in ("pinion", "gear"):
-            percent = 100.0 * float(np.ptp(result["mesh_cycle"][f"{body}_twist_moment_Nm"])) / point["torque_Nm"]
+            percent = (
+                100.0
+                * float(np.ptp(result["mesh_cycle"][f"{body}_twist_moment_Nm"]))
+                / point["torque_Nm"]
+            )
             if worst is None or percent > worst[0]:
                 worst = (percent, point, origin, body)
     assert worst is not None
     percent, point, origin, body = worst
     passed = percent <= check.limit_percent_of_torque
     return Verdict(
-        passed, percent, origin,
+        passed,
+        percent,
+        origin,
         f"{body} twist moment fluctuates by {percent:.2f} % of the torque (peak to peak) at {_where(point)}, "
         f"{'within' if passed else 'above'} {check.limit_percent_of_torque:g} %",
         {"body": body, "torque_Nm": point["torque_Nm"]},

@@ -62,7 +62,9 @@ def closest_approach(
 
 def modes_spec(design: ReviewedDesign) -> JSON:
     """pair-modes or planetary-modes with their default options."""
-    return job_spec("planetary-modes" if isinstance(design, PlanetaryDesign) else "pair-modes", design, {})
+    return job_spec(
+        "planetary-modes" if isinstance(design, PlanetaryDesign) else "pair-modes", design, {}
+    )
 
 
 def _natural_modes(result: JSON, max_frequency_Hz: float | None) -> list[tuple[str, float]]:
@@ -73,15 +75,23 @@ def _natural_modes(result: JSON, max_frequency_Hz: float | None) -> list[tuple[s
         if label == "rigid-body" or not (isfinite(frequency) and frequency > 0):
             continue
         if max_frequency_Hz is None or frequency <= max_frequency_Hz:
-            found.append((f"mode {mode['index']} ({label})" if label else f"mode {mode['index']}", frequency))
+            found.append(
+                (f"mode {mode['index']} ({label})" if label else f"mode {mode['index']}", frequency)
+            )
     return found
 
 
 def _margin_verdict(
-    approach: Approach | None, margin_percent: float, origin: ResultOrigin, subject: str, frequencies: list[float]
+    approach: Approach | None,
+    margin_percent: float,
+    origin: ResultOrigin,
+    subject: str,
+    frequencies: list[float],
 ) -> Verdict:
     if approach is None:
-        return Verdict(True, None, origin, f"no {subject} to check", natural_frequencies_Hz=frequencies)
+        return Verdict(
+            True, None, origin, f"no {subject} to check", natural_frequencies_Hz=frequencies
+        )
     passed = approach.margin_percent >= margin_percent
     relation = "≥" if passed else "<"
     explanation = (
@@ -89,9 +99,17 @@ def _margin_verdict(
         f"of mesh harmonic {approach.harmonic} at {approach.speed_rpm:.0f} rpm ({relation} {margin_percent:g} %)"
     )
     return Verdict(
-        passed, approach.margin_percent, origin, explanation,
-        {"mode": approach.mode, "frequency_Hz": approach.frequency_Hz, "harmonic": approach.harmonic,
-         "speed_rpm": approach.speed_rpm, "excitation_Hz": approach.excitation_Hz},
+        passed,
+        approach.margin_percent,
+        origin,
+        explanation,
+        {
+            "mode": approach.mode,
+            "frequency_Hz": approach.frequency_Hz,
+            "harmonic": approach.harmonic,
+            "speed_rpm": approach.speed_rpm,
+            "excitation_Hz": approach.excitation_Hz,
+        },
         frequencies,
     )
 
@@ -100,18 +118,30 @@ def resonance(design: ReviewedDesign, check: ResonanceCheck, reader: Reader) -> 
     """Campbell check of every natural frequency (pair-modes or planetary-modes, default options)."""
     result, origin = reader.read(modes_spec(design))
     modes = _natural_modes(result, check.max_frequency_Hz)
-    approach = closest_approach(modes, mesh_hz_per_rpm(design), check.speed_range_rpm, check.harmonics)
-    return _margin_verdict(approach, check.margin_percent, origin, "natural frequency", [f for _, f in modes])
+    approach = closest_approach(
+        modes, mesh_hz_per_rpm(design), check.speed_range_rpm, check.harmonics
+    )
+    return _margin_verdict(
+        approach, check.margin_percent, origin, "natural frequency", [f for _, f in modes]
+    )
 
 
 def twist_mode(design: GearPairDesign, check: TwistModeCheck, reader: Reader) -> Verdict:
     """Campbell check of the mesh-twist mode (pair-modes: modes of role mesh-twist, else Eq. 3.20)."""
     result, origin = reader.read(modes_spec(design))
-    twist = [(f"mode {m['index']} (mesh-twist)", m["frequency_Hz"]) for m in result["modes"] if m["role"] == "mesh-twist"]
+    twist = [
+        (f"mode {m['index']} (mesh-twist)", m["frequency_Hz"])
+        for m in result["modes"]
+        if m["role"] == "mesh-twist"
+    ]
     if not twist:
         twist = [("Eq. (3.20) twist mode", result["twist_model"]["twist_frequency_Hz"])]
-    approach = closest_approach(twist, mesh_hz_per_rpm(design), check.speed_range_rpm, check.harmonics)
-    return _margin_verdict(approach, check.margin_percent, origin, "twist mode", [f for _, f in twist])
+    approach = closest_approach(
+        twist, mesh_hz_per_rpm(design), check.speed_range_rpm, check.harmonics
+    )
+    return _margin_verdict(
+        approach, check.margin_percent, origin, "twist mode", [f for _, f in twist]
+    )
 
 
 def multiple_scales_base_spec(design: GearPairDesign, check: DynamicResponseCheck) -> JSON:
@@ -124,15 +154,21 @@ def pair_response_spec(design: GearPairDesign, check: DynamicResponseCheck) -> J
     """A small pair-response sweep (speed-up and speed-down, one band each) over the speed range."""
     low, high = (speed * mesh_hz_per_rpm(design) for speed in check.speed_range_rpm)
     options: JSON = {
-        "mesh_frequency_start_Hz": low, "mesh_frequency_stop_Hz": high, "points": check.points,
-        "sweeps": ["up", "down"], "points_per_band": check.points, "overlap_points": 1,
+        "mesh_frequency_start_Hz": low,
+        "mesh_frequency_stop_Hz": high,
+        "points": check.points,
+        "sweeps": ["up", "down"],
+        "points_per_band": check.points,
+        "overlap_points": 1,
     }
     if check.damping_ratio is not None:
         options["damping_ratio"] = check.damping_ratio
     return job_spec("pair-response", design, options)
 
 
-def dynamic_response(design: GearPairDesign, check: DynamicResponseCheck, reader: Reader) -> Verdict:
+def dynamic_response(
+    design: GearPairDesign, check: DynamicResponseCheck, reader: Reader
+) -> Verdict:
     """Peak dynamic mesh deflection over the mesh frequencies of the speed range.
 
     multiple-scales: the largest first-harmonic amplitude a·d on any branch, Ω = f_mesh/f_n over
@@ -150,8 +186,10 @@ def dynamic_response(design: GearPairDesign, check: DynamicResponseCheck, reader
         base, _ = reader.read(multiple_scales_base_spec(design, check))
         natural = float(base["natural_frequency_Hz"])
         spec = multiple_scales_base_spec(design, check)
-        spec["options"] |= {"Omega_min": check.speed_range_rpm[0] * hz_per_rpm / natural,
-                            "Omega_max": check.speed_range_rpm[1] * hz_per_rpm / natural}
+        spec["options"] |= {
+            "Omega_min": check.speed_range_rpm[0] * hz_per_rpm / natural,
+            "Omega_max": check.speed_range_rpm[1] * hz_per_rpm / natural,
+        }
         result, origin = reader.read(spec)
         peak = max(result["curve"], key=lambda p: p["amplitude_um"])
         measured, frequency = float(peak["amplitude_um"]), float(peak["frequency_Hz"])
@@ -159,11 +197,22 @@ def dynamic_response(design: GearPairDesign, check: DynamicResponseCheck, reader
         quantity = "first-harmonic dynamic mesh deflection amplitude"
     too_high = measured > check.limit_um
     failed_loss = loss and not check.allow_total_contact_loss
-    reasons = [(f"{quantity} peaks at {measured:.3g} µm at {frequency:.0f} Hz mesh "
-               f"({frequency / hz_per_rpm:.0f} rpm), {'above' if too_high else 'within'} {check.limit_um:g} µm")]
+    reasons = [
+        (
+            f"{quantity} peaks at {measured:.3g} µm at {frequency:.0f} Hz mesh "
+            f"({frequency / hz_per_rpm:.0f} rpm), {'above' if too_high else 'within'} {check.limit_um:g} µm"
+        )
+    ]
     if loss:
         reasons.append("total contact loss in the range" + ("" if failed_loss else " (allowed)"))
     return Verdict(
-        not (too_high or failed_loss), measured, origin, "; ".join(reasons),
-        {"mesh_frequency_Hz": frequency, "speed_rpm": frequency / hz_per_rpm, "total_contact_loss": loss},
+        not (too_high or failed_loss),
+        measured,
+        origin,
+        "; ".join(reasons),
+        {
+            "mesh_frequency_Hz": frequency,
+            "speed_rpm": frequency / hz_per_rpm,
+            "total_contact_loss": loss,
+        },
     )

@@ -27,12 +27,17 @@ def phasing(design: PlanetaryDesign, check: PhasingCheck, reader: Reader) -> Ver
                 worst, worst_at = level, at
             if level > check.max_relative_level:
                 cancelled_by_rule = rules[harmonic][named.member][named.quantity]
-                left.append(f"{at}: {level:.3g} of full addition{' (rules say cancelled)' if cancelled_by_rule else ''}")
-    explanation = ("not cancelled: " + "; ".join(left)) if left else (
-        f"every named load cancels (largest level {worst:.2g}, {worst_at})"
+                left.append(
+                    f"{at}: {level:.3g} of full addition{' (rules say cancelled)' if cancelled_by_rule else ''}"
+                )
+    explanation = (
+        ("not cancelled: " + "; ".join(left))
+        if left
+        else (f"every named load cancels (largest level {worst:.2g}, {worst_at})")
     )
-    return Verdict(not left, worst, origin, explanation,
-                   {"worst": worst_at, "uncancelled": len(left)})
+    return Verdict(
+        not left, worst, origin, explanation, {"worst": worst_at, "uncancelled": len(left)}
+    )
 
 
 def assembly_spec(design: PlanetaryDesign) -> JSON:
@@ -54,11 +59,18 @@ def assembly(design: PlanetaryDesign, check: AssemblyCheck, reader: Reader) -> V
             f"assemblable angle {worst['nearest_angle_deg']:.3f}° (step {result['assembly']['angle_step_deg']:.3f}°)"
         )
     if clearance < check.min_tip_clearance_mm:
-        problems.append(f"neighbouring planets' tips {'overlap' if clearance < 0 else 'are'} "
-                        f"{abs(clearance):.2f} mm{' apart' if clearance >= 0 else ''}, "
-                        f"at least {check.min_tip_clearance_mm:g} mm clearance needed")
+        problems.append(
+            f"neighbouring planets' tips {'overlap' if clearance < 0 else 'are'} "
+            f"{abs(clearance):.2f} mm{' apart' if clearance >= 0 else ''}, "
+            f"at least {check.min_tip_clearance_mm:g} mm clearance needed"
+        )
     explanation = "; ".join(problems) or (
         f"every planet assemblable (Z_s + Z_r = {result['assembly']['tooth_sum']}), tip clearance {clearance:.2f} mm"
     )
-    return Verdict(not problems, deviation, origin, explanation,
-                   {"tip_clearance_mm": clearance, "assemblable": bool(result["assembly"]["assemblable"])})
+    return Verdict(
+        not problems,
+        deviation,
+        origin,
+        explanation,
+        {"tip_clearance_mm": clearance, "assemblable": bool(result["assembly"]["assemblable"])},
+    )

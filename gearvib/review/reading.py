@@ -39,12 +39,17 @@ class Reader:
         done = len(self.origins)
 
         def sub_progress(fraction: float, message: str = "") -> None:
-            self.progress(min((done + fraction) / max(self.expected, done + 1), 1.0), f"{spec['analysis']}: {message}")
+            self.progress(
+                min((done + fraction) / max(self.expected, done + 1), 1.0),
+                f"{spec['analysis']}: {message}",
+            )
 
         self.reading = spec["analysis"]
         sourced = current_result_source().result(spec, sub_progress)
         self.reading = None
-        origin = ResultOrigin(analysis=spec["analysis"], job_id=sourced.job_id, reused=sourced.reused)
+        origin = ResultOrigin(
+            analysis=spec["analysis"], job_id=sourced.job_id, reused=sourced.reused
+        )
         self.origins.append(origin)
         return sourced.result, origin
 

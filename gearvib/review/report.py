@@ -18,7 +18,11 @@ def verdict(entries: list[CheckEntry]) -> Literal["pass", "fail"]:
 
 
 def build_report(
-    kind: str, name: str, entries: list[CheckEntry], options: ReviewOptions, baseline: BaselineReport | None
+    kind: str,
+    name: str,
+    entries: list[CheckEntry],
+    options: ReviewOptions,
+    baseline: BaselineReport | None,
 ) -> ReviewResult:
     """The result of ``review``; a comparison when there is a baseline."""
     failed = sum(not entry.passed for entry in entries)
@@ -30,5 +34,7 @@ def build_report(
         failed=failed,
         checks=entries,
         baseline=baseline,
-        comparison=compare(baseline.checks, entries, options.compare or CompareSettings()) if baseline is not None else None,
+        comparison=compare(baseline.checks, entries, options.compare or CompareSettings())
+        if baseline is not None
+        else None,
     )

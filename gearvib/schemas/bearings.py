@@ -16,13 +16,21 @@ class Bearing(Schema):
     position_mm: float = Field(
         description="Axial position along E3 from the mid face (gear plane), mm."
     )
-    k_radial_N_per_m: float = Field(ge=0, le=MAX_STIFFNESS, description="Radial (in-plane) stiffness k, N/m.")
+    k_radial_N_per_m: float = Field(
+        ge=0, le=MAX_STIFFNESS, description="Radial (in-plane) stiffness k, N/m."
+    )
     k_axial_N_per_m: float = Field(ge=0, le=MAX_STIFFNESS, description="Axial stiffness k^z, N/m.")
     kappa_tilt_Nm_per_rad: float = Field(
-        default=0.0, ge=0, le=MAX_STIFFNESS, description="Tilting stiffness κ about in-plane axes, N·m/rad."
+        default=0.0,
+        ge=0,
+        le=MAX_STIFFNESS,
+        description="Tilting stiffness κ about in-plane axes, N·m/rad.",
     )
     kappa_rotation_Nm_per_rad: float = Field(
-        default=0.0, ge=0, le=MAX_STIFFNESS, description="Rotational stiffness κ^z about the gear axis, N·m/rad."
+        default=0.0,
+        ge=0,
+        le=MAX_STIFFNESS,
+        description="Rotational stiffness κ^z about the gear axis, N·m/rad.",
     )
 
 

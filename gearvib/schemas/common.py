@@ -24,7 +24,9 @@ beyond it a value is a unit slip or a stand-in for "rigid" that ruins the eigenp
 class Schema(BaseModel):
     """Every input schema: unknown keys and NaN/infinity are rejected."""
 
-    model_config = ConfigDict(extra="forbid", allow_inf_nan=False, populate_by_name=True, strict=True)
+    model_config = ConfigDict(
+        extra="forbid", allow_inf_nan=False, populate_by_name=True, strict=True
+    )
 
 
 class ResultSchema(BaseModel):

@@ -21,7 +21,9 @@ class NondimensionalInput(Schema):
     alpha_0_1: float = Field(default=0.0, ge=0, description="First excitation harmonic α₀,₁.")
     alpha_2_0: float = Field(default=0.0, description="Mean quadratic stiffness α₂,₀.")
     alpha_3_0: float = Field(default=0.0, description="Mean cubic stiffness α₃,₀.")
-    alpha_2_1: float = Field(default=0.0, ge=0, description="First harmonic of quadratic stiffness α₂,₁.")
+    alpha_2_1: float = Field(
+        default=0.0, ge=0, description="First harmonic of quadratic stiffness α₂,₁."
+    )
     phi_2_1: float = Field(default=0.0, description="Phase of α₂,₁, φ₂,₁, rad.")
     e_1: float = Field(default=0.0, ge=0, description="First harmonic of unloaded deflection e₁.")
     psi_1: float = Field(default=0.0, description="Phase of e₁, ψ₁, rad.")
@@ -29,7 +31,9 @@ class NondimensionalInput(Schema):
     q_1: float = Field(default=0.0, ge=0, description="External force harmonic q₁.")
     rho_1: float = Field(default=0.0, description="Phase of q₁, ρ₁, rad.")
     d_um: float | None = Field(
-        default=None, gt=0, description="Deflection scale d = x_m − g₀, µm, for dimensional amplitudes."
+        default=None,
+        gt=0,
+        description="Deflection scale d = x_m − g₀, µm, for dimensional amplitudes.",
     )
     natural_frequency_Hz: float | None = Field(
         default=None, gt=0, description="ω_n/2π, Hz, for dimensional frequencies."
@@ -45,9 +49,13 @@ class ForceTableInput(Schema):
 
     kind: Literal["force-table"] = "force-table"
     name: str = Field(default="", max_length=MAX_NAME_LENGTH)
-    deflection_um: list[float] = Field(min_length=5, max_length=MAX_TABLE_AXIS, description="Deflection grid, µm (ascending).")
+    deflection_um: list[float] = Field(
+        min_length=5, max_length=MAX_TABLE_AXIS, description="Deflection grid, µm (ascending)."
+    )
     phase: list[float] = Field(
-        min_length=8, max_length=MAX_TABLE_AXIS, description="Phase grid, fraction of a period in [0, 1); at least 8 samples."
+        min_length=8,
+        max_length=MAX_TABLE_AXIS,
+        description="Phase grid, fraction of a period in [0, 1); at least 8 samples.",
     )
     force_N: list[Annotated[list[float], Field(max_length=MAX_TABLE_AXIS)]] = Field(
         max_length=MAX_TABLE_AXIS, description="f(x, t), N, one row per deflection."
@@ -58,7 +66,8 @@ class ForceTableInput(Schema):
     mass_kg: float = Field(gt=0, description="Equivalent mass m, kg.")
     damping_N_s_per_m: float = Field(gt=0, description="Viscous damping c, N·s/m.")
     period_s: float | None = Field(
-        default=None, gt=0,
+        default=None,
+        gt=0,
         description="Period P_f of f(x, t), s (optional: the response is swept in Ω = ω/ω_n).",
     )
 

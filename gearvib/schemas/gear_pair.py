@@ -31,7 +31,9 @@ class GearBody(Inertia):
         description="True involute form diameter, mm (default: the larger of root and base diameters).",
     )
     transverse_tooth_thickness_mm: float | None = Field(
-        default=None, gt=0, description="Transverse circular tooth thickness at the reference circle, mm."
+        default=None,
+        gt=0,
+        description="Transverse circular tooth thickness at the reference circle, mm.",
     )
     face_offset_mm: float = Field(
         default=0.0, description="Axial offset of this gear's mid face from the mesh mid plane, mm."
@@ -50,7 +52,11 @@ class GivenStiffness(Schema):
     """Local stiffness per unit length k_c and bulk stiffness k_b (Eqs. 2.27–2.30)."""
 
     method: Literal["given"] = "given"
-    k_c_N_per_mm_per_um: float = Field(gt=0, le=MAX_STIFFNESS * 1e-6, description="Local stiffness per unit contact length, N/(mm·µm).")
+    k_c_N_per_mm_per_um: float = Field(
+        gt=0,
+        le=MAX_STIFFNESS * 1e-6,
+        description="Local stiffness per unit contact length, N/(mm·µm).",
+    )
     k_b_N_per_um: float = Field(gt=0, le=MAX_STIFFNESS * 1e-6, description="Bulk stiffness, N/µm.")
 
 
@@ -68,9 +74,12 @@ class CalibratedStiffness(Schema):
     """
 
     method: Literal["calibrated"] = "calibrated"
-    ste_um: list[float] = Field(min_length=8, max_length=MAX_SAMPLES, description="Static transmission error samples, µm.")
+    ste_um: list[float] = Field(
+        min_length=8, max_length=MAX_SAMPLES, description="Static transmission error samples, µm."
+    )
     contact_length_mm: list[float] = Field(
-        min_length=8, max_length=MAX_SAMPLES, description="Total contact length at each sample, mm.")
+        min_length=8, max_length=MAX_SAMPLES, description="Total contact length at each sample, mm."
+    )
 
     @model_validator(mode="after")
     def _same_length(self) -> Self:
@@ -108,7 +117,10 @@ class GearPairDesign(Schema):
     gear: GearBody
     torque_Nm: float = Field(gt=0, description="Driving torque on the pinion, N·m.")
     relative_twist_deg: float = Field(
-        default=0.0, ge=-1, le=1, description="Specified misalignment: relative twist γ = θp − θg, deg."
+        default=0.0,
+        ge=-1,
+        le=1,
+        description="Specified misalignment: relative twist γ = θp − θg, deg.",
     )
     mesh_stiffness: MeshStiffness = Field(default_factory=Iso6336Stiffness)
 

@@ -14,7 +14,9 @@ NetworkChoice = Literal["eq-2.30", "series"]
 class MeshModelOptions(Schema):
     """Discretization and boundary conditions shared by ``mesh`` and ``mesh-sweep``."""
 
-    segments_per_line: int = Field(default=40, ge=4, le=400, description="Segments per contact line n (Section 2.2.5).")
+    segments_per_line: int = Field(
+        default=40, ge=4, le=400, description="Segments per contact line n (Section 2.2.5)."
+    )
     network: NetworkChoice = Field(
         default="eq-2.30",
         description="Segment force law: the dissertation's Eq. (2.30) parallel springs, or the exact series network.",
@@ -32,11 +34,21 @@ class MeshModelOptions(Schema):
 class MeshOptions(MeshModelOptions):
     """Options of the ``mesh`` analysis (one static mesh cycle)."""
 
-    positions: int = Field(default=64, ge=4, le=4096, description="Number of equally spaced positions N.")
-    mesh_periods: float = Field(default=1.0, gt=0, le=20, description="Span of the positions, mesh periods.")
-    pattern_roll_cells: int = Field(default=30, ge=2, le=400, description="Contact-pattern cells along the roll angle.")
-    pattern_face_cells: int = Field(default=20, ge=2, le=400, description="Contact-pattern cells along the face.")
-    pattern_position_index: int = Field(default=0, ge=0, description="Position index of the instantaneous contact pattern.")
+    positions: int = Field(
+        default=64, ge=4, le=4096, description="Number of equally spaced positions N."
+    )
+    mesh_periods: float = Field(
+        default=1.0, gt=0, le=20, description="Span of the positions, mesh periods."
+    )
+    pattern_roll_cells: int = Field(
+        default=30, ge=2, le=400, description="Contact-pattern cells along the roll angle."
+    )
+    pattern_face_cells: int = Field(
+        default=20, ge=2, le=400, description="Contact-pattern cells along the face."
+    )
+    pattern_position_index: int = Field(
+        default=0, ge=0, description="Position index of the instantaneous contact pattern."
+    )
 
 
 class MeshCycleArrays(ResultSchema):
@@ -44,18 +56,28 @@ class MeshCycleArrays(ResultSchema):
 
     position: list[float] = Field(description="Mesh phase, mesh periods.")
     pinion_rotation_deg: list[float] = Field(description="Nominal pinion rotation, deg.")
-    ste_um: list[float] = Field(description="Static transmission error: normal approach at the centre of stiffness (= δ for unmodified teeth, Eq. 2.31), µm.")
+    ste_um: list[float] = Field(
+        description="Static transmission error: normal approach at the centre of stiffness (= δ for unmodified teeth, Eq. 2.31), µm."
+    )
     mesh_deflection_um: list[float] = Field(description="Mesh deflection δ̄ = F / k_m, µm.")
     k_m_N_per_m: list[float] = Field(description="Translational mesh stiffness k_m, Eq. (2.19).")
     k_t_Nm_per_rad: list[float] = Field(description="Spread-twist stiffness k_t, Eq. (2.22).")
-    b_bar_mm: list[float] = Field(description="Centre of stiffness along the line of action b̄, Eq. (2.21).")
-    c_bar_mm: list[float] = Field(description="Centre of stiffness along the face c̄ (from the mesh mid plane), Eq. (2.21).")
+    b_bar_mm: list[float] = Field(
+        description="Centre of stiffness along the line of action b̄, Eq. (2.21)."
+    )
+    c_bar_mm: list[float] = Field(
+        description="Centre of stiffness along the face c̄ (from the mesh mid plane), Eq. (2.21)."
+    )
     A_p_mm: list[float] = Field(description="Pinion moment arm Ā_p, Eq. (2.17).")
     A_g_mm: list[float] = Field(description="Gear moment arm Ā_g, Eq. (2.17).")
     k_pt_Nm_per_rad: list[float] = Field(description="Total pinion twist stiffness, Eq. (2.24).")
     k_gt_Nm_per_rad: list[float] = Field(description="Total gear twist stiffness, Eq. (2.24).")
-    k_po_Nm_per_rad: list[float] = Field(description="Pinion off-mid-plane twist stiffness, Eq. (2.25).")
-    k_go_Nm_per_rad: list[float] = Field(description="Gear off-mid-plane twist stiffness, Eq. (2.25).")
+    k_po_Nm_per_rad: list[float] = Field(
+        description="Pinion off-mid-plane twist stiffness, Eq. (2.25)."
+    )
+    k_go_Nm_per_rad: list[float] = Field(
+        description="Gear off-mid-plane twist stiffness, Eq. (2.25)."
+    )
     k_ct_Nm_per_rad: list[float] = Field(description="Coupling-twist stiffness, Eq. (2.26).")
     F_N: list[float] = Field(description="Mesh force normal to the teeth F, Eq. (2.5).")
     pinion_twist_moment_Nm: list[float] = Field(description="M_p·E2 = Σ f_i A_p,i, Eq. (2.6).")
@@ -64,11 +86,17 @@ class MeshCycleArrays(ResultSchema):
     modification_moment_Nm: list[float] = Field(description="Modification moment M_h (ERRATA).")
     twist_deg: list[float] = Field(description="Relative twist γ = θp − θg, deg.")
     contact_length_mm: list[float] = Field(description="Contact line length in contact, mm.")
-    contact_fraction: list[float] = Field(description="Fraction of the nominal contact line length in contact.")
+    contact_fraction: list[float] = Field(
+        description="Fraction of the nominal contact line length in contact."
+    )
     converged: list[bool] = Field(description="Static solution converged at this position.")
-    residual: list[float] = Field(description="Relative equilibrium residual of the static solution.")
+    residual: list[float] = Field(
+        description="Relative equilibrium residual of the static solution."
+    )
     iterations: list[int] = Field(description="Contact-state iterations used.")
-    fractional_segments: list[int] = Field(description="Segments resolved with a fractional contact weight (ERRATA, toggling contact).")
+    fractional_segments: list[int] = Field(
+        description="Segments resolved with a fractional contact weight (ERRATA, toggling contact)."
+    )
 
 
 class MeshCycleSummary(ResultSchema):
@@ -111,10 +139,18 @@ class ContactPatternFrame(ResultSchema):
     centre (the lists of one frame have equal length) plus the nominal contact lines."""
 
     position: float = Field(description="Mesh phase, mesh periods.")
-    roll_angle_pinion_deg: list[float] = Field(description="Segment centres, pinion roll angle, deg.")
-    face_position_mm: list[float] = Field(description="Segment centres along the face from the mesh mid plane, mm.")
-    load_N_per_mm: list[float] = Field(description="Line load f_i / l_i of each in-contact segment, N/mm.")
-    contact_lines: list[ContactLineEnds] = Field(description="Nominal contact lines at this position.")
+    roll_angle_pinion_deg: list[float] = Field(
+        description="Segment centres, pinion roll angle, deg."
+    )
+    face_position_mm: list[float] = Field(
+        description="Segment centres along the face from the mesh mid plane, mm."
+    )
+    load_N_per_mm: list[float] = Field(
+        description="Line load f_i / l_i of each in-contact segment, N/mm."
+    )
+    contact_lines: list[ContactLineEnds] = Field(
+        description="Nominal contact lines at this position."
+    )
 
 
 class ContactPatternResult(ResultSchema):
@@ -123,11 +159,21 @@ class ContactPatternResult(ResultSchema):
 
     roll_angle_pinion_deg: list[float] = Field(description="Cell centres, pinion roll angle, deg.")
     roll_angle_gear_deg: list[float] = Field(description="The same cells as gear roll angles, deg.")
-    face_position_mm: list[float] = Field(description="Cell centres along the face from the mesh mid plane, mm.")
-    mean_load_N_per_mm: list[list[float]] = Field(description="Mesh-cycle mean of the line load f_i / l_i falling in each cell.")
-    instantaneous_load_N_per_mm: list[list[float]] = Field(description="Line load at the instantaneous position.")
-    instantaneous_position: float = Field(description="Mesh phase of the instantaneous pattern, mesh periods.")
-    contact_lines: list[ContactLineEnds] = Field(description="Nominal contact lines at the instantaneous position.")
+    face_position_mm: list[float] = Field(
+        description="Cell centres along the face from the mesh mid plane, mm."
+    )
+    mean_load_N_per_mm: list[list[float]] = Field(
+        description="Mesh-cycle mean of the line load f_i / l_i falling in each cell."
+    )
+    instantaneous_load_N_per_mm: list[list[float]] = Field(
+        description="Line load at the instantaneous position."
+    )
+    instantaneous_position: float = Field(
+        description="Mesh phase of the instantaneous pattern, mesh periods."
+    )
+    contact_lines: list[ContactLineEnds] = Field(
+        description="Nominal contact lines at the instantaneous position."
+    )
     frames: list[ContactPatternFrame] = Field(
         description="Instantaneous pattern at every position of mesh_cycle (same order), for a mesh-position slider."
     )
@@ -148,7 +194,9 @@ class MeshResult(ResultSchema):
     contact_pattern: ContactPatternResult
 
 
-SweepParameter = Literal["torque", "mesh-deflection", "twist", "face-width", "modification-amplitude"]
+SweepParameter = Literal[
+    "torque", "mesh-deflection", "twist", "face-width", "modification-amplitude"
+]
 
 
 class MeshSweepOptions(MeshModelOptions):
@@ -158,9 +206,16 @@ class MeshSweepOptions(MeshModelOptions):
         description="torque (N·m); mesh-deflection (µm, torque found per point); twist (relative_twist_deg, deg); face-width (both faces, mm; explicit lead spans scale with it); modification-amplitude (every modification's amount, µm; 0 removes them)."
     )
     values: list[float] = Field(
-        min_length=1, max_length=MAX_SWEEP_POINTS, description="Sweep values in the parameter's unit."
+        min_length=1,
+        max_length=MAX_SWEEP_POINTS,
+        description="Sweep values in the parameter's unit.",
     )
-    positions: int = Field(default=16, ge=4, le=1024, description="Positions per mesh period for each mesh-period average.")
+    positions: int = Field(
+        default=16,
+        ge=4,
+        le=1024,
+        description="Positions per mesh period for each mesh-period average.",
+    )
 
 
 class MeshSweepPoint(ResultSchema):

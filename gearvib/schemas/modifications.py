@@ -56,9 +56,14 @@ class ProfileCrown(Schema):
     """Parabolic crown over the active profile: 0 at the centre, ``amount_um`` at its ends."""
 
     type: Literal["profile-crown"] = "profile-crown"
-    amount_um: float = Field(gt=0, le=500, description="Crown at the ends of the active profile, µm.")
+    amount_um: float = Field(
+        gt=0, le=500, description="Crown at the ends of the active profile, µm."
+    )
     center_roll_angle_deg: float | None = Field(
-        default=None, ge=0, le=90, description="Roll angle of the crown centre (default mid profile), deg."
+        default=None,
+        ge=0,
+        le=90,
+        description="Roll angle of the crown centre (default mid profile), deg.",
     )
 
 
@@ -68,8 +73,12 @@ class LeadCrown(Schema):
     type: Literal["lead-crown"] = "lead-crown"
     amount_um: float = Field(gt=0, le=500, description="Crown at the span ends, µm.")
     shape: Literal["circular", "parabolic"] = "circular"
-    start_mm: float | None = Field(default=None, description="Span start from mid face (default: face edge), mm.")
-    end_mm: float | None = Field(default=None, description="Span end from mid face (default: face edge), mm.")
+    start_mm: float | None = Field(
+        default=None, description="Span start from mid face (default: face edge), mm."
+    )
+    end_mm: float | None = Field(
+        default=None, description="Span end from mid face (default: face edge), mm."
+    )
 
     @model_validator(mode="after")
     def _ordered(self) -> Self:

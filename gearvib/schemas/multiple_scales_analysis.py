@@ -6,8 +6,13 @@ from pydantic import Field, model_validator
 
 from gearvib.schemas.common import ResultSchema, Schema
 
-WarningKind = Literal["strong-nonlinearity", "long-contact-loss", "multiple-contact-losses",
-                  "neglected-terms", "stability-artefact"]
+WarningKind = Literal[
+    "strong-nonlinearity",
+    "long-contact-loss",
+    "multiple-contact-losses",
+    "neglected-terms",
+    "stability-artefact",
+]
 
 
 class MultipleScalesOptions(Schema):
@@ -28,36 +33,53 @@ class MultipleScalesOptions(Schema):
         default=True, description="Also return the first-order curve when `order` is 2."
     )
     linear_tolerance: float = Field(
-        default=0.05, gt=0, lt=1,
+        default=0.05,
+        gt=0,
+        lt=1,
         description="Relative deviation from the linear solution separating regions 1 and 2.",
     )
     onset_band: float = Field(
-        default=0.05, gt=0, lt=1,
+        default=0.05,
+        gt=0,
+        lt=1,
         description="Points losing contact for at most this fraction of a period are region 3.",
     )
     separation_check_points: int = Field(
-        default=40, ge=0, le=2000,
+        default=40,
+        ge=0,
+        le=2000,
         description="Curve points at which the closed-form separation (4.38)–(4.39) is checked "
         "against the numerical one (4.34)–(4.37), incl. contact losses per period.",
     )
     expansion_window_fraction: float = Field(
-        default=0.5, gt=0, le=1,
+        default=0.5,
+        gt=0,
+        le=1,
         description="Force tables and gear pairs: Taylor fit window x_m ± fraction·d.",
     )
     fit_degree: int = Field(
-        default=5, ge=3, le=8, description="Force tables and gear pairs: degree of the least-squares polynomial."
+        default=5,
+        ge=3,
+        le=8,
+        description="Force tables and gear pairs: degree of the least-squares polynomial.",
     )
     damping_ratio: float = Field(
-        default=0.03, gt=0, lt=1,
+        default=0.03,
+        gt=0,
+        lt=1,
         description="Gear pairs: damping ratio μ (c = 2μmω_n after the expansion); the default is "
         "Table 4.2's Figure 4.7 value.",
     )
     gear_phase_samples: int = Field(
-        default=32, ge=16, le=256,
+        default=32,
+        ge=16,
+        le=256,
         description="Gear pairs: mesh phases per period of the force-deflection table.",
     )
     gear_deflection_samples: int = Field(
-        default=161, ge=41, le=2001,
+        default=161,
+        ge=41,
+        le=2001,
         description="Gear pairs: deflections of the table, from just below the smallest unloaded "
         "deflection to where the mean mesh force is 3F (and at least x_m + 1.2d).",
     )
@@ -72,7 +94,9 @@ class MultipleScalesOptions(Schema):
         default=2, ge=1, le=32, description="Chunks (frequency bands) per numerical sweep."
     )
     numerical_overlap_Omega: float = Field(
-        default=0.03, ge=0, le=0.5,
+        default=0.03,
+        ge=0,
+        le=0.5,
         description="Each band after the first starts this far outside its band, from the "
         "closed-form state of the sweep, to settle before its first reported frequency.",
     )
@@ -81,7 +105,9 @@ class MultipleScalesOptions(Schema):
         default=600, ge=20, le=100000, description="Most periods integrated per frequency."
     )
     settle_tolerance: float = Field(
-        default=1e-3, gt=0, lt=0.5,
+        default=1e-3,
+        gt=0,
+        lt=0.5,
         description="Relative change of the amplitude between 10-period windows that ends a "
         "frequency of the numerical sweep.",
     )
@@ -102,7 +128,9 @@ class CurvePoint(ResultSchema):
     gamma_rad: float = Field(description="Phase γ of u = a cos(ΩT − γ) + …, rad.")
     growth_rate: float = Field(description="Largest real part of the Jacobian eigenvalues.")
     oscillatory: bool = Field(description="The Jacobian eigenvalues are complex.")
-    Delta_0: float = Field(description="Mean of the separation function, −(fraction of period without contact).")
+    Delta_0: float = Field(
+        description="Mean of the separation function, −(fraction of period without contact)."
+    )
     Delta_1: float = Field(description="First harmonic of the separation function.")
     Delta_2: float = Field(description="Second harmonic of the separation function.")
     nu_1_rad: float = Field(description="Phase ν₁ of Δ₁, rad.")
@@ -202,7 +230,9 @@ class RegionDeviation(ResultSchema):
     """Largest deviation of the closed form from the numerical sweep within one region."""
 
     region: int = Field(description="Region 1–4 of the closed-form point.")
-    max_relative_deviation: float = Field(description="Largest |closed form − numerical|/numerical.")
+    max_relative_deviation: float = Field(
+        description="Largest |closed form − numerical|/numerical."
+    )
     Omega: float = Field(description="Where it occurs.")
     sweep: Literal["up", "down"] = Field(description="In which sweep.")
     points: int = Field(description="Numerical points compared in this region.")
@@ -225,11 +255,11 @@ class ExpansionReport(ResultSchema):
     mean_load_mismatch: float = Field(description="(β₀,₀ − F₀)/F₀.")
     alpha: list[list[float]] = Field(description="α_i,r, rows i = 0..3, columns r = 0..R.")
     alpha_phase_rad: list[list[float]] = Field(description="φ_i,r relative to Φ₀,₁, rad.")
-    Omega_at_table_period: float | None = Field(
-        description="Ω of the table's period_s, if given."
-    )
+    Omega_at_table_period: float | None = Field(description="Ω of the table's period_s, if given.")
     applied_force_N: float = Field(description="Mean applied load F₀, N (gear pairs: T_p/r_p).")
-    mass_kg: float = Field(description="Equivalent mass m, kg (gear pairs: I_pI_g/(I_pr_g² + I_gr_p²)).")
+    mass_kg: float = Field(
+        description="Equivalent mass m, kg (gear pairs: I_pI_g/(I_pr_g² + I_gr_p²))."
+    )
     damping_N_s_per_m: float = Field(description="Viscous damping c, N·s/m (gear pairs: 2μmω_n).")
 
 
@@ -254,7 +284,9 @@ class MultipleScalesResult(ResultSchema):
     linear: list[AmplitudePoint] = Field(description="Linear time-invariant solution.")
     regions: list[RegionSpan] = Field(description="Regions 1–4 of Fig. 4.4 along the curve.")
     warnings: list[ValidityWarning] = Field(description="Where the perturbation assumptions fail.")
-    separation_check: SeparationCheck | None = Field(description="Closed form vs Eqs. (4.34)–(4.37).")
+    separation_check: SeparationCheck | None = Field(
+        description="Closed form vs Eqs. (4.34)–(4.37)."
+    )
     jumps: list[Jump] = Field(description="Jumps of the sweeps, closed form and numerical.")
     expansion: ExpansionReport | None = Field(
         description="Force-table expansion (force tables and gear pairs), if used."

@@ -26,9 +26,14 @@ class _MeshModelOptions(Schema):
         "(∂g/∂q of the Eq. 2.30 force; what small vibrations see).",
     )
     positions_per_mesh_cycle: int = Field(
-        default=24, ge=11, le=256, description="Static solutions per mesh period for K_m and q_s(t)."
+        default=24,
+        ge=11,
+        le=256,
+        description="Static solutions per mesh period for K_m and q_s(t).",
     )
-    segments_per_line: int = Field(default=40, ge=4, le=200, description="Segments per contact line.")
+    segments_per_line: int = Field(
+        default=40, ge=4, le=200, description="Segments per contact line."
+    )
     remove_rigid_body_rotation: bool = Field(
         default=True,
         description="Drop the driveline rotation r_p β_p = −r_g β_g that bearings without rotational "
@@ -59,8 +64,12 @@ class ModeResult(ResultSchema):
 
     index: int = Field(description="1-based, ascending frequency, after rigid-body removal.")
     frequency_Hz: float
-    role: Role | None = Field(description="mesh-deflection: largest k_m energy; mesh-twist: largest k_t.")
-    k_m_energy_share: float = Field(description="Strain-energy share in the translational mesh spring.")
+    role: Role | None = Field(
+        description="mesh-deflection: largest k_m energy; mesh-twist: largest k_t."
+    )
+    k_m_energy_share: float = Field(
+        description="Strain-energy share in the translational mesh spring."
+    )
     k_t_energy_share: float = Field(description="Strain-energy share in the spread-twist spring.")
     bearing_energy: list[BearingEnergyShare]
     shape: list[float] = Field(
@@ -118,39 +127,59 @@ class PairModesResult(ResultSchema):
 class PairResponseOptions(_MeshModelOptions):
     """Options of `pair-response`: a sweep of mesh frequencies, linear and nonlinear."""
 
-    mesh_frequency_start_Hz: float = Field(gt=0, le=MAX_MESH_FREQUENCY_HZ, description="First mesh frequency, Hz.")
-    mesh_frequency_stop_Hz: float = Field(gt=0, le=MAX_MESH_FREQUENCY_HZ, description="Last mesh frequency, Hz.")
-    points: int = Field(default=50, ge=1, le=MAX_POINTS, description=f"Mesh frequencies per sweep (≤ {MAX_POINTS}).")
+    mesh_frequency_start_Hz: float = Field(
+        gt=0, le=MAX_MESH_FREQUENCY_HZ, description="First mesh frequency, Hz."
+    )
+    mesh_frequency_stop_Hz: float = Field(
+        gt=0, le=MAX_MESH_FREQUENCY_HZ, description="Last mesh frequency, Hz."
+    )
+    points: int = Field(
+        default=50, ge=1, le=MAX_POINTS, description=f"Mesh frequencies per sweep (≤ {MAX_POINTS})."
+    )
     spacing: Literal["linear", "log"] = "linear"
     sweeps: list[SweepKind] = Field(
-        default_factory=lambda: list(ALL_SWEEPS), min_length=1, max_length=3,
+        default_factory=lambda: list(ALL_SWEEPS),
+        min_length=1,
+        max_length=3,
         description="linear: Eq. (3.19); up/down: nonlinear integration, speed-up and speed-down.",
     )
     damping_ratio: float = Field(
-        default=0.02, gt=0, lt=1,
+        default=0.02,
+        gt=0,
+        lt=1,
         description="Modal damping ratio in every mode (default 2 %, ERRATA; the text gives none).",
     )
     include_speed_terms: bool = Field(
-        default=False, description="Gyroscopic and centripetal terms of Eqs. (3.9)–(3.10) (off as in Ch. 3)."
+        default=False,
+        description="Gyroscopic and centripetal terms of Eqs. (3.9)–(3.10) (off as in Ch. 3).",
     )
     detail_frequencies_Hz: list[float] = Field(
-        default_factory=list, max_length=MAX_DETAILS,
+        default_factory=list,
+        max_length=MAX_DETAILS,
         description="Mesh frequencies (nearest sweep point) with time histories, contact pattern "
         "and dynamic natural frequencies (Figs. 3.4, 3.6–3.8, 3.13).",
     )
     points_per_band: int = Field(
-        default=20, ge=2, le=MAX_POINTS, description="Sweep points per parallel band (fan-out chunk)."
+        default=20,
+        ge=2,
+        le=MAX_POINTS,
+        description="Sweep points per parallel band (fan-out chunk).",
     )
     overlap_points: int = Field(
         default=4, ge=0, le=50, description="Warm-up points a band runs before its first point."
     )
     steps_per_period: int = Field(
-        default=20, ge=8, le=512, description="RK4 steps per period of the highest natural frequency."
+        default=20,
+        ge=8,
+        le=512,
+        description="RK4 steps per period of the highest natural frequency.",
     )
     steady_state_tolerance: float = Field(
         default=1e-2, gt=0, lt=0.5, description="Periodicity residual (relative) for steady state."
     )
-    max_cycles: int = Field(default=200, ge=4, le=20000, description="Mesh cycles before giving up.")
+    max_cycles: int = Field(
+        default=200, ge=4, le=20000, description="Mesh cycles before giving up."
+    )
     start: Literal["static", "linear"] = Field(
         default="static",
         description="Initial state of each band: the static solution (Section 3.3.1) or the "
@@ -207,7 +236,9 @@ class ResponsePoint(ResultSchema):
     rms_mesh_force_N: float
     mean_mesh_force_N: float
     min_mesh_force_N: float
-    total_contact_loss: bool = Field(description="The mesh force reaches zero (linear: goes negative).")
+    total_contact_loss: bool = Field(
+        description="The mesh force reaches zero (linear: goes negative)."
+    )
     contact_loss_fraction: float = Field(description="Fraction of time in total contact loss.")
     bearings: list[BearingDisplacement]
     spectrum: Spectrum
@@ -250,9 +281,13 @@ class ResponseDetail(ResultSchema):
     static_contact_pattern: ContactPattern
     natural_twist_frequency_Hz: float | None
     natural_mesh_deflection_frequency_Hz: float | None
-    dynamic_twist_frequency_Hz: float | None = Field(description="From the cycle-averaged dynamic stiffness (Fig. 3.7a).")
+    dynamic_twist_frequency_Hz: float | None = Field(
+        description="From the cycle-averaged dynamic stiffness (Fig. 3.7a)."
+    )
     dynamic_mesh_deflection_frequency_Hz: float | None = Field(description="Fig. 3.7b.")
-    dynamic_twist_model_frequency_Hz: float = Field(description="Eq. (3.20) with cycle-averaged k_pt, k_gt, k_ct.")
+    dynamic_twist_model_frequency_Hz: float = Field(
+        description="Eq. (3.20) with cycle-averaged k_pt, k_gt, k_ct."
+    )
 
 
 class ResonanceSummary(ResultSchema):
@@ -274,7 +309,10 @@ class PairResponseResult(ResultSchema):
     stiffness: StiffnessKind
     integration: str = Field(description="Integrator and its error control.")
     unsteady_points: int = Field(description="Points that did not reach steady state.")
-    mesh_model: MeshModelChoice = Field(default="contact", description="Mesh force of the nonlinear integration.")
+    mesh_model: MeshModelChoice = Field(
+        default="contact", description="Mesh force of the nonlinear integration."
+    )
     surrogate_fit_rms_relative_error: dict[str, float] | None = Field(
-        default=None, description="RMS relative fit error per fitted quantity when mesh_model is 'surrogate'."
+        default=None,
+        description="RMS relative fit error per fitted quantity when mesh_model is 'surrogate'.",
     )

@@ -64,7 +64,10 @@ class PhasingOptions(Schema):
         default=100.0, gt=0, description="Sun torque setting the default waveform's mean load, N·m."
     )
     samples_per_mesh_cycle: int = Field(
-        default=4096, ge=64, le=MAX_SAMPLES, description="Samples of the default waveform per cycle."
+        default=4096,
+        ge=64,
+        le=MAX_SAMPLES,
+        description="Samples of the default waveform per cycle.",
     )
     sun_planet_waveform: MeshLoadSamples | None = Field(
         default=None, description="Loads on the sun from one sun-planet mesh (default: model)."
@@ -248,7 +251,9 @@ class PhasingRequirement(Schema):
     quantities: list[LoadGroup] = Field(
         min_length=1, max_length=MAX_LIST_ITEMS, description="Load groups that must vanish."
     )
-    harmonics: list[int] = Field(min_length=1, max_length=MAX_HARMONICS, description="Harmonics p (1 … 200).")
+    harmonics: list[int] = Field(
+        min_length=1, max_length=MAX_HARMONICS, description="Harmonics p (1 … 200)."
+    )
 
     @model_validator(mode="after")
     def _harmonic_range(self) -> Self:
@@ -261,7 +266,9 @@ class PhasingSearchOptions(Schema):
     """Options of ``phasing-search``: target, gear ratio, ranking."""
 
     target: list[PhasingRequirement] = Field(
-        default_factory=list, max_length=MAX_LIST_ITEMS, description="All requirements must hold (empty: any phasing)."
+        default_factory=list,
+        max_length=MAX_LIST_ITEMS,
+        description="All requirements must hold (empty: any phasing).",
     )
     gear_ratio: float | None = Field(default=None, gt=0, description="Target speed ratio.")
     ratio_tolerance: float = Field(

@@ -17,11 +17,21 @@ PlanetSpacing = Literal["equal", "diametrically-opposed", "custom"]
 class PlanetaryMesh(Schema):
     """Equivalent stiffness model of one sun-planet or ring-planet mesh (Chapter 2, Section 5.2)."""
 
-    operating_pressure_angle_deg: float = Field(gt=5, lt=45, description="Transverse operating pressure angle, deg.")
-    base_helix_angle_deg: float = Field(gt=-60, lt=60, description="Signed base helix angle ψ, deg.")
-    k_N_per_m: float = Field(gt=0, le=MAX_STIFFNESS, description="Translational mesh stiffness k, N/m.")
-    kappa_Nm_per_rad: float = Field(ge=0, le=MAX_STIFFNESS, description="Tilting (twist) mesh stiffness κ, N·m/rad.")
-    center_of_stiffness_mm: float = Field(default=0.0, description="Axial centre of stiffness c, mm.")
+    operating_pressure_angle_deg: float = Field(
+        gt=5, lt=45, description="Transverse operating pressure angle, deg."
+    )
+    base_helix_angle_deg: float = Field(
+        gt=-60, lt=60, description="Signed base helix angle ψ, deg."
+    )
+    k_N_per_m: float = Field(
+        gt=0, le=MAX_STIFFNESS, description="Translational mesh stiffness k, N/m."
+    )
+    kappa_Nm_per_rad: float = Field(
+        ge=0, le=MAX_STIFFNESS, description="Tilting (twist) mesh stiffness κ, N·m/rad."
+    )
+    center_of_stiffness_mm: float = Field(
+        default=0.0, description="Axial centre of stiffness c, mm."
+    )
 
 
 class PlanetaryBody(Inertia):
@@ -58,12 +68,16 @@ class PlanetaryDesign(Schema):
     planet_count: int = Field(ge=1, le=MAX_LIST_ITEMS, description="Number of planets N.")
     planet_spacing: PlanetSpacing = "equal"
     planet_angles_deg: list[float] | None = Field(
-        default=None, max_length=MAX_LIST_ITEMS, description="Planet positions ψ_i when planet_spacing is custom, deg."
+        default=None,
+        max_length=MAX_LIST_ITEMS,
+        description="Planet positions ψ_i when planet_spacing is custom, deg.",
     )
     profile_shifted: bool = Field(
         default=False, description="Allow Z_r ≠ Z_s + 2 Z_p (profile-shifted gears)."
     )
-    face_width_mm: float = Field(default=20.0, gt=0, description="Face width, mm (display, collisions).")
+    face_width_mm: float = Field(
+        default=20.0, gt=0, description="Face width, mm (display, collisions)."
+    )
     planet_tip_diameter_mm: float | None = Field(
         default=None, gt=0, description="Planet tip diameter, mm (default: pitch + 2 modules)."
     )
@@ -85,7 +99,11 @@ class PlanetaryDesign(Schema):
     def _angles_from_spacing(cls, data: object) -> object:
         if isinstance(data, dict) and isinstance(data.get("planet_spacing"), list):
             data = {**data, "planet_angles_deg": data["planet_spacing"], "planet_spacing": "custom"}
-        if isinstance(data, dict) and data.get("planet_angles_deg") and "planet_spacing" not in data:
+        if (
+            isinstance(data, dict)
+            and data.get("planet_angles_deg")
+            and "planet_spacing" not in data
+        ):
             data = {**data, "planet_spacing": "custom"}
         return data
 
@@ -93,7 +111,9 @@ class PlanetaryDesign(Schema):
     def _positions(self) -> Self:
         if self.planet_spacing == "custom":
             if self.planet_angles_deg is None or len(self.planet_angles_deg) != self.planet_count:
-                raise ValueError("planet_angles_deg must list planet_count angles for custom spacing")
+                raise ValueError(
+                    "planet_angles_deg must list planet_count angles for custom spacing"
+                )
         elif self.planet_angles_deg is not None:
             raise ValueError("planet_angles_deg is only allowed with planet_spacing 'custom'")
         if self.planet_spacing == "diametrically-opposed" and self.planet_count % 2:

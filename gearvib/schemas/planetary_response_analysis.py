@@ -51,7 +51,10 @@ class PlanetaryResponseOptions(Schema):
         description="Sun torque setting the mean mesh load of the default excitation, N·m.",
     )
     samples_per_mesh_cycle: int = Field(
-        default=1024, ge=64, le=MAX_SAMPLES, description="Samples of the default waveform per cycle."
+        default=1024,
+        ge=64,
+        le=MAX_SAMPLES,
+        description="Samples of the default waveform per cycle.",
     )
     sun_planet_transmission_error_um: list[float] | None = Field(
         default=None,

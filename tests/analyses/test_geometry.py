@@ -28,8 +28,12 @@ def test_planetary_geometry_assembly_and_phases() -> None:
     four = run_job_inline(load_example("geometry--table5.1-p4"))
     assert four["assembly"]["assemblable"] and four["spacing_pattern"] == "equal"
     assert four["assembly"]["tooth_sum"] == 100
-    assert [p["sun_planet_phase_cycles"] for p in four["planets"]] == pytest.approx([0, 0.5, 0, 0.5])
-    assert four["carrier_radius_mm"] == pytest.approx(four["ring_side_center_distance_mm"], rel=1e-9)
+    assert [p["sun_planet_phase_cycles"] for p in four["planets"]] == pytest.approx(
+        [0, 0.5, 0, 0.5]
+    )
+    assert four["carrier_radius_mm"] == pytest.approx(
+        four["ring_side_center_distance_mm"], rel=1e-9
+    )
     assert four["ratio_ring_fixed"] == pytest.approx(1 + 70 / 30)
     five = run_job_inline(load_example("geometry--table5.1-p5"))
     assert all(p["sun_planet_phase_cycles"] == pytest.approx(0) for p in five["planets"])

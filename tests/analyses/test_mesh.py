@@ -8,7 +8,14 @@ from support import load_example
 from gearvib.analyses.base import InputRuleError
 from gearvib.jobs.inline import run_job_inline
 
-CONTRACT = ("ste_um", "k_m_N_per_m", "k_t_Nm_per_rad", "c_bar_mm", "pinion_twist_moment_Nm", "gear_twist_moment_Nm")
+CONTRACT = (
+    "ste_um",
+    "k_m_N_per_m",
+    "k_t_Nm_per_rad",
+    "c_bar_mm",
+    "pinion_twist_moment_Nm",
+    "gear_twist_moment_Nm",
+)
 
 
 @pytest.mark.parametrize(
@@ -17,7 +24,18 @@ CONTRACT = ("ste_um", "k_m_N_per_m", "k_t_Nm_per_rad", "c_bar_mm", "pinion_twist
 def test_mesh_examples_carry_the_contract(name: str) -> None:
     result = run_job_inline(load_example(f"mesh--{name}"))
     cycle = result["mesh_cycle"]
-    lengths = {len(cycle[key]) for key in (*CONTRACT, "b_bar_mm", "k_pt_Nm_per_rad", "A_p_mm", "F_N", "converged", "residual")}
+    lengths = {
+        len(cycle[key])
+        for key in (
+            *CONTRACT,
+            "b_bar_mm",
+            "k_pt_Nm_per_rad",
+            "A_p_mm",
+            "F_N",
+            "converged",
+            "residual",
+        )
+    }
     assert lengths == {64}
     assert result["torque_Nm"] == 200.0
     assert result["converged"] and result["max_residual"] < 1e-9
@@ -25,10 +43,15 @@ def test_mesh_examples_carry_the_contract(name: str) -> None:
     pattern = result["contact_pattern"]
     assert len(pattern["mean_load_N_per_mm"]) == len(pattern["roll_angle_pinion_deg"])
     assert len(pattern["mean_load_N_per_mm"][0]) == len(pattern["face_position_mm"])
-    assert pattern["contact_lines"] and all(len(line["face_position_mm"]) == 2 for line in pattern["contact_lines"])
+    assert pattern["contact_lines"] and all(
+        len(line["face_position_mm"]) == 2 for line in pattern["contact_lines"]
+    )
     frames = pattern["frames"]
     assert [frame["position"] for frame in frames] == cycle["position"]
-    assert all(len(f["roll_angle_pinion_deg"]) == len(f["face_position_mm"]) == len(f["load_N_per_mm"]) > 0 for f in frames)
+    assert all(
+        len(f["roll_angle_pinion_deg"]) == len(f["face_position_mm"]) == len(f["load_N_per_mm"]) > 0
+        for f in frames
+    )
     assert frames[0]["contact_lines"] == pattern["contact_lines"]
     # 64 positions × 40 segments: the slider frames keep the result small.
     assert len(json.dumps(result)) < 1_000_000
@@ -42,7 +65,9 @@ def test_mesh_sweep_examples_run_chunked() -> None:
     assert k_m == sorted(k_m)
     twist = run_job_inline(load_example("mesh-sweep--table2.1-unmodified-helical-twist"))
     assert all(p["converged"] for p in twist["points"])
-    assert [p["mean_twist_deg"] for p in twist["points"]] == pytest.approx([p["value"] for p in twist["points"]])
+    assert [p["mean_twist_deg"] for p in twist["points"]] == pytest.approx(
+        [p["value"] for p in twist["points"]]
+    )
 
 
 def _reject(document: dict, loc: tuple) -> None:
@@ -67,7 +92,9 @@ def test_bad_input_is_rejected_naming_the_field() -> None:
 
     bad_calibration = load_example("mesh--table2.1-unmodified-helical")
     bad_calibration["design"]["mesh_stiffness"] = {
-        "method": "calibrated", "ste_um": [1, 2, 3, 4, 5, 6, 7, 8], "contact_length_mm": [20, 21, 22, 23, 24, 25, 26, 27],
+        "method": "calibrated",
+        "ste_um": [1, 2, 3, 4, 5, 6, 7, 8],
+        "contact_length_mm": [20, 21, 22, 23, 24, 25, 26, 27],
     }
     _reject(bad_calibration, ("design", "mesh_stiffness", "ste_um"))
 

@@ -34,7 +34,9 @@ def test_pair_modes_example_reproduces_the_chapter_3_modes() -> None:
     example = load_example("pair-modes--table2.1-modified-helical")
     tangent = run_job_inline({**example, "options": {**example["options"], "stiffness": "tangent"}})
     tangent_twist = next(m for m in tangent["modes"] if m["role"] == "mesh-twist")
-    assert abs(tangent_twist["frequency_Hz"] - 520) / 520 < 0.05, "ERRATA: tangent twist mode near 520 Hz"
+    assert abs(tangent_twist["frequency_Hz"] - 520) / 520 < 0.05, (
+        "ERRATA: tangent twist mode near 520 Hz"
+    )
 
 
 def _spur_without_axial_bearings() -> GearPairDesign:
@@ -72,7 +74,11 @@ def test_bad_response_options_name_the_field(changes: dict[str, Any], field: str
 
 def test_bands_cover_the_sweep_once_with_balanced_work() -> None:
     options = PairResponseOptions(
-        mesh_frequency_start_Hz=300, mesh_frequency_stop_Hz=7500, points=200, spacing="log", points_per_band=25
+        mesh_frequency_start_Hz=300,
+        mesh_frequency_stop_Hz=7500,
+        points=200,
+        spacing="log",
+        points_per_band=25,
     )
     chunks = plan_response(table_2_1_design(), options)
     assert chunks[0] == {"sweep": "linear"}
@@ -85,15 +91,24 @@ def test_bands_cover_the_sweep_once_with_balanced_work() -> None:
 
 
 def _run(design: GearPairDesign, options: PairResponseOptions) -> list[dict[str, Any]]:
-    results = [RESPONSE.run_chunk(design, options, c, no_progress) for c in RESPONSE.plan(design, options)]
+    results = [
+        RESPONSE.run_chunk(design, options, c, no_progress) for c in RESPONSE.plan(design, options)
+    ]
     return [p.model_dump() for p in RESPONSE.assemble(design, options, results).points]
 
 
 def test_band_seams_are_invisible() -> None:
     """A 4-point speed-up sweep in 2 bands with 2 warm-up points equals one band (1 %)."""
-    design = GearPairDesign.model_validate(load_example("pair-response--table2.1-modified-helical")["design"])
-    base = {"mesh_frequency_start_Hz": 2600.0, "mesh_frequency_stop_Hz": 2900.0, "points": 4,
-            "sweeps": ["up"], "start": "linear"}
+    design = GearPairDesign.model_validate(
+        load_example("pair-response--table2.1-modified-helical")["design"]
+    )
+    base = {
+        "mesh_frequency_start_Hz": 2600.0,
+        "mesh_frequency_stop_Hz": 2900.0,
+        "points": 4,
+        "sweeps": ["up"],
+        "start": "linear",
+    }
     whole = _run(design, PairResponseOptions(**base, points_per_band=4))
     split = _run(design, PairResponseOptions(**base, points_per_band=2, overlap_points=2))
     assert [p["mesh_frequency_Hz"] for p in whole] == [p["mesh_frequency_Hz"] for p in split]
@@ -105,10 +120,15 @@ def test_band_seams_are_invisible() -> None:
 def test_nonlinear_equals_linear_far_from_resonance_at_small_excitation() -> None:
     """Modified helical pair between the 1.3 kHz and 6.8 kHz modes (DTE ≈ 0.5 µm, no contact
     loss), 2.6–2.9 kHz: RMS DTE of the integration and of Eq. (3.19) within 2 %."""
-    design = GearPairDesign.model_validate(load_example("pair-response--table2.1-modified-helical")["design"])
+    design = GearPairDesign.model_validate(
+        load_example("pair-response--table2.1-modified-helical")["design"]
+    )
     options = PairResponseOptions(
-        mesh_frequency_start_Hz=2600.0, mesh_frequency_stop_Hz=2900.0, points=4,
-        sweeps=["linear", "up"], start="linear",
+        mesh_frequency_start_Hz=2600.0,
+        mesh_frequency_stop_Hz=2900.0,
+        points=4,
+        sweeps=["linear", "up"],
+        start="linear",
     )
     points = _run(design, options)
     linear = [p for p in points if p["sweep"] == "linear"]
@@ -129,7 +149,9 @@ def test_modified_helical_twist_resonance_with_partial_contact_loss() -> None:
     for sweep in ("up", "down"):
         peak = max(by_sweep[sweep], key=lambda p: p["rms_twist_deg"])
         assert not peak["total_contact_loss"] and peak["steady_state"]
-        assert 470 < peak["mesh_frequency_Hz"] < 530 and peak["mesh_frequency_Hz"] > linear_peak * 1.05
+        assert (
+            470 < peak["mesh_frequency_Hz"] < 530 and peak["mesh_frequency_Hz"] > linear_peak * 1.05
+        )
     detail = result["details"][0]
     assert detail["dynamic_twist_frequency_Hz"] > detail["natural_twist_frequency_Hz"]
     dynamic_k_m = np.array(detail["dynamic"]["k_m_N_per_m"])
@@ -140,7 +162,9 @@ def test_unmodified_spur_departs_sharply_at_total_contact_loss() -> None:
     """Table 3.1 / Section 3.3.5: no twist excitation; linear and nonlinear agree (2 %) until total
     contact loss starts, then the speed-up response jumps well above the linear one (the peak
     bends to lower frequency) and the speed-down sweep stays on the contact-loss branch."""
-    design = GearPairDesign.model_validate(load_example("pair-response--table2.1-unmodified-spur")["design"])
+    design = GearPairDesign.model_validate(
+        load_example("pair-response--table2.1-unmodified-spur")["design"]
+    )
     options = PairResponseOptions(
         mesh_frequency_start_Hz=6900.0, mesh_frequency_stop_Hz=7400.0, points=6, start="linear"
     )
@@ -157,4 +181,6 @@ def test_unmodified_spur_departs_sharply_at_total_contact_loss() -> None:
     jump = up[onset]
     assert jump["rms_dte_um"] > 1.3 * linear[round(jump["mesh_frequency_Hz"])]["rms_dte_um"]
     first = round(up[0]["mesh_frequency_Hz"])
-    assert down[first]["total_contact_loss"] and down[first]["rms_dte_um"] > 1.5 * up[0]["rms_dte_um"]
+    assert (
+        down[first]["total_contact_loss"] and down[first]["rms_dte_um"] > 1.5 * up[0]["rms_dte_um"]
+    )

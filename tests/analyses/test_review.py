@@ -38,7 +38,9 @@ def changed(design: dict[str, Any], **changes: Any) -> dict[str, Any]:
 
 
 def review(design: dict[str, Any], *checks: dict[str, Any], **options: Any) -> dict[str, Any]:
-    return run_job_inline({"analysis": "review", "design": design, "options": {"checks": list(checks), **options}})
+    return run_job_inline(
+        {"analysis": "review", "design": design, "options": {"checks": list(checks), **options}}
+    )
 
 
 def entry(design: dict[str, Any], check: dict[str, Any]) -> dict[str, Any]:
@@ -48,10 +50,17 @@ def entry(design: dict[str, Any], check: dict[str, Any]) -> dict[str, Any]:
 
 
 def test_resonance_margin_of_the_pair_modes() -> None:
-    check = {"check": "resonance", "speed_range_rpm": [3400, 12000], "harmonics": 1, "margin_percent": 10}
+    check = {
+        "check": "resonance",
+        "speed_range_rpm": [3400, 12000],
+        "harmonics": 1,
+        "margin_percent": 10,
+    }
     good = entry(MODIFIED, check)
     # mode 10 (1299.5 Hz) against the first mesh harmonic at 3400 rpm: 27·3400/60 = 1530 Hz
-    assert good["passed"] and good["measured"] == pytest.approx(100 * (1530 - 1299.49) / 1530, abs=0.01)
+    assert good["passed"] and good["measured"] == pytest.approx(
+        100 * (1530 - 1299.49) / 1530, abs=0.01
+    )
     assert good["details"]["speed_rpm"] == 3400 and good["details"]["harmonic"] == 1
     assert good["analysis"] == "pair-modes" and good["unit"] == "%"
     soft = entry(changed(MODIFIED, mesh_stiffness__k_c_N_per_mm_per_um=100.0), check)
@@ -61,17 +70,28 @@ def test_resonance_margin_of_the_pair_modes() -> None:
 
 
 def test_resonance_margin_of_the_planetary_modes() -> None:
-    check = {"check": "resonance", "speed_range_rpm": [3300, 8000], "harmonics": 1, "margin_percent": 10}
+    check = {
+        "check": "resonance",
+        "speed_range_rpm": [3300, 8000],
+        "harmonics": 1,
+        "margin_percent": 10,
+    }
     good, bad = entry(P4, check), entry(P5, check)
     # f_mesh = Z_s Z_r n / (60 (Z_s + Z_r)) = 2800 Hz at 8000 rpm; first translational-tilting mode
-    assert good["passed"] and good["measured"] == pytest.approx(100 * (3121.9 - 2800) / 2800, abs=0.01)
+    assert good["passed"] and good["measured"] == pytest.approx(
+        100 * (3121.9 - 2800) / 2800, abs=0.01
+    )
     assert good["analysis"] == "planetary-modes"
     assert not bad["passed"] and bad["measured"] == pytest.approx(9.59, abs=0.01)
     assert "translational-tilting" in bad["explanation"]
 
 
 def test_transmission_error_peak_to_peak_and_harmonics() -> None:
-    check = {"check": "transmission-error", "peak_to_peak_limit_um": 1.5, "harmonic_limits_um": [0.3]}
+    check = {
+        "check": "transmission-error",
+        "peak_to_peak_limit_um": 1.5,
+        "harmonic_limits_um": [0.3],
+    }
     good = entry(UNMODIFIED, check)
     assert good["passed"] and good["measured"] == pytest.approx(0.125, abs=0.005)
     harmonic = entry(MODIFIED, check)
@@ -79,20 +99,26 @@ def test_transmission_error_peak_to_peak_and_harmonics() -> None:
     assert not harmonic["passed"] and harmonic["measured"] == pytest.approx(0.96, abs=0.01)
     assert harmonic["details"]["harmonic_1_um"] == pytest.approx(0.52, abs=0.01)
     assert "harmonic 1" in harmonic["explanation"] and "within" in harmonic["explanation"]
-    misaligned = entry(changed(MODIFIED, relative_twist_deg=0.05), {**check, "harmonic_limits_um": []})
+    misaligned = entry(
+        changed(MODIFIED, relative_twist_deg=0.05), {**check, "harmonic_limits_um": []}
+    )
     assert not misaligned["passed"] and misaligned["measured"] == pytest.approx(1.92, abs=0.01)
     assert "exceeds" in misaligned["explanation"]
 
 
 def test_ste_harmonics_of_a_sampled_cosine() -> None:
     phase = np.arange(32) / 32
-    assert ste_harmonics_um(list(0.4 * np.cos(2 * np.pi * phase) + 0.1 * np.sin(6 * np.pi * phase)), 3) == pytest.approx(
-        [0.4, 0.0, 0.1], abs=1e-12
-    )
+    assert ste_harmonics_um(
+        list(0.4 * np.cos(2 * np.pi * phase) + 0.1 * np.sin(6 * np.pi * phase)), 3
+    ) == pytest.approx([0.4, 0.0, 0.1], abs=1e-12)
 
 
 def test_contact_pattern_centre_and_edge_loading() -> None:
-    check = {"check": "contact-pattern", "centre_tolerance_mm": 2.0, "misalignments_deg": [0.0, 0.02]}
+    check = {
+        "check": "contact-pattern",
+        "centre_tolerance_mm": 2.0,
+        "misalignments_deg": [0.0, 0.02],
+    }
     good = entry(MODIFIED, check)
     # the lead crown keeps the edges unloaded; 0.02° twist moves the load 1.74 mm off mid face
     assert good["passed"] and good["measured"] == pytest.approx(1.74, abs=0.02)
@@ -115,12 +141,21 @@ def test_twist_moment_fluctuation() -> None:
 
 
 def test_twist_mode_not_excited() -> None:
-    check = {"check": "twist-mode", "speed_range_rpm": [1200, 3000], "harmonics": 1, "margin_percent": 10}
+    check = {
+        "check": "twist-mode",
+        "speed_range_rpm": [1200, 3000],
+        "harmonics": 1,
+        "margin_percent": 10,
+    }
     good, bad = entry(MODIFIED, check), entry(UNMODIFIED, check)
     # twist mode 426.4 Hz against 27·1200/60 = 540 Hz; the unmodified pair's 763.9 Hz is crossed
-    assert good["passed"] and good["measured"] == pytest.approx(100 * (540 - 426.37) / 540, abs=0.01)
+    assert good["passed"] and good["measured"] == pytest.approx(
+        100 * (540 - 426.37) / 540, abs=0.01
+    )
     assert not bad["passed"] and bad["measured"] == pytest.approx(0.0, abs=1e-9)
-    assert "mesh-twist" in bad["explanation"] and bad["details"]["speed_rpm"] == pytest.approx(763.9 * 60 / 27, abs=1)
+    assert "mesh-twist" in bad["explanation"] and bad["details"]["speed_rpm"] == pytest.approx(
+        763.9 * 60 / 27, abs=1
+    )
 
 
 def test_dynamic_response_closed_form() -> None:
@@ -128,33 +163,59 @@ def test_dynamic_response_closed_form() -> None:
     good = entry(MODIFIED, check)
     assert good["passed"] and good["measured"] == pytest.approx(1.004, abs=0.005)
     assert good["analysis"] == "multiple-scales" and not good["details"]["total_contact_loss"]
-    heavy = entry(changed(MODIFIED, pinion__rotational_inertia_kg_m2=0.048, gear__rotational_inertia_kg_m2=0.048), check)
+    heavy = entry(
+        changed(
+            MODIFIED, pinion__rotational_inertia_kg_m2=0.048, gear__rotational_inertia_kg_m2=0.048
+        ),
+        check,
+    )
     # three times the inertia: ω_n 2757 → 1592 Hz, inside the 450–1800 Hz mesh range; contact lost
     assert not heavy["passed"] and heavy["measured"] == pytest.approx(5.89, abs=0.01)
     assert heavy["details"]["total_contact_loss"] and "total contact loss" in heavy["explanation"]
-    allowed = entry(changed(MODIFIED, pinion__rotational_inertia_kg_m2=0.048, gear__rotational_inertia_kg_m2=0.048),
-                    {**check, "limit_um": 10.0, "allow_total_contact_loss": True})
+    allowed = entry(
+        changed(
+            MODIFIED, pinion__rotational_inertia_kg_m2=0.048, gear__rotational_inertia_kg_m2=0.048
+        ),
+        {**check, "limit_um": 10.0, "allow_total_contact_loss": True},
+    )
     assert allowed["passed"] and "(allowed)" in allowed["explanation"]
 
 
 def test_dynamic_response_sweep_reads_the_pair_response_peak(tmp_path: Path) -> None:
-    check = {"check": "dynamic-response", "speed_range_rpm": [4500, 6500], "limit_um": 0.4,
-             "method": "pair-response", "points": 3}
+    check = {
+        "check": "dynamic-response",
+        "speed_range_rpm": [4500, 6500],
+        "limit_um": 0.4,
+        "method": "pair-response",
+        "points": 3,
+    }
     store = JobStore(f"sqlite:///{tmp_path / 'jobs.sqlite3'}")
     source = StoreResultSource(store)
     with use_result_source(source):
-        result = source.result({"analysis": "review", "design": MODIFIED, "options": {"checks": [check]}}).result["checks"][0]
+        result = source.result(
+            {"analysis": "review", "design": MODIFIED, "options": {"checks": [check]}}
+        ).result["checks"][0]
     assert result["analysis"] == "pair-response" and not result["passed"]
     sweep = store.get_job(result["job_id"])
-    assert sweep is not None and sweep.spec["options"]["mesh_frequency_start_Hz"] == pytest.approx(27 * 4500 / 60)
-    assert sweep.spec["options"]["sweeps"] == ["up", "down"] and sweep.spec["options"]["points"] == 3
+    assert sweep is not None and sweep.spec["options"]["mesh_frequency_start_Hz"] == pytest.approx(
+        27 * 4500 / 60
+    )
+    assert (
+        sweep.spec["options"]["sweeps"] == ["up", "down"] and sweep.spec["options"]["points"] == 3
+    )
     points = (store.job_result(result["job_id"]) or {})["points"]
     assert result["measured"] == pytest.approx(max(p["rms_dte_um"] for p in points), rel=1e-12)
 
 
 def test_phasing_cancellation() -> None:
-    check = {"check": "phasing", "harmonics": [1, 3],
-             "quantities": [{"member": "sun", "quantity": "radial_force"}, {"member": "sun", "quantity": "torque"}]}
+    check = {
+        "check": "phasing",
+        "harmonics": [1, 3],
+        "quantities": [
+            {"member": "sun", "quantity": "radial_force"},
+            {"member": "sun", "quantity": "torque"},
+        ],
+    }
     good, bad = entry(P4, check), entry(P5, check)
     assert good["passed"] and good["measured"] < 1e-12
     # five planets, Z_s = 30: p Z_s mod N = 0, the sun-planet meshes are in phase and torques add
@@ -165,7 +226,10 @@ def test_phasing_cancellation() -> None:
 def test_assembly() -> None:
     good = entry(P4, {"check": "assembly"})
     assert good["passed"] and good["measured"] == 0.0 and good["analysis"] == "geometry"
-    bad = entry(changed(P4, planet_spacing="custom", planet_angles_deg=[0, 80, 180, 270]), {"check": "assembly"})
+    bad = entry(
+        changed(P4, planet_spacing="custom", planet_angles_deg=[0, 80, 180, 270]),
+        {"check": "assembly"},
+    )
     # step 360/(30 + 70) = 3.6°: 80° is 0.8° from 79.2°
     assert not bad["passed"] and bad["measured"] == pytest.approx(0.8, abs=1e-9)
     assert "planet 2" in bad["explanation"]
@@ -196,17 +260,55 @@ def _locations(document: dict[str, Any]) -> list[tuple[Any, ...]]:
         ({"check": "no-such-check"}, MODIFIED, "check"),
         ({"check": "resonance", "speed_range_rpm": [3000, 1000]}, MODIFIED, "speed_range_rpm"),
         ({"check": "resonance", "speed_range_rpm": [1000, 1000]}, MODIFIED, "speed_range_rpm"),
-        ({"check": "resonance", "speed_range_rpm": [1000, 3000], "margin_percent": -5}, MODIFIED, "margin_percent"),
-        ({"check": "resonance", "speed_range_rpm": [1000, 3000], "harmonics": 0}, MODIFIED, "harmonics"),
-        ({"check": "transmission-error", "peak_to_peak_limit_um": -1}, MODIFIED, "peak_to_peak_limit_um"),
-        ({"check": "transmission-error", "peak_to_peak_limit_um": 1, "torques_Nm": [-3]}, MODIFIED, "torques_Nm"),
-        ({"check": "dynamic-response", "speed_range_rpm": [1, 2], "limit_mm": 1}, MODIFIED, "limit_mm"),
-        ({"check": "phasing", "harmonics": [0], "quantities": [{"member": "sun", "quantity": "torque"}]}, P4, "harmonics"),
-        ({"check": "phasing", "harmonics": [1], "quantities": [{"member": "sun", "quantity": "torque"}]}, MODIFIED, "check"),
+        (
+            {"check": "resonance", "speed_range_rpm": [1000, 3000], "margin_percent": -5},
+            MODIFIED,
+            "margin_percent",
+        ),
+        (
+            {"check": "resonance", "speed_range_rpm": [1000, 3000], "harmonics": 0},
+            MODIFIED,
+            "harmonics",
+        ),
+        (
+            {"check": "transmission-error", "peak_to_peak_limit_um": -1},
+            MODIFIED,
+            "peak_to_peak_limit_um",
+        ),
+        (
+            {"check": "transmission-error", "peak_to_peak_limit_um": 1, "torques_Nm": [-3]},
+            MODIFIED,
+            "torques_Nm",
+        ),
+        (
+            {"check": "dynamic-response", "speed_range_rpm": [1, 2], "limit_mm": 1},
+            MODIFIED,
+            "limit_mm",
+        ),
+        (
+            {
+                "check": "phasing",
+                "harmonics": [0],
+                "quantities": [{"member": "sun", "quantity": "torque"}],
+            },
+            P4,
+            "harmonics",
+        ),
+        (
+            {
+                "check": "phasing",
+                "harmonics": [1],
+                "quantities": [{"member": "sun", "quantity": "torque"}],
+            },
+            MODIFIED,
+            "check",
+        ),
         ({"check": "twist-moment", "limit_percent_of_torque": 5}, P4, "check"),
     ],
 )
-def test_bad_options_name_the_field(check: dict[str, Any], design: dict[str, Any], field: str) -> None:
+def test_bad_options_name_the_field(
+    check: dict[str, Any], design: dict[str, Any], field: str
+) -> None:
     errors = _errors({"analysis": "review", "design": design, "options": {"checks": [check]}})
     assert errors and all(tuple(e["loc"][:3]) == ("options", "checks", 0) for e in errors), errors
     assert any(field in e["loc"] or f"'{field}'" in e["msg"] for e in errors), errors
@@ -214,24 +316,54 @@ def test_bad_options_name_the_field(check: dict[str, Any], design: dict[str, Any
 
 def test_options_a_check_derives_for_its_analysis_are_checked_up_front() -> None:
     # 200 000 rpm × 27 teeth / 60 = 90 kHz … 450 kHz mesh frequency: beyond pair-response's cap
-    check = {"check": "dynamic-response", "speed_range_rpm": [200_000, 1_000_000], "limit_um": 1, "method": "pair-response"}
+    check = {
+        "check": "dynamic-response",
+        "speed_range_rpm": [200_000, 1_000_000],
+        "limit_um": 1,
+        "method": "pair-response",
+    }
     errors = _errors({"analysis": "review", "design": MODIFIED, "options": {"checks": [check]}})
     assert [e["loc"] for e in errors] == [["options", "checks", 0]]
-    assert errors[0]["msg"].startswith("pair-response cannot run with the options this check derives")
+    assert errors[0]["msg"].startswith(
+        "pair-response cannot run with the options this check derives"
+    )
 
 
 def test_bad_baselines() -> None:
     checks = [{"check": "resonance", "speed_range_rpm": [1000, 3000]}]
-    other_kind = _locations({"analysis": "review", "design": MODIFIED, "options": {"checks": checks, "baseline_design": P4}})
+    other_kind = _locations(
+        {
+            "analysis": "review",
+            "design": MODIFIED,
+            "options": {"checks": checks, "baseline_design": P4},
+        }
+    )
     assert other_kind == [("options", "baseline_design", "kind")]
-    both = _locations({"analysis": "review", "design": MODIFIED,
-                       "options": {"checks": checks, "baseline_design": MODIFIED, "baseline_job_id": "x"}})
+    both = _locations(
+        {
+            "analysis": "review",
+            "design": MODIFIED,
+            "options": {"checks": checks, "baseline_design": MODIFIED, "baseline_job_id": "x"},
+        }
+    )
     assert both and both[0][0] == "options"
     with pytest.raises(ValueError, match="baseline_job_id: job 'x'"):
-        run_job_inline({"analysis": "review", "design": MODIFIED, "options": {"checks": checks, "baseline_job_id": "x"}})
+        run_job_inline(
+            {
+                "analysis": "review",
+                "design": MODIFIED,
+                "options": {"checks": checks, "baseline_job_id": "x"},
+            }
+        )
     no_overlap = changed(MODIFIED, gear__face_offset_mm=30.0)
     # the sub-analysis rule's design location moves into the baseline design
-    located = _locations({"analysis": "review", "design": MODIFIED, "options": {"checks": checks, "baseline_design": no_overlap}})
+    located = _locations(
+        {
+            "analysis": "review",
+            "design": MODIFIED,
+            "options": {"checks": checks, "baseline_design": no_overlap},
+        }
+    )
     assert len(located) == 1 and located[0][:3] == ("options", "baseline_design", "gear"), located
 
 
@@ -254,11 +386,17 @@ def test_unchanged_design_reuses_the_stored_results(tmp_path: Path) -> None:
         second = source.result({**spec, "force": True})
     # pair-modes once (resonance and twist-mode share it), mesh once (three checks share it)
     assert sorted(job.analysis for job in sub_jobs) == ["mesh", "pair-modes"]
-    assert [job.id for job in store.list_jobs() if job.analysis != "review"] == [job.id for job in sub_jobs]
+    assert [job.id for job in store.list_jobs() if job.analysis != "review"] == [
+        job.id for job in sub_jobs
+    ]
     assert not first.reused and not second.reused and first.job_id != second.job_id
     assert all(e["reused"] for e in second.result["checks"])
-    assert [e["job_id"] for e in second.result["checks"]] == [e["job_id"] for e in first.result["checks"]]
-    assert [e["measured"] for e in second.result["checks"]] == [e["measured"] for e in first.result["checks"]]
+    assert [e["job_id"] for e in second.result["checks"]] == [
+        e["job_id"] for e in first.result["checks"]
+    ]
+    assert [e["measured"] for e in second.result["checks"]] == [
+        e["measured"] for e in first.result["checks"]
+    ]
 
 
 def test_compare_flags_a_worsened_design(tmp_path: Path) -> None:
@@ -267,9 +405,14 @@ def test_compare_flags_a_worsened_design(tmp_path: Path) -> None:
     assert result["baseline"]["source"] == "design" and result["baseline"]["verdict"] == "pass"
     kinds = {(c["check"], c["kind"]) for c in result["comparison"]["regressions"]}
     # 0.05° of twist: STE 0.96 → 1.92 µm, the centroid 0 → 4.1 mm off mid face with edge loading
-    assert ("transmission-error", "value-up") in kinds and ("contact-pattern", "newly-failing") in kinds
+    assert ("transmission-error", "value-up") in kinds and (
+        "contact-pattern",
+        "newly-failing",
+    ) in kinds
     ste = next(c for c in result["comparison"]["changes"] if c["kind"] == "value-up")
-    assert ste["baseline"] == pytest.approx(0.96, abs=0.01) and ste["design"] == pytest.approx(1.92, abs=0.01)
+    assert ste["baseline"] == pytest.approx(0.96, abs=0.01) and ste["design"] == pytest.approx(
+        1.92, abs=0.01
+    )
     assert result["comparison"]["regressed"] and result["verdict"] == "fail"
     unchanged = review(MODIFIED, *FAST_CHECKS, baseline_design=MODIFIED)
     assert unchanged["comparison"] == {"changes": [], "regressions": [], "regressed": False}
@@ -280,15 +423,37 @@ def test_compare_with_a_baseline_job_and_frequency_shifts(tmp_path: Path) -> Non
     source = StoreResultSource(store)
     checks = FAST_CHECKS[:1]
     with use_result_source(source):
-        baseline = source.result({"analysis": "review", "design": MODIFIED, "options": {"checks": checks}})
+        baseline = source.result(
+            {"analysis": "review", "design": MODIFIED, "options": {"checks": checks}}
+        )
         softer = changed(MODIFIED, mesh_stiffness__k_c_N_per_mm_per_um=100.0)
-        result = source.result({"analysis": "review", "design": softer,
-                                "options": {"checks": checks, "baseline_job_id": baseline.job_id}}).result
-    assert result["baseline"] == {**result["baseline"], "source": "job", "job_id": baseline.job_id, "verdict": "pass"}
+        result = source.result(
+            {
+                "analysis": "review",
+                "design": softer,
+                "options": {"checks": checks, "baseline_job_id": baseline.job_id},
+            }
+        ).result
+    assert result["baseline"] == {
+        **result["baseline"],
+        "source": "job",
+        "job_id": baseline.job_id,
+        "verdict": "pass",
+    }
     kinds = {c["kind"]: c for c in result["comparison"]["changes"]}
     assert kinds["newly-failing"]["regression"] and not kinds["frequency-shift"]["regression"]
     # the mesh-deflection mode: 6804 → 5804 Hz
-    assert kinds["frequency-shift"]["change_percent"] == pytest.approx(100 * (5803.9 - 6804.4) / 6804.4, abs=0.1)
+    assert kinds["frequency-shift"]["change_percent"] == pytest.approx(
+        100 * (5803.9 - 6804.4) / 6804.4, abs=0.1
+    )
     with use_result_source(source), pytest.raises(ValueError, match="not a review"):
-        source.result({"analysis": "review", "design": MODIFIED,
-                       "options": {"checks": checks, "baseline_job_id": baseline.result["checks"][0]["job_id"]}})
+        source.result(
+            {
+                "analysis": "review",
+                "design": MODIFIED,
+                "options": {
+                    "checks": checks,
+                    "baseline_job_id": baseline.result["checks"][0]["job_id"],
+                },
+            }
+        )

@@ -16,7 +16,9 @@ def result() -> dict:  # type: ignore[type-arg]
 def test_linear_twist_frequency_is_eq_3_20_and_the_dissertations_425_Hz(result: dict) -> None:  # type: ignore[type-arg]
     """Fitted 2-DOF model at γ_s vs Eq. (3.20) with the 12-DOF mean secant matrix (1 %), and the
     dissertation's twist mode, 425 Hz (Section 3.3.4, ERRATA stiffness), within 1.5 %."""
-    assert result["linear_twist_frequency_Hz"] == pytest.approx(result["eq_3_20_twist_frequency_Hz"], rel=0.01)
+    assert result["linear_twist_frequency_Hz"] == pytest.approx(
+        result["eq_3_20_twist_frequency_Hz"], rel=0.01
+    )
     assert result["linear_twist_frequency_Hz"] == pytest.approx(425.0, rel=0.015)
 
 
@@ -33,8 +35,12 @@ def test_fits_samples_and_curve_are_consistent(result: dict) -> None:  # type: i
     assert first["modal_force_Nm"] > result["excitation_harmonics"][1]["modal_force_Nm"] > 0
     far = [p for p in result["curve"] if p["mesh_frequency_Hz"] >= 750.0]
     for point in far:
-        assert point["twist_amplitude_deg"] == pytest.approx(point["linear_twist_amplitude_deg"], rel=0.1)
-    assert result["peak_twist_amplitude_deg"] == max(p["twist_amplitude_deg"] for p in result["curve"])
+        assert point["twist_amplitude_deg"] == pytest.approx(
+            point["linear_twist_amplitude_deg"], rel=0.1
+        )
+    assert result["peak_twist_amplitude_deg"] == max(
+        p["twist_amplitude_deg"] for p in result["curve"]
+    )
 
 
 def test_bad_options_are_rejected() -> None:

@@ -26,14 +26,31 @@ PROTECTED = [
     ("GET", "/api/v1/jobs/some-id/result"),
     ("POST", "/api/v1/jobs/some-id/cancel"),
 ]
-OPEN = ["/health", "/api/v1/health", "/api/v1/analyses", "/api/v1/examples", "/openapi.json", "/docs", "/",
-        "/js/api.js", "/vendor/plotly.min.js"]
+OPEN = [
+    "/health",
+    "/api/v1/health",
+    "/api/v1/analyses",
+    "/api/v1/examples",
+    "/openapi.json",
+    "/docs",
+    "/",
+    "/js/api.js",
+    "/vendor/plotly.min.js",
+]
 
 
-def gearvib(*args: str, env: dict[str, str] | None = None, stdin: str = "") -> subprocess.CompletedProcess[str]:
+def gearvib(
+    *args: str, env: dict[str, str] | None = None, stdin: str = ""
+) -> subprocess.CompletedProcess[str]:
     return subprocess.run(
-        [sys.executable, "-m", "gearvib", *args], capture_output=True, text=True, input=stdin,
-        env=env, cwd=REPO, timeout=60, check=False,
+        [sys.executable, "-m", "gearvib", *args],
+        capture_output=True,
+        text=True,
+        input=stdin,
+        env=env,
+        cwd=REPO,
+        timeout=60,
+        check=False,
     )
 
 
@@ -50,7 +67,9 @@ def key() -> tuple[str, str]:
 def keyed(tmp_path_factory: pytest.TempPathFactory, key: tuple[str, str]) -> Iterator[Service]:
     """A service with the hashed key, a plain second key and one CORS origin."""
     data = tmp_path_factory.mktemp("keyed")
-    env = service_env(data, GEARVIB_API_KEYS=f"{key[1]}, second-plain-key", GEARVIB_CORS_ORIGINS=ORIGIN)
+    env = service_env(
+        data, GEARVIB_API_KEYS=f"{key[1]}, second-plain-key", GEARVIB_CORS_ORIGINS=ORIGIN
+    )
     running = Service(env, data / "serve.log").start()
     yield running
     running.stop()
@@ -75,9 +94,13 @@ def test_keys_new_prints_a_key_and_its_hash(key: tuple[str, str]) -> None:
 def test_protected_routes_need_a_key(keyed: Service, method: str, path: str) -> None:
     body = {} if method in ("POST", "PUT") else None
     assert_unauthorized(httpx.request(method, keyed.url + path, json=body))
-    assert_unauthorized(httpx.request(method, keyed.url + path, json=body, headers={"X-API-Key": "wrong"}))
     assert_unauthorized(
-        httpx.request(method, keyed.url + path, json=body, headers={"Authorization": "Bearer wrong"})
+        httpx.request(method, keyed.url + path, json=body, headers={"X-API-Key": "wrong"})
+    )
+    assert_unauthorized(
+        httpx.request(
+            method, keyed.url + path, json=body, headers={"Authorization": "Bearer wrong"}
+        )
     )
 
 
@@ -86,7 +109,9 @@ def test_open_routes_stay_open(keyed: Service) -> None:
         assert httpx.get(keyed.url + path).status_code == 200, path
 
 
-def test_a_job_runs_with_either_header_and_its_result_needs_the_key(keyed: Service, key: tuple[str, str]) -> None:
+def test_a_job_runs_with_either_header_and_its_result_needs_the_key(
+    keyed: Service, key: tuple[str, str]
+) -> None:
     spec = load_example("geometry--table2.1-modified-helical")
     bearer = {"Authorization": f"Bearer {key[0]}"}
     with httpx.Client(base_url=keyed.url, headers=bearer, timeout=30) as http:
@@ -99,8 +124,16 @@ def test_a_job_runs_with_either_header_and_its_result_needs_the_key(keyed: Servi
     for path in (f"/api/v1/jobs/{job['id']}/result", f"/api/v1/jobs/{job['id']}/spec"):
         assert_unauthorized(httpx.get(keyed.url + path))
         assert httpx.get(keyed.url + path, headers={"X-API-Key": key[0]}).status_code == 200
-        assert httpx.get(keyed.url + path, headers={"X-API-Key": "second-plain-key"}).status_code == 200
-    assert httpx.get(f"{keyed.url}/api/v1/jobs/{job['id']}/result", headers={"X-API-Key": key[1]}).status_code == 401
+        assert (
+            httpx.get(keyed.url + path, headers={"X-API-Key": "second-plain-key"}).status_code
+            == 200
+        )
+    assert (
+        httpx.get(
+            f"{keyed.url}/api/v1/jobs/{job['id']}/result", headers={"X-API-Key": key[1]}
+        ).status_code
+        == 401
+    )
 
 
 def test_openapi_documents_the_keys_when_they_are_on(keyed: Service, client: httpx.Client) -> None:
@@ -118,21 +151,30 @@ def test_cors_is_closed_by_default(client: httpx.Client) -> None:
         "/api/v1/jobs", headers={"Origin": ORIGIN, "Access-Control-Request-Method": "POST"}
     )
     assert "access-control-allow-origin" not in preflight.headers
-    assert "access-control-allow-origin" not in client.get("/api/v1/analyses", headers={"Origin": ORIGIN}).headers
+    assert (
+        "access-control-allow-origin"
+        not in client.get("/api/v1/analyses", headers={"Origin": ORIGIN}).headers
+    )
 
 
 def test_cors_opens_exactly_the_configured_origin(keyed: Service) -> None:
     preflight = httpx.options(
         keyed.url + "/api/v1/jobs",
-        headers={"Origin": ORIGIN, "Access-Control-Request-Method": "POST",
-                 "Access-Control-Request-Headers": "authorization,content-type"},
+        headers={
+            "Origin": ORIGIN,
+            "Access-Control-Request-Method": "POST",
+            "Access-Control-Request-Headers": "authorization,content-type",
+        },
     )
     assert preflight.status_code == 200
     assert preflight.headers["access-control-allow-origin"] == ORIGIN
     refused = httpx.get(keyed.url + "/api/v1/jobs", headers={"Origin": "http://evil.example"})
     assert "access-control-allow-origin" not in refused.headers
     unauthorized = httpx.get(keyed.url + "/api/v1/jobs", headers={"Origin": ORIGIN})
-    assert unauthorized.status_code == 401 and unauthorized.headers["access-control-allow-origin"] == ORIGIN
+    assert (
+        unauthorized.status_code == 401
+        and unauthorized.headers["access-control-allow-origin"] == ORIGIN
+    )
 
 
 @pytest.mark.parametrize("host", ["0.0.0.0", "::", "192.0.2.10", "gears.example.com"])
@@ -144,7 +186,9 @@ def test_serve_off_loopback_without_keys_exits_2(tmp_path: Path, host: str) -> N
 
 
 def test_serve_refuses_a_malformed_hashed_key(tmp_path: Path) -> None:
-    finished = gearvib("serve", "--port", "1", env=service_env(tmp_path, GEARVIB_API_KEYS="sha256:abc"))
+    finished = gearvib(
+        "serve", "--port", "1", env=service_env(tmp_path, GEARVIB_API_KEYS="sha256:abc")
+    )
     assert finished.returncode == 2
     [line] = finished.stderr.splitlines()
     assert "GEARVIB_API_KEYS entry 1" in line
@@ -161,11 +205,21 @@ def raw_get(url: str, target: str) -> tuple[int, bytes]:
     return int(answer.split(b" ", 2)[1]), answer
 
 
-@pytest.mark.parametrize("target", [
-    "/..%2f..%2f..%2f..%2fetc/passwd", "/../../../../etc/passwd", "/%2e%2e/%2e%2e/pyproject.toml",
-    "/vendor/..%2f..%2f..%2fpyproject.toml", "/vendor/../../pyproject.toml", "/js/..%2f..%2fpyproject.toml",
-    "/css/%2e%2e%2f%2e%2e%2fapp%2fmain.py", "/..\\..\\pyproject.toml", "//etc/passwd", "/%00/etc/passwd",
-])
+@pytest.mark.parametrize(
+    "target",
+    [
+        "/..%2f..%2f..%2f..%2fetc/passwd",
+        "/../../../../etc/passwd",
+        "/%2e%2e/%2e%2e/pyproject.toml",
+        "/vendor/..%2f..%2f..%2fpyproject.toml",
+        "/vendor/../../pyproject.toml",
+        "/js/..%2f..%2fpyproject.toml",
+        "/css/%2e%2e%2f%2e%2e%2fapp%2fmain.py",
+        "/..\\..\\pyproject.toml",
+        "//etc/passwd",
+        "/%00/etc/passwd",
+    ],
+)
 def test_static_files_do_not_escape_the_dashboard(service: Service, target: str) -> None:
     status, answer = raw_get(service.url, target)
     assert status in (400, 404), (target, status)
@@ -179,10 +233,18 @@ def test_no_code_evaluates_user_input() -> None:
     for folder in ("gearvib", "app", "worker"):
         for path in (REPO / folder).rglob("*.py"):
             for node in ast.walk(ast.parse(path.read_text())):
-                if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id in banned_calls:
+                if (
+                    isinstance(node, ast.Call)
+                    and isinstance(node.func, ast.Name)
+                    and node.func.id in banned_calls
+                ):
                     found.append(f"{path}:{node.lineno} {node.func.id}()")
                 names = [a.name for a in node.names] if isinstance(node, ast.Import) else []
                 if isinstance(node, ast.ImportFrom) and node.module:
                     names = [node.module]
-                found += [f"{path}:{node.lineno} import {n}" for n in names if n.split(".")[0] in banned_modules]
+                found += [
+                    f"{path}:{node.lineno} import {n}"
+                    for n in names
+                    if n.split(".")[0] in banned_modules
+                ]
     assert not found, found

@@ -29,7 +29,9 @@ def test_submit_poll_result_and_dedup(client: httpx.Client) -> None:
 def test_job_from_stored_design(client: httpx.Client) -> None:
     design = load_example("geometry--table2.1-unmodified-spur")["design"]
     design_id = client.post("/api/v1/designs", json=design).json()["id"]
-    job = client.post("/api/v1/jobs", json={"analysis": "geometry", "design_id": design_id, "force": True}).json()
+    job = client.post(
+        "/api/v1/jobs", json={"analysis": "geometry", "design_id": design_id, "force": True}
+    ).json()
     assert wait_for_job(client, job["id"])["status"] == "succeeded"
     assert client.get(f"/api/v1/jobs/{job['id']}/result").json()["contact_ratio_overlap"] == 0
     missing = client.post("/api/v1/jobs", json={"analysis": "geometry", "design_id": "nope"})
@@ -42,10 +44,15 @@ def test_bad_jobs_are_422_with_the_field(client: httpx.Client) -> None:
     cases = [
         (b"{not json", ["body", 1]),
         (b'{"analysis": "warp-drive", "design": {}}', ["body"]),
-        (b'{"analysis": "geometry", "design": {"kind": "gear-pair", "torque_Nm": NaN}}', ["body", "design", "torque_Nm"]),
+        (
+            b'{"analysis": "geometry", "design": {"kind": "gear-pair", "torque_Nm": NaN}}',
+            ["body", "design", "torque_Nm"],
+        ),
     ]
     for body, loc_prefix in cases:
-        response = client.post("/api/v1/jobs", content=body, headers={"content-type": "application/json"})
+        response = client.post(
+            "/api/v1/jobs", content=body, headers={"content-type": "application/json"}
+        )
         assert response.status_code == 422, body
         entries = response.json()["detail"]
         assert all({"loc", "msg", "type"} <= set(e) for e in entries)
@@ -57,7 +64,10 @@ def test_bad_jobs_are_422_with_the_field(client: httpx.Client) -> None:
     spec["design"]["pinion"]["teeth"] = 27
     spec["design"]["gear"]["tip_diameter_mm"] = 130.0
     rule = client.post("/api/v1/jobs", json=spec).json()["detail"][0]
-    assert rule["loc"] == ["body", "design", "gear", "tip_diameter_mm"] and "interference" in rule["msg"]
+    assert (
+        rule["loc"] == ["body", "design", "gear", "tip_diameter_mm"]
+        and "interference" in rule["msg"]
+    )
     assert client.get("/api/v1/jobs").json() == before, "a bad request stores nothing"
 
 
@@ -68,6 +78,8 @@ def test_unknown_job_is_404_and_unfinished_result_409(client: httpx.Client) -> N
 
 
 def test_oversized_body_is_413(client: httpx.Client) -> None:
-    response = client.post("/api/v1/jobs", content=b"x" * 6_000_000, headers={"content-type": "application/json"})
+    response = client.post(
+        "/api/v1/jobs", content=b"x" * 6_000_000, headers={"content-type": "application/json"}
+    )
     assert response.status_code == 413
     assert response.json()["detail"][0]["type"] == "too_large"

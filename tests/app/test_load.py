@@ -18,7 +18,9 @@ JOB_COUNT = 500
 
 def test_500_jobs_from_8_clients_all_succeed_once(tmp_path: Path) -> None:
     specs = distinct_specs(JOB_COUNT)
-    service = Service(service_env(tmp_path, GEARVIB_LOCAL_WORKERS="2"), tmp_path / "serve.log").start()
+    service = Service(
+        service_env(tmp_path, GEARVIB_LOCAL_WORKERS="2"), tmp_path / "serve.log"
+    ).start()
     try:
         report = run_load(service.url, specs, clients=8)
         print("\n" + "\n".join(report.lines()))
@@ -32,11 +34,17 @@ def test_500_jobs_from_8_clients_all_succeed_once(tmp_path: Path) -> None:
             assert {job["id"] for job in listed} == set(report.job_ids)
             assert {job["status"] for job in listed} == {"succeeded"}
             again = [http.post("/api/v1/jobs", json=spec) for spec in specs[::50]]
-        assert [r.status_code for r in again] == [200] * len(again), "resubmission returns the stored job"
+        assert [r.status_code for r in again] == [200] * len(again), (
+            "resubmission returns the stored job"
+        )
         store = JobStore(f"sqlite:///{tmp_path / 'gearvib.sqlite3'}")
         assert len(store.list_jobs(limit=10 * JOB_COUNT)) == JOB_COUNT, "no job created twice"
-        by_torque = {job.spec["design"]["torque_Nm"]: job.id for job in store.list_jobs(limit=10 * JOB_COUNT)}
-        assert [r.json()["id"] for r in again] == [by_torque[s["design"]["torque_Nm"]] for s in specs[::50]]
+        by_torque = {
+            job.spec["design"]["torque_Nm"]: job.id for job in store.list_jobs(limit=10 * JOB_COUNT)
+        }
+        assert [r.json()["id"] for r in again] == [
+            by_torque[s["design"]["torque_Nm"]] for s in specs[::50]
+        ]
         for spec in specs[::25]:
             expected = json.loads(json.dumps(finite_json(run_job_inline(spec)), allow_nan=False))
             assert report.results[by_torque[spec["design"]["torque_Nm"]]] == expected

@@ -22,7 +22,13 @@ def test_analyses_and_examples_are_listed(client: httpx.Client) -> None:
 def test_openapi_publishes_design_options_and_result_schemas(client: httpx.Client) -> None:
     document = client.get("/openapi.json").json()
     schemas = document["components"]["schemas"]
-    assert {"GearPairDesign", "PlanetaryDesign", "GeometryOptions", "PairGeometryResult", "JobStatus"} <= set(schemas)
+    assert {
+        "GearPairDesign",
+        "PlanetaryDesign",
+        "GeometryOptions",
+        "PairGeometryResult",
+        "JobStatus",
+    } <= set(schemas)
     assert "face_width_mm" in schemas["GearBody"]["properties"]
     assert client.get("/docs").status_code == 200
 

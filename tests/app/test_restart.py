@@ -26,8 +26,12 @@ def test_jobs_survive_a_restart_and_queued_jobs_resume(tmp_path: Path) -> None:
     first = Service(env, tmp_path / "serve.log").start()
     try:
         with httpx.Client(base_url=first.url, timeout=30) as client:
-            design_id = client.post("/api/v1/designs", json=load_example("geometry--table5.1-p4")["design"]).json()["id"]
-            job = client.post("/api/v1/jobs", json=load_example("geometry--table2.1-modified-helical")).json()
+            design_id = client.post(
+                "/api/v1/designs", json=load_example("geometry--table5.1-p4")["design"]
+            ).json()["id"]
+            job = client.post(
+                "/api/v1/jobs", json=load_example("geometry--table2.1-modified-helical")
+            ).json()
             assert wait_for_job(client, job["id"])["status"] == "succeeded"
     finally:
         first.stop()
@@ -38,19 +42,30 @@ def test_jobs_survive_a_restart_and_queued_jobs_resume(tmp_path: Path) -> None:
     try:
         with httpx.Client(base_url=second.url, timeout=30) as client:
             assert client.get(f"/api/v1/jobs/{job['id']}").json()["status"] == "succeeded"
-            assert client.get(f"/api/v1/jobs/{job['id']}/result").json()["contact_ratio_transverse"] > 1.4
+            assert (
+                client.get(f"/api/v1/jobs/{job['id']}/result").json()["contact_ratio_transverse"]
+                > 1.4
+            )
             assert client.get(f"/api/v1/designs/{design_id}").status_code == 200
-            assert wait_for_job(client, orphan.id)["status"] == "succeeded", "a job left queued resumes"
+            assert wait_for_job(client, orphan.id)["status"] == "succeeded", (
+                "a job left queued resumes"
+            )
     finally:
         second.stop()
 
 
 def test_embedded_service_restarted_mid_job_resumes_the_job(tmp_path: Path) -> None:
-    with embedded_service(tmp_path, 1) as (service, store), httpx.Client(base_url=service.url, timeout=30) as client:
+    with (
+        embedded_service(tmp_path, 1) as (service, store),
+        httpx.Client(base_url=service.url, timeout=30) as client,
+    ):
         job = client.post("/api/v1/jobs", json=slow_sweep(6)).json()
         wait_for(lambda: running_sweep_chunks(store, job["id"]), 60, service.log)
     assert store.get_job(job["id"]).status == "running", "stopped mid-job"
-    with embedded_service(tmp_path, 1) as (service, _), httpx.Client(base_url=service.url, timeout=30) as client:
+    with (
+        embedded_service(tmp_path, 1) as (service, _),
+        httpx.Client(base_url=service.url, timeout=30) as client,
+    ):
         final = wait_for_job(client, job["id"])
         assert final["status"] == "succeeded", final
         assert max(attempts(store, job["id"])) == 2, "the interrupted chunk ran again"
@@ -81,5 +96,7 @@ def test_distributed_service_restarted_while_workers_run(cluster: Cluster) -> No
         assert client.get(f"/api/v1/jobs/{job['id']}").json()["status"] == "succeeded"
         assert len(client.get(f"/api/v1/jobs/{job['id']}/result").json()["numerical"]) > 0
         assert client.get(f"/api/v1/jobs/{done}/result").text == before
-        again = client.post("/api/v1/jobs", json=load_example("geometry--table2.1-unmodified-spur")).json()
+        again = client.post(
+            "/api/v1/jobs", json=load_example("geometry--table2.1-unmodified-spur")
+        ).json()
         assert wait_for_job(client, again["id"])["status"] == "succeeded"

@@ -39,8 +39,14 @@ CHECKS = [
     checks.allow_header_conformance,
 ]
 SETTINGS = settings(
-    deadline=None, derandomize=True, database=None,
-    suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much, HealthCheck.data_too_large],
+    deadline=None,
+    derandomize=True,
+    database=None,
+    suppress_health_check=[
+        HealthCheck.too_slow,
+        HealthCheck.filter_too_much,
+        HealthCheck.data_too_large,
+    ],
 )
 
 CASES: Counter[str] = Counter()
@@ -61,7 +67,9 @@ def error_shape(ctx: Any, response: Any, case: Any) -> bool | None:
     assert isinstance(body["detail"], list) and body["detail"], body
     for entry in body["detail"]:
         assert isinstance(entry, dict) and set(entry) == {"loc", "msg", "type"}, entry
-        assert isinstance(entry["loc"], list) and all(isinstance(p, str | int) for p in entry["loc"]), entry
+        assert isinstance(entry["loc"], list) and all(
+            isinstance(p, str | int) for p in entry["loc"]
+        ), entry
         assert isinstance(entry["msg"], str) and isinstance(entry["type"], str), entry
     return True
 
@@ -69,7 +77,10 @@ def error_shape(ctx: Any, response: Any, case: Any) -> bool | None:
 def live_service(tmp_path_factory: pytest.TempPathFactory, name: str, **extra: str) -> Service:
     data = tmp_path_factory.mktemp(name)
     env = service_env(
-        data, GEARVIB_LOCAL_WORKERS="1", GEARVIB_TASK_SOFT_TIME_LIMIT_S="3", GEARVIB_TASK_HARD_TIME_LIMIT_S="5",
+        data,
+        GEARVIB_LOCAL_WORKERS="1",
+        GEARVIB_TASK_SOFT_TIME_LIMIT_S="3",
+        GEARVIB_TASK_HARD_TIME_LIMIT_S="5",
         **extra,
     )
     return Service(env, data / "serve.log").start()
@@ -80,8 +91,10 @@ def open_service(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Service]:
     running = live_service(tmp_path_factory, "schemathesis")
     yield running
     running.stop()
-    print(f"\nschemathesis cases: {dict(CASES)}; responses checked: {sum(RESPONSES.values())} over "
-          f"{len(RESPONSES)} method-path pairs: {dict(sorted(RESPONSES.items()))}; statuses: {dict(sorted(STATUSES.items()))}")
+    print(
+        f"\nschemathesis cases: {dict(CASES)}; responses checked: {sum(RESPONSES.values())} over "
+        f"{len(RESPONSES)} method-path pairs: {dict(sorted(RESPONSES.items()))}; statuses: {dict(sorted(STATUSES.items()))}"
+    )
 
 
 @pytest.fixture(scope="module")
@@ -108,17 +121,26 @@ def loaded(source: dict[str, Any], coverage: bool = True) -> Any:
 
 
 open_api = loaded(OPEN_DOCUMENT).exclude(**JOB_SUBMISSION)
-job_api = loaded(OPEN_DOCUMENT, coverage=False).include(**JOB_SUBMISSION)  # coverage: ~18 000 cases, 150 s
-keyed_api = loaded(KEYED_DOCUMENT, coverage=False)  # the open run covers the bodies; this one the keys
+job_api = loaded(OPEN_DOCUMENT, coverage=False).include(
+    **JOB_SUBMISSION
+)  # coverage: ~18 000 cases, 150 s
+keyed_api = loaded(
+    KEYED_DOCUMENT, coverage=False
+)  # the open run covers the bodies; this one the keys
 
 
 def test_stored_timestamps_carry_an_offset(open_service: Service) -> None:
-    design = httpx.post(f"{open_service.url}/api/v1/designs", json={"kind": "hertz-contact", "excitation_amplitude": 0.1, "mu": 0.05})
+    design = httpx.post(
+        f"{open_service.url}/api/v1/designs",
+        json={"kind": "hertz-contact", "excitation_amplitude": 0.1, "mu": 0.05},
+    )
     served = httpx.get(f"{open_service.url}/api/v1/designs/{design.json()['id']}").json()
     assert served["created_at"].endswith(("Z", "+00:00")), served["created_at"]
 
 
-def test_the_cases_come_from_the_served_documents(open_service: Service, keyed_service: Service) -> None:
+def test_the_cases_come_from_the_served_documents(
+    open_service: Service, keyed_service: Service
+) -> None:
     assert httpx.get(f"{open_service.url}/openapi.json").json() == OPEN_DOCUMENT
     assert httpx.get(f"{keyed_service.url}/openapi.json").json() == KEYED_DOCUMENT
 
@@ -132,14 +154,18 @@ def test_a_job_listing_limit_beyond_64_bits_is_refused(open_service: Service) ->
 @settings(SETTINGS, max_examples=EXAMPLES_PER_OPERATION)
 def test_every_operation(case: Any, open_service: Service) -> None:
     CASES["open"] += 1
-    case.call_and_validate(base_url=open_service.url, checks=CHECKS, additional_checks=[error_shape], timeout=30)
+    case.call_and_validate(
+        base_url=open_service.url, checks=CHECKS, additional_checks=[error_shape], timeout=30
+    )
 
 
 @job_api.parametrize()
 @settings(SETTINGS, max_examples=JOB_EXAMPLES)
 def test_job_submission(case: Any, open_service: Service) -> None:
     CASES["open"] += 1
-    case.call_and_validate(base_url=open_service.url, checks=CHECKS, additional_checks=[error_shape], timeout=30)
+    case.call_and_validate(
+        base_url=open_service.url, checks=CHECKS, additional_checks=[error_shape], timeout=30
+    )
 
 
 @keyed_api.parametrize()
@@ -147,6 +173,9 @@ def test_job_submission(case: Any, open_service: Service) -> None:
 def test_every_operation_with_keys(case: Any, keyed_service: Service) -> None:
     CASES["keyed"] += 1
     case.call_and_validate(
-        base_url=keyed_service.url, headers={"Authorization": f"Bearer {API_KEY}"},
-        checks=[*CHECKS, checks.ignored_auth], additional_checks=[error_shape], timeout=30,
+        base_url=keyed_service.url,
+        headers={"Authorization": f"Bearer {API_KEY}"},
+        checks=[*CHECKS, checks.ignored_auth],
+        additional_checks=[error_shape],
+        timeout=30,
     )

@@ -10,7 +10,9 @@ def open_example(page: Any, name: str) -> None:
     page.wait_for_selector("#design-form fieldset.group")
 
 
-def run_through_ui(page: Any, example: str, options: dict[str, str] | None = None, force: bool = False) -> str:
+def run_through_ui(
+    page: Any, example: str, options: dict[str, str] | None = None, force: bool = False
+) -> str:
     """Open ``example``, set option fields by path, press Run; returns the id of the job."""
     open_example(page, example)
     page.click("nav.tabs button[data-tab=jobs]")
@@ -18,7 +20,9 @@ def run_through_ui(page: Any, example: str, options: dict[str, str] | None = Non
         page.fill(f"#options-form .field[data-path='{path}'] input", value)
     if force:
         page.check("#launch-force")
-    with page.expect_response(lambda r: r.url.endswith("/api/v1/jobs") and r.request.method == "POST") as posted:
+    with page.expect_response(
+        lambda r: r.url.endswith("/api/v1/jobs") and r.request.method == "POST"
+    ) as posted:
         page.click("#launch-run")
     response = posted.value
     assert response.status in (200, 202), response.text()
@@ -26,12 +30,18 @@ def run_through_ui(page: Any, example: str, options: dict[str, str] | None = Non
 
 
 def wait_for_view(page: Any, job_id: str, timeout_ms: int = 120_000) -> None:
-    page.wait_for_selector(f"#jobs-table tr[data-job-id='{job_id}'][data-status=succeeded]", state="attached", timeout=timeout_ms)
+    page.wait_for_selector(
+        f"#jobs-table tr[data-job-id='{job_id}'][data-status=succeeded]",
+        state="attached",
+        timeout=timeout_ms,
+    )
     page.wait_for_selector("#result-view[data-state=rendered]", timeout=timeout_ms)
     assert page.evaluate("location.hash") == f"#job={job_id}"
 
 
-def run_view_with_plots(page: Any, example: str, options: dict[str, str], timeout_ms: int) -> tuple[str, list[dict[str, Any]]]:
+def run_view_with_plots(
+    page: Any, example: str, options: dict[str, str], timeout_ms: int
+) -> tuple[str, list[dict[str, Any]]]:
     """Run ``example`` through the UI and wait for its view; the job id and every drawn plot.
 
     Every plot must have traces with data and axis titles (the scene's for 3-D plots).
@@ -39,11 +49,20 @@ def run_view_with_plots(page: Any, example: str, options: dict[str, str], timeou
     job_id = run_through_ui(page, example, options)
     wait_for_view(page, job_id, timeout_ms=timeout_ms)
     plots = []
-    for plot_id in page.eval_on_selector_all("#result-view .plot", "ps => ps.map(p => p.dataset.plotId)"):
+    for plot_id in page.eval_on_selector_all(
+        "#result-view .plot", "ps => ps.map(p => p.dataset.plotId)"
+    ):
         drawn = plot(page, plot_id)
         assert drawn["traces"], plot_id
-        assert all((t["x"] and len(t["x"])) or (t["z"] and len(t["z"])) or (t["y"] and len(t["y"])) for t in drawn["traces"]), plot_id
-        titles = [drawn["scene"]["x"], drawn["scene"]["z"]] if drawn["scene"] else [drawn["xtitle"], drawn["ytitle"]]
+        assert all(
+            (t["x"] and len(t["x"])) or (t["z"] and len(t["z"])) or (t["y"] and len(t["y"]))
+            for t in drawn["traces"]
+        ), plot_id
+        titles = (
+            [drawn["scene"]["x"], drawn["scene"]["z"]]
+            if drawn["scene"]
+            else [drawn["xtitle"], drawn["ytitle"]]
+        )
         assert all(titles), (plot_id, titles)
         plots.append(drawn)
     return job_id, plots
@@ -69,7 +88,10 @@ def plot(page: Any, plot_id: str, root: str = "#result-view") -> dict[str, Any]:
 
 
 def missing_panels(page: Any, root: str = "#result-view") -> list[str]:
-    return page.eval_on_selector_all(f"{root} .panel .view-missing", "ms => ms.map(m => m.closest('.panel').dataset.panel + ': ' + m.textContent)")
+    return page.eval_on_selector_all(
+        f"{root} .panel .view-missing",
+        "ms => ms.map(m => m.closest('.panel').dataset.panel + ': ' + m.textContent)",
+    )
 
 
 def canvas_not_blank(page: Any, plot_id: str) -> int:
@@ -78,7 +100,9 @@ def canvas_not_blank(page: Any, plot_id: str) -> int:
     The pixels are read from what the browser composited (a screenshot of the canvas element),
     decoded by the page's own image decoder.
     """
-    canvas = page.locator(f"#result-view .plot[data-plot-id='{plot_id}'] .gl-container canvas").first
+    canvas = page.locator(
+        f"#result-view .plot[data-plot-id='{plot_id}'] .gl-container canvas"
+    ).first
     png = base64.b64encode(canvas.screenshot()).decode()
     return page.evaluate(
         """async (png) => {

@@ -11,9 +11,15 @@ from support import REPO, Service
 
 CHROMIUM = "/usr/bin/chromium"
 CHROMIUM_ARGS = [
-    "--no-sandbox", "--headless=new", "--disable-gpu", "--enable-unsafe-swiftshader",
-    "--use-angle=swiftshader", "--disable-background-networking", "--disable-component-update",
-    "--disable-sync", "--no-first-run",
+    "--no-sandbox",
+    "--headless=new",
+    "--disable-gpu",
+    "--enable-unsafe-swiftshader",
+    "--use-angle=swiftshader",
+    "--disable-background-networking",
+    "--disable-component-update",
+    "--disable-sync",
+    "--no-first-run",
 ]
 SCREENSHOTS = REPO / "test-output" / "screenshots"
 
@@ -28,7 +34,11 @@ class Dashboard:
     allowed: list[str] = field(default_factory=list)
 
     def unexpected_errors(self) -> list[str]:
-        return [error for error in self.errors if not any(fragment in error for fragment in self.allowed)]
+        return [
+            error
+            for error in self.errors
+            if not any(fragment in error for fragment in self.allowed)
+        ]
 
     def screenshot(self, name: str) -> Path:
         SCREENSHOTS.mkdir(parents=True, exist_ok=True)
@@ -42,7 +52,9 @@ def browser() -> Iterator[object]:
     from playwright.sync_api import sync_playwright
 
     with sync_playwright() as playwright:
-        chromium = playwright.chromium.launch(executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True)
+        chromium = playwright.chromium.launch(
+            executable_path=CHROMIUM, args=CHROMIUM_ARGS, headless=True
+        )
         yield chromium
         chromium.close()
 
@@ -54,7 +66,10 @@ def dashboard_at(browser: object, url: str) -> Iterator[Dashboard]:
     page = context.new_page()
     page.set_default_timeout(15_000)
     board = Dashboard(page=page, url=url)
-    page.on("console", lambda message: message.type == "error" and board.errors.append(f"console: {message.text}"))
+    page.on(
+        "console",
+        lambda message: message.type == "error" and board.errors.append(f"console: {message.text}"),
+    )
     page.on("pageerror", lambda error: board.errors.append(f"pageerror: {error}"))
     page.goto(url + "/")
     page.wait_for_selector("body[data-ready=true]")

@@ -23,7 +23,9 @@ def keyed(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Service]:
     running.stop()
 
 
-def open_page(browser: object, url: str, answer: str | None) -> tuple[object, object, list[str], list[str]]:
+def open_page(
+    browser: object, url: str, answer: str | None
+) -> tuple[object, object, list[str], list[str]]:
     """A page on the dashboard that answers every prompt with ``answer`` (None: cancel)."""
     context = browser.new_context(viewport={"width": 1280, "height": 800})
     page = context.new_page()
@@ -36,7 +38,10 @@ def open_page(browser: object, url: str, answer: str | None) -> tuple[object, ob
         dialog.accept(answer) if answer is not None else dialog.dismiss()
 
     page.on("dialog", on_dialog)
-    page.on("console", lambda m: m.type == "error" and UNAUTHORIZED_LOAD not in m.text and errors.append(m.text))
+    page.on(
+        "console",
+        lambda m: m.type == "error" and UNAUTHORIZED_LOAD not in m.text and errors.append(m.text),
+    )
     page.on("pageerror", lambda error: errors.append(str(error)))
     page.goto(url + "/")
     page.wait_for_selector("body[data-ready=true]")

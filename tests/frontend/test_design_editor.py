@@ -20,9 +20,16 @@ def json_view(page) -> dict:
 def test_form_groups_and_json_view_stay_in_sync(dashboard) -> None:
     page = dashboard.page
     open_example(page, "geometry--table2.1-modified-helical")
-    groups = page.eval_on_selector_all("#design-form fieldset.group", "gs => gs.map(g => g.dataset.group)")
+    groups = page.eval_on_selector_all(
+        "#design-form fieldset.group", "gs => gs.map(g => g.dataset.group)"
+    )
     assert groups == ["gears", "modifications", "bearings", "loads", "stiffness"]
-    assert page.locator("fieldset.group[data-group=modifications] [data-path='gear.modifications.0']").count() == 1
+    assert (
+        page.locator(
+            "fieldset.group[data-group=modifications] [data-path='gear.modifications.0']"
+        ).count()
+        == 1
+    )
     assert json_view(page)["gear"]["modifications"][0]["type"] == "tip-relief"
 
     page.fill(".field[data-path='pinion.teeth'] input", "29")
@@ -33,8 +40,13 @@ def test_form_groups_and_json_view_stay_in_sync(dashboard) -> None:
     page.fill("#design-json", json.dumps(doc, indent=2))
     assert page.input_value(".field[data-path='torque_Nm'] input") == "321.5"
 
-    page.select_option("fieldset.group[data-group=modifications] select[aria-label='new pinion modifications type']", "helix-slope")
-    page.click("fieldset.group[data-group=modifications] [data-path='pinion.modifications'] > .controls button")
+    page.select_option(
+        "fieldset.group[data-group=modifications] select[aria-label='new pinion modifications type']",
+        "helix-slope",
+    )
+    page.click(
+        "fieldset.group[data-group=modifications] [data-path='pinion.modifications'] > .controls button"
+    )
     assert json_view(page)["pinion"]["modifications"] == [{"type": "helix-slope"}]
     page.fill(".field[data-path='pinion.modifications.0.amount_um'] input", "4")
     assert json_view(page)["pinion"]["modifications"] == [{"type": "helix-slope", "amount_um": 4}]
@@ -54,10 +66,14 @@ def test_invalid_edits_are_shown_at_the_field_before_and_after_saving(dashboard)
     page.click("#design-save")
     page.wait_for_selector("#design-errors:not([hidden])")
     assert "greater than or equal to 6" in teeth.locator(".field-error").inner_text()
-    assert "greater than 0" in page.locator(".field[data-path='torque_Nm'] .field-error").inner_text()
+    assert (
+        "greater than 0" in page.locator(".field[data-path='torque_Nm'] .field-error").inner_text()
+    )
     assert "pinion.teeth" in page.inner_text("#design-errors")
     assert httpx.get(f"{dashboard.url}/api/v1/designs").json() == [] or all(
-        d["design"]["pinion"]["teeth"] != 2 for d in httpx.get(f"{dashboard.url}/api/v1/designs").json() if d["kind"] == "gear-pair"
+        d["design"]["pinion"]["teeth"] != 2
+        for d in httpx.get(f"{dashboard.url}/api/v1/designs").json()
+        if d["kind"] == "gear-pair"
     )
     dashboard.screenshot("design-editor-errors")
 
@@ -76,7 +92,9 @@ def test_save_duplicate_delete(dashboard) -> None:
 
     page.fill(".field[data-path='gear.teeth'] input", "37")
     page.click("#design-save")
-    page.wait_for_function(f"() => document.querySelector('#design-origin').textContent.includes('{saved_id[:8]}')")
+    page.wait_for_function(
+        f"() => document.querySelector('#design-origin').textContent.includes('{saved_id[:8]}')"
+    )
     page.wait_for_timeout(300)
     assert httpx.get(f"{api}/{saved_id}").json()["design"]["gear"]["teeth"] == 37
 
@@ -86,10 +104,14 @@ def test_save_duplicate_delete(dashboard) -> None:
     assert copy["design"]["gear"]["teeth"] == 37
 
     page.click("#design-delete")
-    page.wait_for_selector("#designs-list button:text-is('editor test pair (copy)')", state="detached")
+    page.wait_for_selector(
+        "#designs-list button:text-is('editor test pair (copy)')", state="detached"
+    )
     assert httpx.get(f"{api}/{copy['id']}").status_code == 404
     assert httpx.get(f"{api}/{saved_id}").status_code == 200
 
     page.click(f"#designs-list button[data-design-id='{saved_id}']")
-    page.wait_for_function("() => document.querySelector('#design-name').value === 'editor test pair'")
+    page.wait_for_function(
+        "() => document.querySelector('#design-name').value === 'editor test pair'"
+    )
     assert json_view(page)["gear"]["teeth"] == 37

@@ -20,7 +20,12 @@ def test_run_open_download_and_reopen_after_reload(dashboard) -> None:
         page.click("#download-json")
     assert json.loads(Path(download.value.path()).read_text()) == result
 
-    page.select_option("#csv-table", label=page.eval_on_selector("#csv-table", "s => [...s.options].find(o => o.text.startsWith('scalars')).text"))
+    page.select_option(
+        "#csv-table",
+        label=page.eval_on_selector(
+            "#csv-table", "s => [...s.options].find(o => o.text.startsWith('scalars')).text"
+        ),
+    )
     with page.expect_download() as download:
         page.click("#download-csv")
     rows = list(csv.reader(io.StringIO(Path(download.value.path()).read_text())))
@@ -33,21 +38,29 @@ def test_run_open_download_and_reopen_after_reload(dashboard) -> None:
     page.wait_for_selector("#result-view[data-state=rendered]")
     traces = plot(page, "contact-ratios")["traces"]
     assert traces[0]["y"][0] == result["contact_ratio_transverse"]
-    assert page.locator(f"#jobs-table tr[data-job-id='{job_id}'][data-status=succeeded]").count() == 1
+    assert (
+        page.locator(f"#jobs-table tr[data-job-id='{job_id}'][data-status=succeeded]").count() == 1
+    )
 
 
 def test_live_progress_and_cancel(dashboard) -> None:
     page = dashboard.page
     slow = {
-        "numerical_Omega_step": "0.0002", "numerical_bands": "1", "steps_per_period": "2048",
-        "max_periods": "100000", "settle_tolerance": "1e-9",
+        "numerical_Omega_step": "0.0002",
+        "numerical_bands": "1",
+        "steps_per_period": "2048",
+        "max_periods": "100000",
+        "settle_tolerance": "1e-9",
     }
     job_id = run_through_ui(page, "multiple-scales--fig4.4", slow, force=True)
     row = page.locator(f"#jobs-table tr[data-job-id='{job_id}']")
     row.wait_for()
-    page.wait_for_selector(f"#jobs-table tr[data-job-id='{job_id}'][data-status=running]", timeout=60_000)
+    page.wait_for_selector(
+        f"#jobs-table tr[data-job-id='{job_id}'][data-status=running]", timeout=60_000
+    )
     page.wait_for_function(
-        f"() => document.querySelector(\"#jobs-table tr[data-job-id='{job_id}'] progress\").value > 0", timeout=60_000
+        f"() => document.querySelector(\"#jobs-table tr[data-job-id='{job_id}'] progress\").value > 0",
+        timeout=60_000,
     )
     assert row.locator(".elapsed").inner_text().endswith("s")
     assert row.locator(".remaining").inner_text() != ""
@@ -55,7 +68,9 @@ def test_live_progress_and_cancel(dashboard) -> None:
     spec = httpx.get(f"{dashboard.url}/api/v1/jobs/{job_id}/spec").json()
     assert spec["options"]["numerical_Omega_step"] == 0.0002
     row.locator("button.cancel-job").click()
-    page.wait_for_selector(f"#jobs-table tr[data-job-id='{job_id}'][data-status=cancelled]", timeout=30_000)
+    page.wait_for_selector(
+        f"#jobs-table tr[data-job-id='{job_id}'][data-status=cancelled]", timeout=30_000
+    )
     assert httpx.get(f"{dashboard.url}/api/v1/jobs/{job_id}").json()["status"] == "cancelled"
     assert row.locator("button.open-job").is_hidden()
 
@@ -71,7 +86,9 @@ def test_rejected_job_is_shown_at_the_design_field(dashboard) -> None:
     page.wait_for_selector("#launch-errors:not([hidden])")
     assert "interference" in page.inner_text("#launch-errors")
     page.click("nav.tabs button[data-tab=design]")
-    assert "interference" in page.inner_text(".field[data-path='pinion.tip_diameter_mm'] .field-error")
+    assert "interference" in page.inner_text(
+        ".field[data-path='pinion.tip_diameter_mm'] .field-error"
+    )
 
 
 def test_compare_overlays_two_jobs(dashboard) -> None:

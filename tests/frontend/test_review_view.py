@@ -28,7 +28,8 @@ def open_review(dashboard: Any, example: str) -> dict[str, Any]:
 
 def table_rows(page: Any, table: str) -> list[list[str]]:
     return page.eval_on_selector_all(
-        f"#result-view table[data-table={table}] tbody tr", "rows => rows.map(r => Array.from(r.cells).map(c => c.textContent))"
+        f"#result-view table[data-table={table}] tbody tr",
+        "rows => rows.map(r => Array.from(r.cells).map(c => c.textContent))",
     )
 
 
@@ -41,13 +42,19 @@ def test_review_view_with_comparison(dashboard: Any) -> None:
     assert "FAIL" in page.text_content("#result-view .panel[data-panel=checks] h4")
     bars = plot(page, "measured-vs-limit")
     measured = next(t for t in bars["traces"] if t["name"] == "measured")
-    assert measured["y"] == pytest.approx([e["measured"] / e["limit"] for e in result["checks"]], rel=1e-12)
+    assert measured["y"] == pytest.approx(
+        [e["measured"] / e["limit"] for e in result["checks"]], rel=1e-12
+    )
     comparison = plot(page, "comparison")
     baseline = next(t for t in comparison["traces"] if t["name"] == "baseline")
-    assert baseline["y"] == pytest.approx([e["measured"] / e["limit"] for e in result["baseline"]["checks"]], rel=1e-12)
+    assert baseline["y"] == pytest.approx(
+        [e["measured"] / e["limit"] for e in result["baseline"]["checks"]], rel=1e-12
+    )
     changes = table_rows(page, "changes")
     assert len(changes) == len(result["comparison"]["changes"]) > 0
-    assert sum(r[2] == "REGRESSION" for r in changes) == len(result["comparison"]["regressions"]) > 0
+    assert (
+        sum(r[2] == "REGRESSION" for r in changes) == len(result["comparison"]["regressions"]) > 0
+    )
     dashboard.screenshot("review-compare")
 
 

@@ -19,7 +19,10 @@ def result_of(url: str, job_id: str) -> dict:
 
 def check_geometry(page, result) -> None:
     ratios = plot(page, "contact-ratios")
-    assert ratios["traces"][0]["y"][:2] == [result["contact_ratio_transverse"], result["contact_ratio_overlap"]]
+    assert ratios["traces"][0]["y"][:2] == [
+        result["contact_ratio_transverse"],
+        result["contact_ratio_overlap"],
+    ]
     path = plot(page, "path-of-contact")
     assert len(path["traces"]) >= 6
     names = [t["name"] for t in path["traces"]]
@@ -40,7 +43,9 @@ def check_mesh(page, result) -> None:
     assert moments["traces"][0]["y"] == result["mesh_cycle"]["pinion_twist_moment_Nm"]
     pattern = result["contact_pattern"]
     mean = plot(page, "pattern-mean")
-    assert mean["traces"][0]["type"] == "heatmap" and len(mean["traces"][0]["z"]) == len(pattern["face_position_mm"])
+    assert mean["traces"][0]["type"] == "heatmap" and len(mean["traces"][0]["z"]) == len(
+        pattern["face_position_mm"]
+    )
     frames = pattern["frames"]
     assert len(frames) == 16
     for index in (0, 5, 11):
@@ -50,7 +55,9 @@ def check_mesh(page, result) -> None:
                 "(slider, index) => { slider.value = String(index); slider.dispatchEvent(new Event('input')); }",
                 index,
             )
-        page.wait_for_selector(f"#result-view .plot[data-plot-id=pattern-instantaneous][data-frame='{index}']")
+        page.wait_for_selector(
+            f"#result-view .plot[data-plot-id=pattern-instantaneous][data-frame='{index}']"
+        )
         drawn = plot(page, "pattern-instantaneous")
         frame = frames[index]
         segments = next(t for t in drawn["traces"] if t["name"] == "segment line load")
@@ -62,9 +69,13 @@ def check_mesh(page, result) -> None:
         )
         assert colours == frame["load_N_per_mm"]
         lines = [t for t in drawn["traces"] if t["name"] == "contact lines"]
-        assert [t["x"] for t in lines] == [line["roll_angle_pinion_deg"] for line in frame["contact_lines"]]
+        assert [t["x"] for t in lines] == [
+            line["roll_angle_pinion_deg"] for line in frame["contact_lines"]
+        ]
     assert frames[5]["roll_angle_pinion_deg"] != frames[11]["roll_angle_pinion_deg"]
-    assert "position 12 of 16" in page.inner_text("#result-view .panel[data-panel=pattern-instantaneous] .position-label")
+    assert "position 12 of 16" in page.inner_text(
+        "#result-view .panel[data-panel=pattern-instantaneous] .position-label"
+    )
     tables = page.eval_on_selector("#csv-table", "s => [...s.options].map(o => o.text)")
     rows = sum(len(frame["load_N_per_mm"]) for frame in frames)
     assert f"contact_pattern.frames (one row per entry) ({rows} rows)" in tables
@@ -98,7 +109,10 @@ def check_pair_modes(page, result) -> None:
     assert first[2] == second[2]
     # At rest (amplitude 0) the bodies sit in the frame of Fig. 2.1: the line of action at E2 = r_p
     # from the pinion centre, the gear centre at (B, r_p + r_g), B = (r_p + r_g) tan Φ.
-    page.eval_on_selector("#result-view input.amplitude", "a => { a.value = '0'; a.dispatchEvent(new Event('input')); }")
+    page.eval_on_selector(
+        "#result-view input.amplitude",
+        "a => { a.value = '0'; a.dispatchEvent(new Event('input')); }",
+    )
     page.click("#result-view .play-pause")
     page.wait_for_timeout(200)
     rest = _shape_traces(page)
@@ -111,7 +125,9 @@ def check_pair_modes(page, result) -> None:
     assert (gear["x"][spoke], gear["y"][spoke]) == pytest.approx((big_b, r_p + r_g), rel=1e-12)
     assert math.hypot(big_b, r_p + r_g) == pytest.approx(bodies["center_distance_mm"], rel=1e-9)
     assert (line["x"], line["y"]) == (pytest.approx([0.0, big_b]), pytest.approx([r_p, r_p]))
-    assert [gear["z"][spoke], gear["z"][spoke + 1]] == pytest.approx([-bodies["face_width_mm"] / 2, bodies["face_width_mm"] / 2])
+    assert [gear["z"][spoke], gear["z"][spoke + 1]] == pytest.approx(
+        [-bodies["face_width_mm"] / 2, bodies["face_width_mm"] / 2]
+    )
     # The rim of the gear touches the line of action (tangent at its base circle).
     assert min(y for y in gear["y"] if not math.isnan(y)) == pytest.approx(r_p, rel=1e-3)
 
@@ -127,7 +143,10 @@ def check_pair_response(page, result) -> None:
     force = plot(page, f"detail-{detail['sweep']}-{round(detail['mesh_frequency_Hz'])}-F_N")
     assert force["traces"][1]["y"] == detail["dynamic"]["F_N"]
     # The spectrum: DTE and twist on separate, non-overlapping subplots (not two y-axes over one).
-    point = min((p for p in result["points"] if p["sweep"] == detail["sweep"]), key=lambda p: abs(p["mesh_frequency_Hz"] - detail["mesh_frequency_Hz"]))
+    point = min(
+        (p for p in result["points"] if p["sweep"] == detail["sweep"]),
+        key=lambda p: abs(p["mesh_frequency_Hz"] - detail["mesh_frequency_Hz"]),
+    )
     selector = f"#result-view .plot[data-plot-id='detail-{detail['sweep']}-{round(detail['mesh_frequency_Hz'])}-spectrum'][data-rendered=true]"
     spectrum = page.eval_on_selector(
         selector,
@@ -136,7 +155,10 @@ def check_pair_response(page, result) -> None:
                   titles: [gd._fullLayout.yaxis.title.text, gd._fullLayout.yaxis2.title.text]})""",
     )
     assert [(t["xaxis"], t["yaxis"]) for t in spectrum["traces"]] == [("x", "y"), ("x2", "y2")]
-    assert spectrum["traces"][0]["y"] == point["spectrum"]["dte_um"] and spectrum["traces"][1]["y"] == point["spectrum"]["twist_deg"]
+    assert (
+        spectrum["traces"][0]["y"] == point["spectrum"]["dte_um"]
+        and spectrum["traces"][1]["y"] == point["spectrum"]["twist_deg"]
+    )
     assert spectrum["bottom"][1] < spectrum["top"][0]
     assert spectrum["titles"] == ["DTE amplitude [µm]", "twist amplitude [deg]"]
 
@@ -166,14 +188,19 @@ def check_planetary_modes(page, result) -> None:
     assert len(shape["traces"]) == len(result["geometry"]["bodies"])
     assert canvas_not_blank(page, "mode-shape") > 3
     page.click("#result-view .play-pause")
-    assert page.get_attribute("#result-view .plot[data-plot-id='mode-shape']", "data-playing") == "false"
+    assert (
+        page.get_attribute("#result-view .plot[data-plot-id='mode-shape']", "data-playing")
+        == "false"
+    )
 
 
 def check_phasing(page, result) -> None:
     rows = page.locator("#result-view table[data-table=harmonics] tbody tr").count()
     assert rows == len(result["harmonics"])
     sun = plot(page, "net-sun")
-    assert len(sun["traces"]) == 4 and len(sun["traces"][0]["x"]) == len(result["verification"]["harmonics"])
+    assert len(sun["traces"]) == 4 and len(sun["traces"][0]["x"]) == len(
+        result["verification"]["harmonics"]
+    )
     layout = plot(page, "planet-layout")
     assert len(next(t for t in layout["traces"] if t["name"] == "planet centres")["x"]) == 4
 
@@ -184,7 +211,14 @@ def check_phasing_search(page, result) -> None:
     assert page.locator(table).count() == len(matches) > 1
     first = page.locator(table).first.locator("td").all_inner_texts()
     best = matches[0]
-    assert first[:6] == ["1", str(best["sun_teeth"]), str(best["planet_teeth"]), str(best["ring_teeth"]), str(best["planet_count"]), best["planet_spacing"]]
+    assert first[:6] == [
+        "1",
+        str(best["sun_teeth"]),
+        str(best["planet_teeth"]),
+        str(best["ring_teeth"]),
+        str(best["planet_count"]),
+        best["planet_spacing"],
+    ]
     assert first[9] == "radial force at p = 1"
     assert len(first[10]) == result["score_harmonics"]
     teeth = plot(page, "teeth")
@@ -192,7 +226,9 @@ def check_phasing_search(page, result) -> None:
     assert [t["name"] for t in teeth["traces"]] == [f"N = {n}" for n in counts]
     for trace, count in zip(teeth["traces"], counts):
         chosen = [m for m in matches if m["planet_count"] == count]
-        assert trace["x"] == [m["sun_teeth"] for m in chosen] and trace["y"] == [m["ring_teeth"] for m in chosen]
+        assert trace["x"] == [m["sun_teeth"] for m in chosen] and trace["y"] == [
+            m["ring_teeth"] for m in chosen
+        ]
     ratio = plot(page, "ratio-rank")
     assert ratio["traces"][0]["y"] == [m["gear_ratio"] for m in matches]
     assert ratio["traces"][1]["y"] == [6.0, 6.0]
@@ -202,17 +238,39 @@ CASES = [
     ("geometry-pair", "geometry--table2.1-modified-helical", {}, check_geometry),
     ("geometry-planetary", "geometry--table5.1-p4", {}, check_planetary_geometry),
     ("mesh", "mesh--table2.1-modified-helical", {"positions": "16"}, check_mesh),
-    ("mesh-sweep", "mesh-sweep--table2.1-unmodified-helical-twist", {"positions": "8"}, check_mesh_sweep),
-    ("pair-modes", "pair-modes--table2.1-modified-helical", {"positions_per_mesh_cycle": "12"}, check_pair_modes),
-    ("pair-response", "pair-response--table2.1-unmodified-spur", {"points": "12", "points_per_band": "6"}, check_pair_response),
-    ("multiple-scales", "multiple-scales--fig4.4", {"numerical_Omega_step": "0.02", "points": "300"}, check_multiple_scales),
+    (
+        "mesh-sweep",
+        "mesh-sweep--table2.1-unmodified-helical-twist",
+        {"positions": "8"},
+        check_mesh_sweep,
+    ),
+    (
+        "pair-modes",
+        "pair-modes--table2.1-modified-helical",
+        {"positions_per_mesh_cycle": "12"},
+        check_pair_modes,
+    ),
+    (
+        "pair-response",
+        "pair-response--table2.1-unmodified-spur",
+        {"points": "12", "points_per_band": "6"},
+        check_pair_response,
+    ),
+    (
+        "multiple-scales",
+        "multiple-scales--fig4.4",
+        {"numerical_Omega_step": "0.02", "points": "300"},
+        check_multiple_scales,
+    ),
     ("planetary-modes", "planetary-modes--table5.1-p4", {}, check_planetary_modes),
     ("phasing", "phasing--table5.1-p4", {}, check_phasing),
     ("phasing-search", "phasing-search--ratio6-no-radial-h1", {}, check_phasing_search),
 ]
 
 
-@pytest.mark.parametrize(("view", "example", "options", "check"), CASES, ids=[case[0] for case in CASES])
+@pytest.mark.parametrize(
+    ("view", "example", "options", "check"), CASES, ids=[case[0] for case in CASES]
+)
 def test_view(dashboard, view, example, options, check) -> None:
     page = dashboard.page
     job_id, _ = run_view_with_plots(page, example, options, timeout_ms=180_000)

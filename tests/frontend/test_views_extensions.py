@@ -33,15 +33,20 @@ def drawn(values: list) -> list[float]:
 
 
 def shape_count(page: Any, plot_id: str) -> int:
-    return page.eval_on_selector(f"#result-view .plot[data-plot-id='{plot_id}']", "gd => (gd.layout.shapes || []).length")
+    return page.eval_on_selector(
+        f"#result-view .plot[data-plot-id='{plot_id}']", "gd => (gd.layout.shapes || []).length"
+    )
 
 
 def surrogate_fit(result: dict) -> SurrogateFit:
     """The fit of the result in the solver's own form (SI), for an independent evaluation."""
     b = result["basis"]
     basis = SurrogateBasis(
-        b["deflection_degree"], b["twist_degree"], b["harmonics"],
-        tuple(v * 1e-6 for v in b["deflection_range_um"]), tuple(radians(v) for v in b["twist_range_deg"]),
+        b["deflection_degree"],
+        b["twist_degree"],
+        b["harmonics"],
+        tuple(v * 1e-6 for v in b["deflection_range_um"]),
+        tuple(radians(v) for v in b["twist_range_deg"]),
     )
     coefficients = {q["name"]: np.array(q["coefficients"]) for q in result["quantities"]}
     return SurrogateFit(basis, coefficients, {}, {}, {}, samples=result["samples"])
@@ -49,19 +54,41 @@ def surrogate_fit(result: dict) -> SurrogateFit:
 
 def test_mesh_surrogate_view(dashboard) -> None:
     options = {
-        "deflection_degree": "3", "deflection_points": "4", "twist_degree": "3", "twist_points": "5",
-        "harmonics": "4", "positions": "16", "validation_states": "20", "segments_per_line": "20",
+        "deflection_degree": "3",
+        "deflection_points": "4",
+        "twist_degree": "3",
+        "twist_points": "5",
+        "harmonics": "4",
+        "positions": "16",
+        "validation_states": "20",
+        "segments_per_line": "20",
     }
     result = run_view(dashboard, "mesh-surrogate--table2.1-modified-helical", options)
     page = dashboard.page
     quantities = result["quantities"]
     assert result["basis"]["harmonics"] == 4 and len(quantities[0]["coefficients"]) == 4
     errors = plot(page, "errors")
-    assert [t["name"] for t in errors["traces"]] == ["fit, RMS", "fit, max", "validation, RMS", "validation, max"]
-    for trace, key in zip(errors["traces"], ["fit_rms_relative_error", "fit_max_relative_error", "validation_rms_relative_error", "validation_max_relative_error"]):
+    assert [t["name"] for t in errors["traces"]] == [
+        "fit, RMS",
+        "fit, max",
+        "validation, RMS",
+        "validation, max",
+    ]
+    for trace, key in zip(
+        errors["traces"],
+        [
+            "fit_rms_relative_error",
+            "fit_max_relative_error",
+            "validation_rms_relative_error",
+            "validation_max_relative_error",
+        ],
+    ):
         assert trace["y"] == [q[key] for q in quantities] and len(trace["x"]) == 6
     fit = surrogate_fit(result)
-    (d_lo, d_hi), (g_lo, g_hi) = result["basis"]["deflection_range_um"], result["basis"]["twist_range_deg"]
+    (d_lo, d_hi), (g_lo, g_hi) = (
+        result["basis"]["deflection_range_um"],
+        result["basis"]["twist_range_deg"],
+    )
     mid_um, mid_deg = (d_lo + d_hi) / 2, (g_lo + g_hi) / 2
     scale = {"k_m_N_per_m": 1e-6, "k_t_Nm_per_rad": 1.0}
     for name, unit in scale.items():
@@ -72,11 +99,17 @@ def test_mesh_surrogate_view(dashboard) -> None:
         # Mesh average from 64 phases in Python (the view uses 4H + 4): both exact for H = 4.
         twists = np.repeat(np.radians(mid["x"]), 64)
         phases = np.tile(np.arange(64) / 64, len(mid["x"]))
-        values = fit.evaluate_many(np.full(twists.size, mid_um * 1e-6), twists, phases)[name].reshape(-1, 64).mean(axis=1)
+        values = (
+            fit.evaluate_many(np.full(twists.size, mid_um * 1e-6), twists, phases)[name]
+            .reshape(-1, 64)
+            .mean(axis=1)
+        )
         np.testing.assert_allclose(mid["y"], unit * values, rtol=1e-9)
         cycle = plot(page, f"cycle-{name}")["traces"][0]
         assert len(cycle["x"]) == 65
-        exact = fit.evaluate_many(np.full(65, mid_um * 1e-6), np.full(65, radians(mid_deg)), np.array(cycle["x"]))[name]
+        exact = fit.evaluate_many(
+            np.full(65, mid_um * 1e-6), np.full(65, radians(mid_deg)), np.array(cycle["x"])
+        )[name]
         np.testing.assert_allclose(cycle["y"], unit * exact, rtol=1e-9)
         assert np.ptp(exact) > 1e-3 * np.abs(exact).mean()  # the Fourier terms are exercised
     # Every quantity, at off-grid points outside and inside the ranges (clipped outside).
@@ -100,8 +133,13 @@ def test_mesh_surrogate_view(dashboard) -> None:
 def test_twist_response_view(dashboard) -> None:
     # From 150 Hz the softening resonance leaves a range with three branches (one unstable).
     options = {
-        "mesh_frequency_start_Hz": "150", "mesh_frequency_stop_Hz": "600", "points": "60", "twist_points": "5",
-        "positions_per_mesh_cycle": "8", "excitation_positions": "16", "segments_per_line": "20",
+        "mesh_frequency_start_Hz": "150",
+        "mesh_frequency_stop_Hz": "600",
+        "points": "60",
+        "twist_points": "5",
+        "positions_per_mesh_cycle": "8",
+        "excitation_positions": "16",
+        "segments_per_line": "20",
     }
     result = run_view(dashboard, "twist-response--table2.1-modified-helical", options)
     page = dashboard.page
@@ -121,26 +159,38 @@ def test_twist_response_view(dashboard) -> None:
     assert (traces["stable"]["color"], traces["stable"]["dash"]) == ("#1f77b4", None)
     assert (traces["unstable"]["color"], traces["unstable"]["dash"]) == ("#d62728", "dot")
     assert (traces["linear 2-DOF"]["color"], traces["linear 2-DOF"]["dash"]) == ("#555555", "dash")
-    assert sorted(drawn(traces["stable"]["y"])) == sorted(p["twist_amplitude_deg"] for p in curve if p["stable"])
-    assert sorted(drawn(traces["unstable"]["x"])) == sorted(p["mesh_frequency_Hz"] for p in unstable)
+    assert sorted(drawn(traces["stable"]["y"])) == sorted(
+        p["twist_amplitude_deg"] for p in curve if p["stable"]
+    )
+    assert sorted(drawn(traces["unstable"]["x"])) == sorted(
+        p["mesh_frequency_Hz"] for p in unstable
+    )
     # Continuous curves: the stable lower and upper branches are not joined across the fold.
     y = traces["stable"]["y"]
     steps = [abs(b - a) for a, b in pairwise(y) if not (math.isnan(a) or math.isnan(b))]
     assert max(steps) < 0.1 * result["peak_twist_amplitude_deg"]
     branch0 = sorted((p for p in curve if p["branch"] == 0), key=lambda p: p["mesh_frequency_Hz"])
-    assert traces["linear 2-DOF"]["y"] == [p["linear_twist_amplitude_deg"] for p in branch0] and len(branch0) == 60
+    assert (
+        traces["linear 2-DOF"]["y"] == [p["linear_twist_amplitude_deg"] for p in branch0]
+        and len(branch0) == 60
+    )
     backbone = [p for p in result["backbone"] if p["frequency_Hz"] is not None]
     assert traces["backbone"]["x"] == [p["frequency_Hz"] for p in backbone] and backbone
     assert shape_count(page, "twist-amplitude") == 1
     stiffness = plot(page, "stiffness")
-    assert stiffness["xtitle"] == "relative twist γ = θp − θg [deg]" and stiffness["ytitle"] == "twist stiffness [N·m/rad]"
+    assert (
+        stiffness["xtitle"] == "relative twist γ = θp − θg [deg]"
+        and stiffness["ytitle"] == "twist stiffness [N·m/rad]"
+    )
     by_name = {t["name"]: t for t in stiffness["traces"]}
     for fit in result["fits"]:
         samples = by_name[f"{fit['name']} samples"]
         assert samples["x"] == [s["twist_deg"] for s in result["samples"]]
         assert samples["y"] == [s[f"{fit['name']}_Nm_per_rad"] for s in result["samples"]]
         line = by_name[f"{fit['name']} fit"]
-        expected = np.polynomial.polynomial.polyval(np.radians(line["x"]), fit["coefficients_Nm_per_rad"])
+        expected = np.polynomial.polynomial.polyval(
+            np.radians(line["x"]), fit["coefficients_Nm_per_rad"]
+        )
         np.testing.assert_allclose(line["y"], expected, rtol=1e-12)
     assert not missing_panels(page), missing_panels(page)
     dashboard.screenshot("view-twist-response")
@@ -159,11 +209,23 @@ def test_planetary_response_view(dashboard) -> None:
         motion = plot(page, f"motion-p{p}")
         assert len(motion["traces"]) == 12 and motion["ytitle"] == "amplitude [µm or µrad]"
         sun_rotation = next(t for t in motion["traces"] if t["name"] == "sun: rotation β [µrad]")
-        np.testing.assert_allclose(sun_rotation["y"], np.array(harmonic["members"]["sun"]["motion"]["rotation_rad"]) * 1e6, rtol=1e-12)
-        marks = [m for m in result["modes"] if m["type"] in harmonic["excitable_mode_types"] and frequencies[0] <= m["frequency_Hz"] / p <= frequencies[-1]]
+        np.testing.assert_allclose(
+            sun_rotation["y"],
+            np.array(harmonic["members"]["sun"]["motion"]["rotation_rad"]) * 1e6,
+            rtol=1e-12,
+        )
+        marks = [
+            m
+            for m in result["modes"]
+            if m["type"] in harmonic["excitable_mode_types"]
+            and frequencies[0] <= m["frequency_Hz"] / p <= frequencies[-1]
+        ]
         assert shape_count(page, f"motion-p{p}") == len(marks)
     assert shape_count(page, "motion-p2") > 0
-    titles = page.eval_on_selector_all("#result-view .panel h4", "hs => Object.fromEntries(hs.map(h => [h.closest('.panel').dataset.panel, h.textContent]))")
+    titles = page.eval_on_selector_all(
+        "#result-view .panel h4",
+        "hs => Object.fromEntries(hs.map(h => [h.closest('.panel').dataset.panel, h.textContent]))",
+    )
     assert "do not move" in titles["motion-p1"] and "do not move" not in titles["motion-p2"]
     assert shape_count(page, "loads-sun") == 1
     # Counter-phase p = 1 (k = 2 of N = 4): every net load on the sun cancels; in-phase p = 2
@@ -172,7 +234,9 @@ def test_planetary_response_view(dashboard) -> None:
     loads = {t["name"]: t["y"] for t in plot(page, "loads-sun")["traces"]}
     assert len(loads) == 8
     torque = loads["torque [N·m], from the planets"]
-    assert torque == pytest.approx([max(h["members"]["sun"]["planet_loads"]["torque_Nm"]) for h in harmonics], rel=1e-12)
+    assert torque == pytest.approx(
+        [max(h["members"]["sun"]["planet_loads"]["torque_Nm"]) for h in harmonics], rel=1e-12
+    )
     assert torque[0] < 1e-9 * torque[1]
     radial = loads["radial force [N], from the planets"]
     assert max(radial) < 1e-9 * max(torque)

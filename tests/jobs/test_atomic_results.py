@@ -26,7 +26,11 @@ def job_result(job: int) -> dict[str, Any]:
 
 @pytest.fixture(params=["sqlite", "postgres"])
 def store(request: pytest.FixtureRequest, tmp_path: Path) -> Any:
-    url = f"sqlite:///{tmp_path / 'jobs.sqlite3'}" if request.param == "sqlite" else request.getfixturevalue("postgres_url")
+    url = (
+        f"sqlite:///{tmp_path / 'jobs.sqlite3'}"
+        if request.param == "sqlite"
+        else request.getfixturevalue("postgres_url")
+    )
     store = JobStore(url)
     yield store
     store.engine.dispose()
@@ -42,7 +46,9 @@ def test_readers_never_see_part_of_a_result(store: JobStore) -> None:
     def write() -> None:
         try:
             for k in range(JOB_COUNT):
-                job = store.create_job("geometry", {"k": k}, f"{k:064d}", [{"i": i} for i in range(CHUNKS)])
+                job = store.create_job(
+                    "geometry", {"k": k}, f"{k:064d}", [{"i": i} for i in range(CHUNKS)]
+                )
                 number[job.id] = k
                 created.append(job.id)
                 for idx in range(CHUNKS):
@@ -70,10 +76,14 @@ def test_readers_never_see_part_of_a_result(store: JobStore) -> None:
                         select(jobs.c.status, jobs.c.result).where(jobs.c.id == job_id)
                     ).one()
                     parts = connection.execute(
-                        select(chunks.c.idx, chunks.c.status, chunks.c.result).where(chunks.c.job_id == job_id)
+                        select(chunks.c.idx, chunks.c.status, chunks.c.result).where(
+                            chunks.c.job_id == job_id
+                        )
                     ).all()
                 if (status == "succeeded") != (text is not None):
-                    problems.append(f"job {k}: status {status} with result {'set' if text else 'unset'}")
+                    problems.append(
+                        f"job {k}: status {status} with result {'set' if text else 'unset'}"
+                    )
                 if status != "succeeded":
                     seen["unfinished"] += 1
                 for idx, chunk_status, chunk_text in parts:
@@ -81,7 +91,9 @@ def test_readers_never_see_part_of_a_result(store: JobStore) -> None:
                         continue
                     seen["chunk results"] += 1
                     if chunk_status != "done" or json.loads(chunk_text) != chunk_result(k, idx):
-                        problems.append(f"job {k} chunk {idx}: {chunk_status} with a partial result")
+                        problems.append(
+                            f"job {k} chunk {idx}: {chunk_status} with a partial result"
+                        )
 
     threads = [threading.Thread(target=write)] + [threading.Thread(target=read) for _ in range(2)]
     for thread in threads:
@@ -89,5 +101,7 @@ def test_readers_never_see_part_of_a_result(store: JobStore) -> None:
     for thread in threads:
         thread.join(120)
     assert problems == []
-    assert len(created) == JOB_COUNT and all(store.job_result(i) == job_result(number[i]) for i in created)
+    assert len(created) == JOB_COUNT and all(
+        store.job_result(i) == job_result(number[i]) for i in created
+    )
     assert seen["unfinished"] > 0 and seen["succeeded"] > 0 and seen["chunk results"] > 0, seen

@@ -34,7 +34,9 @@ def test_pool_runs_a_job_and_resumes_unfinished_ones(tmp_path: Path) -> None:
         assert wait_status(store, job.id) == "succeeded"
         assert store.job_result(job.id)["contact_ratio_transverse"] > 1.4
         runner.resume()
-        assert wait_status(store, orphan.id) == "succeeded", "a job left queued by an earlier process resumes"
+        assert wait_status(store, orphan.id) == "succeeded", (
+            "a job left queued by an earlier process resumes"
+        )
     finally:
         runner.shutdown()
 
@@ -46,7 +48,9 @@ def test_a_killed_worker_process_is_replaced(tmp_path: Path) -> None:
         wait_for(lambda: chunk_processes(os.getpid()), 30)
         (first,) = chunk_processes(os.getpid())
         kill(first)
-        job, _ = submit_job(store, runner, parse_spec(load_example("geometry--table2.1-unmodified-spur")))
+        job, _ = submit_job(
+            store, runner, parse_spec(load_example("geometry--table2.1-unmodified-spur"))
+        )
         assert wait_status(store, job.id) == "succeeded"
         assert first not in chunk_processes(os.getpid())
     finally:

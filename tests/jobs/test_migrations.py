@@ -47,7 +47,11 @@ def released_metadata() -> MetaData:
     for table in (designs, jobs):
         table.to_metadata(old)
     kept = [column for column in chunks.c if column.name != "attempts"]
-    Table("chunks", old, *(Column(c.name, c.type, primary_key=c.primary_key, nullable=c.nullable) for c in kept))
+    Table(
+        "chunks",
+        old,
+        *(Column(c.name, c.type, primary_key=c.primary_key, nullable=c.nullable) for c in kept),
+    )
     return old
 
 
@@ -71,25 +75,78 @@ def test_released_store_is_upgraded_in_place_with_its_data(url: str) -> None:
     now = datetime(2026, 11, 2, 9, 30, tzinfo=UTC)
     result_text = json.dumps({"contact_ratio": 1.62, "values": [1.0, None]})
     with engine.begin() as connection:
-        connection.execute(old.tables["designs"].insert().values(
-            id="d" * 32, name="pair", kind="gear-pair", body={"kind": "gear-pair", "name": "pair"},
-            created_at=now, updated_at=now,
-        ))
-        job_row = {"spec_hash": "h" * 64, "analysis": "geometry", "spec": {"analysis": "geometry"},
-                   "chunk_count": 2, "cancel_requested": False, "created_at": now, "message": ""}
-        connection.execute(old.tables["jobs"].insert().values(
-            **job_row, id="s" * 32, status="succeeded", result=result_text, finished_at=now))
-        connection.execute(old.tables["jobs"].insert().values(**job_row, id="r" * 32, status="running", started_at=now))
-        connection.execute(old.tables["chunks"].insert(), [
-            {"job_id": "s" * 32, "idx": 0, "descriptor": {"i": 0}, "status": "done", "progress": 0.5, "message": "",
-             "result": None},
-            {"job_id": "s" * 32, "idx": 1, "descriptor": {"i": 1}, "status": "done", "progress": 0.5, "message": "",
-             "result": None},
-            {"job_id": "r" * 32, "idx": 0, "descriptor": {"i": 0}, "status": "done", "progress": 0.5,
-             "message": "", "result": '{"value": 0}'},
-            {"job_id": "r" * 32, "idx": 1, "descriptor": {"i": 1}, "status": "running", "progress": 0.2,
-             "message": "half", "result": None},
-        ])
+        connection.execute(
+            old.tables["designs"]
+            .insert()
+            .values(
+                id="d" * 32,
+                name="pair",
+                kind="gear-pair",
+                body={"kind": "gear-pair", "name": "pair"},
+                created_at=now,
+                updated_at=now,
+            )
+        )
+        job_row = {
+            "spec_hash": "h" * 64,
+            "analysis": "geometry",
+            "spec": {"analysis": "geometry"},
+            "chunk_count": 2,
+            "cancel_requested": False,
+            "created_at": now,
+            "message": "",
+        }
+        connection.execute(
+            old.tables["jobs"]
+            .insert()
+            .values(**job_row, id="s" * 32, status="succeeded", result=result_text, finished_at=now)
+        )
+        connection.execute(
+            old.tables["jobs"]
+            .insert()
+            .values(**job_row, id="r" * 32, status="running", started_at=now)
+        )
+        connection.execute(
+            old.tables["chunks"].insert(),
+            [
+                {
+                    "job_id": "s" * 32,
+                    "idx": 0,
+                    "descriptor": {"i": 0},
+                    "status": "done",
+                    "progress": 0.5,
+                    "message": "",
+                    "result": None,
+                },
+                {
+                    "job_id": "s" * 32,
+                    "idx": 1,
+                    "descriptor": {"i": 1},
+                    "status": "done",
+                    "progress": 0.5,
+                    "message": "",
+                    "result": None,
+                },
+                {
+                    "job_id": "r" * 32,
+                    "idx": 0,
+                    "descriptor": {"i": 0},
+                    "status": "done",
+                    "progress": 0.5,
+                    "message": "",
+                    "result": '{"value": 0}',
+                },
+                {
+                    "job_id": "r" * 32,
+                    "idx": 1,
+                    "descriptor": {"i": 1},
+                    "status": "running",
+                    "progress": 0.2,
+                    "message": "half",
+                    "result": None,
+                },
+            ],
+        )
     assert "attempts" not in {c["name"] for c in inspect(engine).get_columns("chunks")}
     engine.dispose()
 
@@ -102,7 +159,11 @@ def test_released_store_is_upgraded_in_place_with_its_data(url: str) -> None:
     assert store.get_design("d" * 32).body == {"kind": "gear-pair", "name": "pair"}
     assert store.job_result_text("s" * 32) == result_text
     done = store.get_job("s" * 32)
-    assert done.status == "succeeded" and done.finished_at.replace(tzinfo=done.finished_at.tzinfo or UTC) == now and done.progress == pytest.approx(1.0)
+    assert (
+        done.status == "succeeded"
+        and done.finished_at.replace(tzinfo=done.finished_at.tzinfo or UTC) == now
+        and done.progress == pytest.approx(1.0)
+    )
     assert store.unfinished_jobs() == ["r" * 32] and store.pending_chunks("r" * 32) == [1]
     assert store.start_chunk("r" * 32, 1) == 1, "the attempt counter starts at 0 for old chunks"
     assert store.complete_chunk("r" * 32, 1, {"value": 1})
@@ -110,7 +171,9 @@ def test_released_store_is_upgraded_in_place_with_its_data(url: str) -> None:
     store.engine.dispose()
 
 
-def test_store_created_with_attempts_but_no_version_is_stamped_head(url: str, statements: list[str]) -> None:
+def test_store_created_with_attempts_but_no_version_is_stamped_head(
+    url: str, statements: list[str]
+) -> None:
     """The development snapshot between 0.1.0 and migrations created today's tables with create_all."""
     engine = make_engine(url)
     metadata.create_all(engine)
@@ -142,16 +205,26 @@ def test_processes_opening_the_store_at_once_migrate_it_once(url: str) -> None:
     """The API, pool workers and Celery workers start together: one of them migrates."""
     start_at = f"{time.time() + 3:.3f}"
     openers = [
-        subprocess.Popen([sys.executable, "-c", OPENER, url, start_at], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+        subprocess.Popen(
+            [sys.executable, "-c", OPENER, url, start_at],
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+        )
         for _ in range(5)
     ]
     outcomes = [(p.wait(60), *p.communicate()) for p in openers]
-    assert [code for code, _, _ in outcomes] == [0] * 5, [err.decode()[-500:] for _, _, err in outcomes]
+    assert [code for code, _, _ in outcomes] == [0] * 5, [
+        err.decode()[-500:] for _, _, err in outcomes
+    ]
     ddl = [tuple(map(int, out.split())) for _, out, _ in outcomes]
-    assert sorted(ddl) == [(0, 0)] * 4 + [(4, 1)], "one process creates alembic_version + 3 tables, adds attempts"
+    assert sorted(ddl) == [(0, 0)] * 4 + [(4, 1)], (
+        "one process creates alembic_version + 3 tables, adds attempts"
+    )
     store = JobStore(url)
     with store.engine.connect() as connection:
-        assert connection.execute(text("SELECT version_num FROM alembic_version")).scalars().all() == ["0002"]
+        assert connection.execute(
+            text("SELECT version_num FROM alembic_version")
+        ).scalars().all() == ["0002"]
     assert schema_diff(store.engine) == []
     store.engine.dispose()
 
@@ -179,7 +252,9 @@ def test_store_at_head_is_only_read(url: str, statements: list[str]) -> None:
     JobStore(url).engine.dispose()
     statements.clear()
     JobStore(url).engine.dispose()
-    assert statements and all(s.upper().startswith(("SELECT", "PRAGMA")) for s in statements), statements
+    assert statements and all(s.upper().startswith(("SELECT", "PRAGMA")) for s in statements), (
+        statements
+    )
 
 
 def test_downgrade_and_upgrade_keep_the_data(url: str, capsys: pytest.CaptureFixture[str]) -> None:

@@ -38,4 +38,8 @@ def test_bad_specs_name_the_field(mutation: dict, location: tuple) -> None:
     with pytest.raises(ValidationError) as raised:
         JobSpec.model_validate(document)
     locations = [entry["loc"] for entry in raised.value.errors()]
-    assert any(tuple(loc[-len(location):]) == location for loc in locations) if location else locations
+    assert (
+        any(tuple(loc[-len(location) :]) == location for loc in locations)
+        if location
+        else locations
+    )

@@ -39,7 +39,9 @@ def test_chunks_aggregate_progress_and_assemble_once(store: JobStore) -> None:
     assert running.status == "running" and running.progress == pytest.approx(0.25)
     assert not store.complete_chunk(job.id, 0, {"value": 0})
     assert store.complete_chunk(job.id, 1, {"value": 1})
-    assert store.complete_chunk(job.id, 1, {"value": 99}), "a redelivered chunk is not counted twice"
+    assert store.complete_chunk(job.id, 1, {"value": 99}), (
+        "a redelivered chunk is not counted twice"
+    )
     assert store.claim_assembly(job.id) and not store.claim_assembly(job.id)
     assert store.chunk_results(job.id) == [{"value": 0}, {"value": 1}]
     store.finish_job(job.id, {"answer": 42})

@@ -45,7 +45,9 @@ def assert_cancel_frees_the_worker(client: httpx.Client, store: JobStore) -> Non
     wait_for(lambda: running_sweep_chunks(store, job["id"]), 60)
     cancelled_at = time.time()
     assert client.post(f"/api/v1/jobs/{job['id']}/cancel").json()["status"] == "cancelled"
-    after = client.post("/api/v1/jobs", json=load_example("geometry--table2.1-unmodified-spur") | {"force": True})
+    after = client.post(
+        "/api/v1/jobs", json=load_example("geometry--table2.1-unmodified-spur") | {"force": True}
+    )
     final = wait_for_job(client, after.json()["id"], 60)
     assert final["status"] == "succeeded"
     latency = datetime.fromisoformat(final["started_at"]).timestamp() - cancelled_at
@@ -55,12 +57,21 @@ def assert_cancel_frees_the_worker(client: httpx.Client, store: JobStore) -> Non
 
 
 SOFT_CASE = (SOFT, LONG_SWEEP, "exceeded the time limit of 3 s (GEARVIB_TASK_SOFT_TIME_LIMIT_S)")
-HARD_CASE = (HARD, STUCK_SWEEP, "exceeded the hard time limit of 7 s (GEARVIB_TASK_HARD_TIME_LIMIT_S)")
+HARD_CASE = (
+    HARD,
+    STUCK_SWEEP,
+    "exceeded the hard time limit of 7 s (GEARVIB_TASK_HARD_TIME_LIMIT_S)",
+)
 
 
 @pytest.mark.parametrize(("limits", "spec", "words"), [SOFT_CASE, HARD_CASE], ids=["soft", "hard"])
-def test_embedded_time_limits(tmp_path: Path, limits: dict[str, str], spec: dict[str, Any], words: str) -> None:
-    with embedded_service(tmp_path, 2, **limits) as (service, _), httpx.Client(base_url=service.url, timeout=30) as client:
+def test_embedded_time_limits(
+    tmp_path: Path, limits: dict[str, str], spec: dict[str, Any], words: str
+) -> None:
+    with (
+        embedded_service(tmp_path, 2, **limits) as (service, _),
+        httpx.Client(base_url=service.url, timeout=30) as client,
+    ):
         runtime = assert_fails_at_limit(client, spec, words)
         print(f"embedded: failed {runtime:.2f} s after it started: {words}")
         again = client.post("/api/v1/jobs", json=load_example("geometry--table2.1-unmodified-spur"))
@@ -68,7 +79,10 @@ def test_embedded_time_limits(tmp_path: Path, limits: dict[str, str], spec: dict
 
 
 def test_embedded_cancel_stops_the_sweep_and_frees_the_worker(tmp_path: Path) -> None:
-    with embedded_service(tmp_path, 1) as (service, store), httpx.Client(base_url=service.url, timeout=30) as client:
+    with (
+        embedded_service(tmp_path, 1) as (service, store),
+        httpx.Client(base_url=service.url, timeout=30) as client,
+    ):
         assert_cancel_frees_the_worker(client, store)
 
 
@@ -82,7 +96,9 @@ def test_celery_time_limits(cluster: Cluster) -> None:
     with httpx.Client(base_url=cluster.service.url, timeout=30) as client:
         for name, (limits, spec, words) in (("soft", SOFT_CASE), ("hard", HARD_CASE)):
             node = cluster.worker(name, **limits)
-            print(f"celery: failed {assert_fails_at_limit(client, spec, words):.2f} s after it started: {words}")
+            print(
+                f"celery: failed {assert_fails_at_limit(client, spec, words):.2f} s after it started: {words}"
+            )
             node.stop()
 
 

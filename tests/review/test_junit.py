@@ -16,7 +16,11 @@ from gearvib.review.junit import render_junit
 SCHEMA = SchemaSubset(Path(__file__).with_name("junit.xsd"))
 DESIGN = load_example("pair-modes--table2.1-modified-helical")["design"]
 CHECKS = [
-    {"check": "transmission-error", "peak_to_peak_limit_um": 2.5, "name": "STE <2.5 µm & harmonics"},
+    {
+        "check": "transmission-error",
+        "peak_to_peak_limit_um": 2.5,
+        "name": "STE <2.5 µm & harmonics",
+    },
     {"check": "twist-moment", "limit_percent_of_torque": 5.0},
 ]
 
@@ -25,22 +29,36 @@ CHECKS = [
 def review() -> dict:
     worse = copy.deepcopy(DESIGN)
     worse["relative_twist_deg"] = 0.05
-    return run_job_inline({"analysis": "review", "design": worse, "options": {"checks": CHECKS, "baseline_design": DESIGN}})
+    return run_job_inline(
+        {
+            "analysis": "review",
+            "design": worse,
+            "options": {"checks": CHECKS, "baseline_design": DESIGN},
+        }
+    )
 
 
 def test_junit_validates_and_reports_each_check(review: dict) -> None:
     text = render_junit(review, datetime(2026, 1, 2, 3, 4, 5, tzinfo=UTC))
     suite = ET.fromstring(text)
     assert SCHEMA.errors(suite) == []
-    assert suite.get("tests") == "2" and suite.get("failures") == "1" and suite.get("timestamp") == "2026-01-02T03:04:05"
+    assert (
+        suite.get("tests") == "2"
+        and suite.get("failures") == "1"
+        and suite.get("timestamp") == "2026-01-02T03:04:05"
+    )
     cases = suite.findall("testcase")
     assert [c.get("name") for c in cases] == ["STE <2.5 µm & harmonics", "twist-moment"]
     assert cases[0].find("failure") is None
     failure = cases[1].find("failure")
     assert failure is not None and failure.get("message") == review["checks"][1]["explanation"]
-    assert failure.get("type") == "twist-moment" and "limit <= 5 % of torque" in (failure.text or "")
+    assert failure.get("type") == "twist-moment" and "limit <= 5 % of torque" in (
+        failure.text or ""
+    )
     properties = {p.get("name"): p.get("value") for p in suite.iter("property")}
-    assert properties["verdict"] == "fail" and properties["regressions"] == str(len(review["comparison"]["regressions"]))
+    assert properties["verdict"] == "fail" and properties["regressions"] == str(
+        len(review["comparison"]["regressions"])
+    )
     assert "REGRESSION" in (suite.findtext("system-out") or "")
 
 
@@ -76,8 +94,11 @@ class FailingSource:
 
 
 def test_a_check_that_cannot_be_evaluated_is_a_junit_error() -> None:
-    spec = {"analysis": "review", "design": load_example("review--table5.1-p4")["design"],
-            "options": {"checks": [{"check": "assembly"}]}}
+    spec = {
+        "analysis": "review",
+        "design": load_example("review--table5.1-p4")["design"],
+        "options": {"checks": [{"check": "assembly"}]},
+    }
     with use_result_source(FailingSource()):
         review = run_job_inline(spec)
     entry = review["checks"][0]

@@ -18,7 +18,11 @@ def run(client: httpx.Client, spec: dict[str, Any]) -> dict[str, Any]:
 
 
 def sub_jobs(client: httpx.Client) -> list[str]:
-    return [job["id"] for job in client.get("/api/v1/jobs", params={"limit": 1000}).json() if job["analysis"] != "review"]
+    return [
+        job["id"]
+        for job in client.get("/api/v1/jobs", params={"limit": 1000}).json()
+        if job["analysis"] != "review"
+    ]
 
 
 def test_forced_review_reuses_stored_results_and_serves_junit(client: httpx.Client) -> None:
@@ -29,12 +33,16 @@ def test_forced_review_reuses_stored_results_and_serves_junit(client: httpx.Clie
     second = run(client, {**spec, "force": True})
     assert second["status"] == "succeeded" and second["id"] != first["id"]
     report = client.get(f"/api/v1/jobs/{second['id']}/result").json()
-    assert all(entry["reused"] for entry in report["checks"]) and sorted(sub_jobs(client)) == sorted(before)
+    assert all(entry["reused"] for entry in report["checks"]) and sorted(
+        sub_jobs(client)
+    ) == sorted(before)
     junit = client.get(f"/api/v1/jobs/{second['id']}/junit")
     assert junit.status_code == 200 and junit.headers["content-type"].startswith("application/xml")
     suite = ET.fromstring(junit.text)
     assert SCHEMA.errors(suite) == []
-    assert [case.get("name") for case in suite.iter("testcase")] == [entry["name"] for entry in report["checks"]]
+    assert [case.get("name") for case in suite.iter("testcase")] == [
+        entry["name"] for entry in report["checks"]
+    ]
 
 
 def test_junit_of_other_jobs(client: httpx.Client) -> None:
@@ -54,10 +62,20 @@ def test_bad_review_options_422_naming_the_field(client: httpx.Client) -> None:
     cases = [
         ({"check": "resonance", "speed_range_rpm": [3000, 3000]}, pair, "speed_range_rpm"),
         ({"check": "twist-moment", "limit_percent_of_torque": -2}, pair, "limit_percent_of_torque"),
-        ({"check": "phasing", "harmonics": [1], "quantities": [{"member": "sun", "quantity": "torque"}]}, pair, "check"),
+        (
+            {
+                "check": "phasing",
+                "harmonics": [1],
+                "quantities": [{"member": "sun", "quantity": "torque"}],
+            },
+            pair,
+            "check",
+        ),
     ]
     for check, spec, field in cases:
         answer = client.post("/api/v1/jobs", json={**spec, "options": {"checks": [check]}})
         assert answer.status_code == 422, answer.text
         locations = [entry["loc"] for entry in answer.json()["detail"]]
-        assert all(loc[:4] == ["body", "options", "checks", 0] and field in loc for loc in locations), locations
+        assert all(
+            loc[:4] == ["body", "options", "checks", 0] and field in loc for loc in locations
+        ), locations

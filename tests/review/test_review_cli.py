@@ -13,16 +13,26 @@ from support import EXAMPLES, REPO, Service, service_env
 SCHEMA = SchemaSubset(Path(__file__).with_name("junit.xsd"))
 
 
-def gearvib_review(data: Path, *args: str, stdin: str | None = None) -> subprocess.CompletedProcess[str]:
+def gearvib_review(
+    data: Path, *args: str, stdin: str | None = None
+) -> subprocess.CompletedProcess[str]:
     return subprocess.run(
-        [sys.executable, "-m", "gearvib", "review", *args], check=False, input=stdin, capture_output=True,
-        text=True, cwd=REPO, timeout=300, env=service_env(data),
+        [sys.executable, "-m", "gearvib", "review", *args],
+        check=False,
+        input=stdin,
+        capture_output=True,
+        text=True,
+        cwd=REPO,
+        timeout=300,
+        env=service_env(data),
     )
 
 
 def sub_job_count(data: Path) -> int:
     with sqlite3.connect(data / "gearvib.sqlite3") as connection:
-        return int(connection.execute("select count(*) from jobs where analysis != 'review'").fetchone()[0])
+        return int(
+            connection.execute("select count(*) from jobs where analysis != 'review'").fetchone()[0]
+        )
 
 
 def test_passing_review_writes_junit_and_reuses_the_local_store(tmp_path: Path) -> None:
@@ -46,7 +56,9 @@ def test_failing_check_or_regression_exits_1(tmp_path: Path) -> None:
     assert done.returncode == 1
     report = json.loads(done.stdout)
     assert report["verdict"] == "fail" and report["comparison"]["regressed"]
-    assert "regression: transmission-error" in done.stderr and done.stderr.strip().endswith("regressions")
+    assert "regression: transmission-error" in done.stderr and done.stderr.strip().endswith(
+        "regressions"
+    )
 
 
 def test_invalid_review_exits_2_naming_the_field(tmp_path: Path) -> None:
@@ -61,7 +73,14 @@ def test_invalid_review_exits_2_naming_the_field(tmp_path: Path) -> None:
 
 def test_review_through_a_service(service: Service, tmp_path: Path) -> None:
     junit = tmp_path / "remote.xml"
-    done = gearvib_review(tmp_path, str(EXAMPLES / "review--table5.1-p4.json"), "--url", service.url, "--junit", str(junit))
+    done = gearvib_review(
+        tmp_path,
+        str(EXAMPLES / "review--table5.1-p4.json"),
+        "--url",
+        service.url,
+        "--junit",
+        str(junit),
+    )
     assert done.returncode == 0, done.stderr
     assert json.loads(done.stdout)["verdict"] == "pass" and "review job " in done.stderr
     assert SCHEMA.errors(ET.parse(junit).getroot()) == []

@@ -13,7 +13,9 @@ BUILTIN = {
     "xs:token": re.compile(r"(?:[^\s]+(?: [^\s]+)*)?"),
     "xs:int": re.compile(r"[+-]?\d{1,10}"),
     "xs:decimal": re.compile(r"[+-]?(\d+(\.\d*)?|\.\d+)"),
-    "xs:dateTime": re.compile(r"-?\d{4,}-\d{2}-\d{2}T\d{2}:\d{2}:\d{2}(\.\d+)?(Z|[+-]\d{2}:\d{2})?"),
+    "xs:dateTime": re.compile(
+        r"-?\d{4,}-\d{2}-\d{2}T\d{2}:\d{2}:\d{2}(\.\d+)?(Z|[+-]\d{2}:\d{2})?"
+    ),
 }
 
 
@@ -23,7 +25,10 @@ class SchemaSubset:
     def __init__(self, path: Path) -> None:
         root = ET.parse(path).getroot()
         self.elements = {e.get("name"): e for e in root.findall(f"{XS}element")}
-        self.types = {t.get("name"): t for t in [*root.findall(f"{XS}complexType"), *root.findall(f"{XS}simpleType")]}
+        self.types = {
+            t.get("name"): t
+            for t in [*root.findall(f"{XS}complexType"), *root.findall(f"{XS}simpleType")]
+        }
 
     def errors(self, document: ET.Element) -> list[str]:
         found: list[str] = []
@@ -51,12 +56,19 @@ class SchemaSubset:
             return
         restriction = kind.find(f"{XS}restriction")
         assert restriction is not None, f"{where}: only restrictions are supported"
-        self._simple(self.types.get(restriction.get("base", ""), restriction.get("base", "")), text, where, found)
+        self._simple(
+            self.types.get(restriction.get("base", ""), restriction.get("base", "")),
+            text,
+            where,
+            found,
+        )
         for pattern in restriction.findall(f"{XS}pattern"):
             if not re.fullmatch(pattern.get("value", ""), text):
                 found.append(f"{where}: {text!r} does not match {pattern.get('value')}")
 
-    def _element(self, declaration: ET.Element, node: ET.Element, where: str, found: list[str]) -> None:
+    def _element(
+        self, declaration: ET.Element, node: ET.Element, where: str, found: list[str]
+    ) -> None:
         kind = self._type(declaration)
         if isinstance(kind, str) or kind.tag == f"{XS}simpleType":
             if len(node) or node.attrib:
@@ -73,12 +85,21 @@ class SchemaSubset:
                 if attribute.get("use") == "required":
                     found.append(f"{where}: attribute {name} is required")
                 continue
-            self._simple(self.types.get(attribute.get("type", ""), attribute.get("type", "xs:string")),
-                         node.attrib[name], f"{where}@{name}", found)
+            self._simple(
+                self.types.get(attribute.get("type", ""), attribute.get("type", "xs:string")),
+                node.attrib[name],
+                f"{where}@{name}",
+                found,
+            )
         if content is not None:
             if len(node):
                 found.append(f"{where}: simple content has no child elements")
-            self._simple(self.types.get(content.get("base", ""), content.get("base", "")), node.text or "", where, found)
+            self._simple(
+                self.types.get(content.get("base", ""), content.get("base", "")),
+                node.text or "",
+                where,
+                found,
+            )
             return
         particle = next((p for p in kind if p.tag in (f"{XS}sequence", f"{XS}choice")), None)
         children = list(node)
@@ -86,9 +107,20 @@ class SchemaSubset:
         if used < len(children):
             found.append(f"{where}: unexpected element {children[used].tag} at position {used + 1}")
 
-    def _particle(self, particle: ET.Element, children: list[ET.Element], start: int, where: str, found: list[str]) -> int:
+    def _particle(
+        self,
+        particle: ET.Element,
+        children: list[ET.Element],
+        start: int,
+        where: str,
+        found: list[str],
+    ) -> int:
         low = int(particle.get("minOccurs", "1"))
-        high = float("inf") if particle.get("maxOccurs") == "unbounded" else int(particle.get("maxOccurs", "1"))
+        high = (
+            float("inf")
+            if particle.get("maxOccurs") == "unbounded"
+            else int(particle.get("maxOccurs", "1"))
+        )
         count, index = 0, start
         while count < high:
             after = self._once(particle, children, index, where, found)
@@ -100,10 +132,19 @@ class SchemaSubset:
             found.append(f"{where}: expected {tag} at position {index + 1} (at least {low})")
         return index
 
-    def _once(self, particle: ET.Element, children: list[ET.Element], index: int, where: str, found: list[str]) -> int | None:
+    def _once(
+        self,
+        particle: ET.Element,
+        children: list[ET.Element],
+        index: int,
+        where: str,
+        found: list[str],
+    ) -> int | None:
         if particle.tag == f"{XS}element":
             if index < len(children) and children[index].tag == particle.get("name"):
-                self._element(particle, children[index], f"{where}/{children[index].tag}[{index + 1}]", found)
+                self._element(
+                    particle, children[index], f"{where}/{children[index].tag}[{index + 1}]", found
+                )
                 return index + 1
             return None
         if particle.tag == f"{XS}choice":

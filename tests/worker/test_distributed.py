@@ -25,12 +25,28 @@ def distributed(tmp_path: Path, postgres_url: str) -> Iterator[tuple[Service, Pa
     env = service_env(tmp_path, GEARVIB_BROKER_URL=broker, GEARVIB_DATABASE_URL=postgres_url)
     log = tmp_path / "worker.log"
     worker = subprocess.Popen(
-        [sys.executable, "-m", "gearvib", "worker", "--concurrency", "2", "--hostname", f"test-{database}@%h"],
-        env=env, stdout=log.open("ab"), stderr=subprocess.STDOUT, cwd=REPO,
+        [
+            sys.executable,
+            "-m",
+            "gearvib",
+            "worker",
+            "--concurrency",
+            "2",
+            "--hostname",
+            f"test-{database}@%h",
+        ],
+        env=env,
+        stdout=log.open("ab"),
+        stderr=subprocess.STDOUT,
+        cwd=REPO,
     )
     service = Service(env, tmp_path / "serve.log").start()
     try:
-        wait_for(lambda: httpx.get(f"{service.url}/health").json()["broker"].get("workers", 0) >= 1, 60, log)
+        wait_for(
+            lambda: httpx.get(f"{service.url}/health").json()["broker"].get("workers", 0) >= 1,
+            60,
+            log,
+        )
         yield service, log
     finally:
         service.stop()
@@ -49,7 +65,12 @@ def sweep_spec() -> dict:
     return {
         "analysis": "planetary-modes",
         "design": design,
-        "options": {"sweep": {"parameter": "sun.bearings.0.k_radial_N_per_m", "values": [v * 1e8 for v in values]}},
+        "options": {
+            "sweep": {
+                "parameter": "sun.bearings.0.k_radial_N_per_m",
+                "values": [v * 1e8 for v in values],
+            }
+        },
         "force": True,
     }
 
@@ -58,7 +79,9 @@ def test_multi_chunk_job_runs_on_celery_workers(distributed: tuple[Service, Path
     service, log = distributed
     with httpx.Client(base_url=service.url, timeout=30) as client:
         health = client.get("/api/v1/health").json()
-        assert health["broker"]["mode"] == "celery" and health["job_store"]["url"].startswith("postgresql")
+        assert health["broker"]["mode"] == "celery" and health["job_store"]["url"].startswith(
+            "postgresql"
+        )
         job = client.post("/api/v1/jobs", json=sweep_spec()).json()
         assert job["chunk_count"] == SWEEP_POINTS
         seen = []

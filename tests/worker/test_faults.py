@@ -57,13 +57,21 @@ def embedded_single(tmp_path: Path) -> Iterator[tuple[Service, JobStore]]:
         yield running
 
 
-def test_embedded_process_killed_mid_chunk_spares_the_other_job(embedded: tuple[Service, JobStore]) -> None:
+def test_embedded_process_killed_mid_chunk_spares_the_other_job(
+    embedded: tuple[Service, JobStore],
+) -> None:
     service, store = embedded
     assert service.process is not None
     with httpx.Client(base_url=service.url, timeout=30) as client:
         first = client.post("/api/v1/jobs", json=slow_sweep(14)).json()
         second = client.post("/api/v1/jobs", json=slow_sweep(6)).json()
-        wait_for(lambda: running_sweep_chunks(store, first["id"]) and running_sweep_chunks(store, second["id"]), 60)
+        wait_for(
+            lambda: (
+                running_sweep_chunks(store, first["id"])
+                and running_sweep_chunks(store, second["id"])
+            ),
+            60,
+        )
         kill(busiest(chunk_processes(service.process.pid)))
         assert client.get("/health").status_code == 200, "the service survives its worker process"
         finals = [wait_for_job(client, job["id"]) for job in (first, second)]
@@ -85,15 +93,27 @@ def test_embedded_chunk_losing_its_process_every_time_fails_its_job(
     with httpx.Client(base_url=service.url, timeout=30) as client:
         job = client.post("/api/v1/jobs", json=slow_sweep(60)).json()
         for attempt in (1, 2, 3):
-            wait_for(lambda a=attempt: attempts(store, job["id"])[1] == a and chunk_states(store, job["id"])[1] == "running", 60)
+            wait_for(
+                lambda a=attempt: (
+                    attempts(store, job["id"])[1] == a
+                    and chunk_states(store, job["id"])[1] == "running"
+                ),
+                60,
+            )
             (process,) = chunk_processes(service.process.pid)
             kill(process)
         final = wait_for_job(client, job["id"])
         assert final["status"] == "failed"
-        assert "chunk" in final["error"] and "was lost with its worker process 3 times" in final["error"]
+        assert (
+            "chunk" in final["error"]
+            and "was lost with its worker process 3 times" in final["error"]
+        )
         assert "GEARVIB_MAX_CHUNK_ATTEMPTS=3" in final["error"]
         assert "running" not in chunk_states(store, job["id"]), "no chunk is left running"
-        after = client.post("/api/v1/jobs", json=load_example("geometry--table2.1-unmodified-spur") | {"force": True})
+        after = client.post(
+            "/api/v1/jobs",
+            json=load_example("geometry--table2.1-unmodified-spur") | {"force": True},
+        )
         assert wait_for_job(client, after.json()["id"])["status"] == "succeeded"
 
 
@@ -114,7 +134,9 @@ def test_celery_pool_process_killed_mid_chunk_is_redelivered(cluster: Cluster) -
         kill(process)
         killed = time.monotonic()
         wait_for(lambda: attempts(cluster.store, job["id"])[lost] == 2, 30, cluster.log)
-        print(f"pool process killed: chunk {lost} restarted after {time.monotonic() - killed:.2f} s")
+        print(
+            f"pool process killed: chunk {lost} restarted after {time.monotonic() - killed:.2f} s"
+        )
         final = wait_for_job(client, job["id"])
         assert final["status"] == "succeeded", final
         assert attempts(cluster.store, job["id"]) == [2 if i == lost else 1 for i in range(3)]
@@ -139,7 +161,10 @@ def test_celery_chunk_losing_its_process_every_time_fails_its_job(cluster: Clust
             time.sleep(0.1)
         final = client.get(f"/api/v1/jobs/{job['id']}").json()
         assert final["status"] == "failed", final
-        assert "was lost with its worker process 3 times (GEARVIB_MAX_CHUNK_ATTEMPTS=3)" in final["error"]
+        assert (
+            "was lost with its worker process 3 times (GEARVIB_MAX_CHUNK_ATTEMPTS=3)"
+            in final["error"]
+        )
         assert "running" not in chunk_states(cluster.store, job["id"]), "no chunk is left running"
         assert len(killed) >= 3
 
@@ -153,7 +178,9 @@ def test_celery_node_killed_mid_chunk_its_chunk_completes_on_the_other(cluster: 
         doomed.kill_node()
         killed = time.monotonic()
         wait_for(lambda: 2 in attempts(cluster.store, job["id"]), VISIBILITY_S + 40, cluster.log)
-        print(f"node killed: its chunk restarted on the other node after {time.monotonic() - killed:.2f} s")
+        print(
+            f"node killed: its chunk restarted on the other node after {time.monotonic() - killed:.2f} s"
+        )
         final = wait_for_job(client, job["id"])
         assert final["status"] == "succeeded", final
         assert sorted(attempts(cluster.store, job["id"])) == [1, 1, 1, 1, 2]
@@ -173,12 +200,18 @@ def test_broker_stopped_and_restarted_under_queued_and_running_jobs(cluster: Clu
         cluster.redis.stop()
         start = time.monotonic()
         health = client.get("/health")
-        print(f"broker down: /health answered {health.status_code} in {time.monotonic() - start:.2f} s")
+        print(
+            f"broker down: /health answered {health.status_code} in {time.monotonic() - start:.2f} s"
+        )
         assert health.status_code == 503
         assert health.json()["status"] == "degraded" and health.json()["broker"]["ok"] is False
         start = time.monotonic()
-        refused = client.post("/api/v1/jobs", json=load_example("geometry--table2.1-unmodified-spur"))
-        print(f"broker down: POST /jobs answered {refused.status_code} in {time.monotonic() - start:.2f} s")
+        refused = client.post(
+            "/api/v1/jobs", json=load_example("geometry--table2.1-unmodified-spur")
+        )
+        print(
+            f"broker down: POST /jobs answered {refused.status_code} in {time.monotonic() - start:.2f} s"
+        )
         assert refused.status_code == 503
         (entry,) = refused.json()["detail"]
         assert set(entry) == {"loc", "msg", "type"} and "broker is unavailable" in entry["msg"]
@@ -205,9 +238,13 @@ def test_a_job_left_assembling_by_a_dead_process_is_assembled_by_the_retry(tmp_p
     spec = parse_spec(load_example("geometry--table2.1-unmodified-spur"))
     analysis = REGISTRY[spec.analysis]
     descriptors = analysis.plan(spec.design, spec.options)
-    job = store.create_job(spec.analysis, spec.model_dump(mode="json"), spec_hash(spec), descriptors)
+    job = store.create_job(
+        spec.analysis, spec.model_dump(mode="json"), spec_hash(spec), descriptors
+    )
     store.start_chunk(job.id, 0)
-    output = analysis.run_chunk(spec.design, spec.options, store.chunk_descriptor(job.id, 0), lambda *_: None)
+    output = analysis.run_chunk(
+        spec.design, spec.options, store.chunk_descriptor(job.id, 0), lambda *_: None
+    )
     assert store.complete_chunk(job.id, 0, output) and store.claim_assembly(job.id)
     execute_chunk(store, job.id, 0)
     assert store.get_job(job.id).status == "succeeded"

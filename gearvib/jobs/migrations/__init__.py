@@ -87,7 +87,10 @@ def _locking_engine(engine: Engine) -> Engine:
 
 def upgrade(connection: Connection, revision: str = "head") -> None:
     """Stamp a legacy store, then upgrade to ``revision``; the caller holds the lock."""
-    if current_revision(connection) is None and (legacy := _legacy_revision(connection)) is not None:
+    if (
+        current_revision(connection) is None
+        and (legacy := _legacy_revision(connection)) is not None
+    ):
         command.stamp(_config(connection), legacy)
     command.upgrade(_config(connection), revision)
 

@@ -36,10 +36,26 @@ Support = Literal["bearings", "rotation"]
 TwistMode = Literal["specified", "mounting"]
 
 CYCLE_QUANTITIES = (
-    "k_m_N_per_m", "k_t_Nm_per_rad", "b_bar_m", "c_bar_m", "A_p_m", "A_g_m", "k_pt", "k_gt",
-    "k_po", "k_go", "k_ct", "F_N", "mesh_deflection_m", "approach_m", "twist_rad",
-    "pinion_twist_moment_Nm", "gear_twist_moment_Nm", "spread_twist_moment_Nm",
-    "modification_moment_Nm", "contact_length_m",
+    "k_m_N_per_m",
+    "k_t_Nm_per_rad",
+    "b_bar_m",
+    "c_bar_m",
+    "A_p_m",
+    "A_g_m",
+    "k_pt",
+    "k_gt",
+    "k_po",
+    "k_go",
+    "k_ct",
+    "F_N",
+    "mesh_deflection_m",
+    "approach_m",
+    "twist_rad",
+    "pinion_twist_moment_Nm",
+    "gear_twist_moment_Nm",
+    "spread_twist_moment_Nm",
+    "modification_moment_Nm",
+    "contact_length_m",
 )
 
 
@@ -123,10 +139,24 @@ def solve_position(
     if support == "rotation":
         if twist_mode == "specified":
             q0[1] = twist_rad
-        return solve_static(mesh, bearings, torque_Nm, position, q0=q0, free_dofs=[2], initial_weights=initial_weights)
+        return solve_static(
+            mesh,
+            bearings,
+            torque_Nm,
+            position,
+            q0=q0,
+            free_dofs=[2],
+            initial_weights=initial_weights,
+        )
     twist = twist_rad if twist_mode == "specified" else None
     return solve_static(
-        mesh, bearings, torque_Nm, position, free_dofs=DEFAULT_FREE_DOFS, twist_rad=twist, initial_weights=initial_weights
+        mesh,
+        bearings,
+        torque_Nm,
+        position,
+        free_dofs=DEFAULT_FREE_DOFS,
+        twist_rad=twist,
+        initial_weights=initial_weights,
     )
 
 
@@ -153,13 +183,17 @@ def run_mesh_cycle(
     solutions: list[StaticSolution] = []
     weights: np.ndarray | None = None
     for index, position in enumerate(grid):
-        solution = solve_position(mesh, bearings, torque, float(position), support, twist_mode, twist, weights)
+        solution = solve_position(
+            mesh, bearings, torque, float(position), support, twist_mode, twist, weights
+        )
         solutions.append(solution)
         weights = np.round(solution.weights)
         if progress is not None and index % 8 == 7:
             progress((index + 1) / positions, f"position {index + 1} of {positions}")
     states = [s.state for s in solutions]
-    values = {name: np.array([getattr(state, name) for state in states]) for name in CYCLE_QUANTITIES}
+    values = {
+        name: np.array([getattr(state, name) for state in states]) for name in CYCLE_QUANTITIES
+    }
     slots = [state.length_m > 0 for state in states]
     cycle = MeshCycle(
         positions=grid,
@@ -169,7 +203,10 @@ def run_mesh_cycle(
         iterations=np.array([s.iterations for s in solutions]),
         fractional_segments=np.array([s.fractional_segments for s in solutions]),
         contact_fraction=np.array(
-            [float(np.sum(st.length_m[st.in_contact]) / max(np.sum(st.length_m[m]), 1e-300)) for st, m in zip(states, slots)]
+            [
+                float(np.sum(st.length_m[st.in_contact]) / max(np.sum(st.length_m[m]), 1e-300))
+                for st, m in zip(states, slots)
+            ]
         ),
         torque_Nm=torque,
         mesh=mesh,
@@ -177,7 +214,9 @@ def run_mesh_cycle(
     )
     if pattern_cells is None:
         return cycle
-    pattern = contact_pattern(mesh, states, pattern_cells, min(pattern_position_index, positions - 1))
+    pattern = contact_pattern(
+        mesh, states, pattern_cells, min(pattern_position_index, positions - 1)
+    )
     return MeshCycle(**{**cycle.__dict__, "pattern": pattern})
 
 
@@ -209,7 +248,9 @@ def contact_pattern(
     frames = tuple(pattern_frame(mesh, s) for s in states)
     return ContactPatternGrid(
         roll_angle_pinion_deg=np.degrees(roll_centres),
-        roll_angle_gear_deg=np.degrees((g.line_of_action_length_m - b_centres) / g.base_radius_gear_m),
+        roll_angle_gear_deg=np.degrees(
+            (g.line_of_action_length_m - b_centres) / g.base_radius_gear_m
+        ),
         face_position_mm=0.5 * (face_edges[1:] + face_edges[:-1]) * 1e3,
         mean_load_N_per_mm=binned(states),
         instantaneous_load_N_per_mm=binned([state]),
@@ -234,4 +275,3 @@ def pattern_frame(mesh: PairMesh, state: MeshState) -> PatternFrame:
         line_roll_angle_pinion_deg=np.degrees(lines.line_ends_b_m[keep] / r_p),
         line_face_position_mm=lines.line_ends_c_m[keep] * 1e3,
     )
-

@@ -53,7 +53,9 @@ def moment_arms(frame: MeshFrame, b: np.ndarray, c: np.ndarray) -> tuple[np.ndar
     """Moment arms A_p, A_g (m) of Eq. (2.2) at plane-of-action points (b, c)."""
     psi = frame.base_helix_angle_rad
     a_p = (c - frame.mass_centre_pinion_m) * cos(psi) + b * sin(psi)
-    a_g = -(c - frame.mass_centre_gear_m) * cos(psi) + (frame.line_of_action_length_m - b) * sin(psi)
+    a_g = -(c - frame.mass_centre_gear_m) * cos(psi) + (frame.line_of_action_length_m - b) * sin(
+        psi
+    )
     return a_p, a_g
 
 

@@ -76,14 +76,18 @@ def evaluate_mesh(
     r_p, r_g, big_b = params[_FRAME], params[_FRAME + 1], params[_FRAME + 2]
     e_p, e_g, psi = params[_FRAME + 3], params[_FRAME + 4], params[_FRAME + 5]
     s, co = sin(psi), cos(psi)
-    rigid = co * (q[9] - q[3] + q[2] * r_p + q[8] * r_g) + s * (q[11] - q[5] - q[0] * r_p - q[6] * r_g)
+    rigid = co * (q[9] - q[3] + q[2] * r_p + q[8] * r_g) + s * (
+        q[11] - q[5] - q[0] * r_p - q[6] * r_g
+    )
     tables = params[_TABLES:]
     for i in range(b.shape[0]):
         a_p = (c[i] - e_p) * co + b[i] * s
         a_g = -(c[i] - e_g) * co + (big_b - b[i]) * s
         h = table_separation(tables, profile, lead, b[i], c[i])
         delta[i] = rigid - a_p * q[1] - a_g * q[7] - h * co
-    return segment_forces(delta, length, params[_KC], params[_KB], int(params[_LAWI]), force, stiffness)
+    return segment_forces(
+        delta, length, params[_KC], params[_KB], int(params[_LAWI]), force, stiffness
+    )
 
 
 @njit
@@ -108,8 +112,20 @@ def generalized_force_kernel(
             arm_p += f * ((c[i] - e_p) * co + b[i] * s)
             arm_g += f * (-(c[i] - e_g) * co + (big_b - b[i]) * s)
     g = np.zeros(12)
-    g[0], g[1], g[2], g[3], g[5] = -r_p * s * total, -arm_p, r_p * co * total, -co * total, -s * total
-    g[6], g[7], g[8], g[9], g[11] = -r_g * s * total, -arm_g, r_g * co * total, co * total, s * total
+    g[0], g[1], g[2], g[3], g[5] = (
+        -r_p * s * total,
+        -arm_p,
+        r_p * co * total,
+        -co * total,
+        -s * total,
+    )
+    g[6], g[7], g[8], g[9], g[11] = (
+        -r_g * s * total,
+        -arm_g,
+        r_g * co * total,
+        co * total,
+        s * total,
+    )
     return g
 
 
@@ -223,7 +239,8 @@ class PairMesh:
             base_radius_pinion_m=geometry.base_radius_pinion_m,
             base_radius_gear_m=geometry.base_radius_gear_m,
             line_of_action_length_m=geometry.line_of_action_length_m,
-            mass_centre_pinion_m=(design.pinion.center_of_mass_mm + design.pinion.face_offset_mm) * MM,
+            mass_centre_pinion_m=(design.pinion.center_of_mass_mm + design.pinion.face_offset_mm)
+            * MM,
             mass_centre_gear_m=(design.gear.center_of_mass_mm + design.gear.face_offset_mm) * MM,
             base_helix_angle_rad=geometry.base_helix_angle_rad,
         )
@@ -264,7 +281,9 @@ class PairMesh:
         layout_segments(self.kernel_args[0], position, b, c, length)
         h = self.tables.evaluate(b, c)
         rows = deflection_rows(self.frame, b, c)
-        return PositionSystem(position, b, c, length, h, rows, -h * cos(self.frame.base_helix_angle_rad))
+        return PositionSystem(
+            position, b, c, length, h, rows, -h * cos(self.frame.base_helix_angle_rad)
+        )
 
     def segment_matrix(self, system: PositionSystem, weights: np.ndarray) -> np.ndarray:
         """Segment stiffness matrix S (f = S δ) for contact weights η (1 in contact, 0 not)."""
@@ -276,7 +295,9 @@ class PairMesh:
         """Exact contact state H_i (as 0/1 floats) at q."""
         delta = system.rows @ q + system.offset_m
         force, stiffness = np.zeros_like(delta), np.zeros_like(delta)
-        segment_forces(delta, system.length_m, self.k_c, self.k_b, _LAW[self.network], force, stiffness)
+        segment_forces(
+            delta, system.length_m, self.k_c, self.k_b, _LAW[self.network], force, stiffness
+        )
         return (stiffness > 0).astype(float)
 
     def secant_stiffness(self, q: np.ndarray, position: float) -> np.ndarray:
@@ -305,9 +326,9 @@ class PairMesh:
         for j in range(12):
             dq = np.zeros(12)
             dq[j] = step_m * scale[j]
-            matrix[:, j] = (self.generalized_force(q + dq, position) - self.generalized_force(q - dq, position)) / (
-                2 * dq[j]
-            )
+            matrix[:, j] = (
+                self.generalized_force(q + dq, position) - self.generalized_force(q - dq, position)
+            ) / (2 * dq[j])
         return matrix
 
     def state(self, q: np.ndarray, position: float, weights: np.ndarray | None = None) -> MeshState:
@@ -322,14 +343,18 @@ class PairMesh:
             weights = self.contact_weights(system, q)
         return self.state_from_system(system, q, weights)
 
-    def state_from_system(self, system: PositionSystem, q: np.ndarray, weights: np.ndarray) -> MeshState:
+    def state_from_system(
+        self, system: PositionSystem, q: np.ndarray, weights: np.ndarray
+    ) -> MeshState:
         """:meth:`state` for a prepared :class:`PositionSystem` and contact weights."""
         delta = system.rows @ q + system.offset_m
         s = self.segment_matrix(system, weights)
         force = s @ delta
         stiffness = weighted_stiffness(system.length_m, weights, self.k_c, self.k_b)
         contact_length = float(system.length_m @ weights)
-        twist_factor = (self.k_b + self.k_c * contact_length) / self.k_b if self.network == "series" else 1.0
+        twist_factor = (
+            (self.k_b + self.k_c * contact_length) / self.k_b if self.network == "series" else 1.0
+        )
         eq = equivalent_parameters(self.frame, stiffness, system.b_m, system.c_m, twist_factor)
         return self._mesh_state(system, q, weights, delta, force, stiffness, contact_length, eq)
 
@@ -349,7 +374,9 @@ class PairMesh:
         a_p, a_g = moment_arms(self.frame, system.b_m, system.c_m)
         gamma = relative_twist(q)
         h_bar = float(stiffness @ system.separation_m) / eq.k_m if eq.k_m > 0 else 0.0
-        modification_moment = -cos_psi * float(stiffness @ ((system.separation_m - h_bar) * (a_p - eq.A_p)))
+        modification_moment = -cos_psi * float(
+            stiffness @ ((system.separation_m - h_bar) * (a_p - eq.A_p))
+        )
         deflection = total / eq.k_m if eq.k_m > 0 else 0.0
         return MeshState(
             position=system.position,
@@ -391,5 +418,7 @@ def reference_generalized_force(mesh: PairMesh, q: np.ndarray, position: float) 
     h = separation_m(mesh.design, mesh.geometry, lines.b_m, lines.c_m, mesh.misalignment_rad)
     rows = deflection_rows(mesh.frame, lines.b_m, lines.c_m)
     delta = rows @ np.asarray(q, float) - h * cos(mesh.frame.base_helix_angle_rad)
-    force, _, _ = segment_forces_reference(delta, lines.length_m, mesh.k_c, mesh.k_b, _LAW[mesh.network])
+    force, _, _ = segment_forces_reference(
+        delta, lines.length_m, mesh.k_c, mesh.k_b, _LAW[mesh.network]
+    )
     return rows.T @ force

@@ -107,7 +107,9 @@ def _base_radii(design: GearPairDesign) -> tuple[float, float, float, float]:
         r_bg = a * cos(phi) * z_g / (z_p + z_g)
         ratio = r_bp / (m * z_p / 2)
         if ratio >= 1:
-            raise ValueError("base radius exceeds reference radius: module and centre distance disagree")
+            raise ValueError(
+                "base radius exceeds reference radius: module and centre distance disagree"
+            )
         return r_bp, r_bg, phi, acos(ratio)
     alpha = (design.transverse_pressure_angle_deg or 0.0) * DEG
     r_bp = m * z_p * cos(alpha) / 2
@@ -161,16 +163,26 @@ def meshing_violations(geometry: PairGeometry) -> list[tuple[tuple[str, ...], st
     g = geometry
     problems: list[tuple[tuple[str, ...], str]] = []
     if g.tip_radius_pinion_m <= g.base_radius_pinion_m:
-        problems.append((("pinion", "tip_diameter_mm"), "tip circle must lie outside the base circle"))
+        problems.append(
+            (("pinion", "tip_diameter_mm"), "tip circle must lie outside the base circle")
+        )
     if g.tip_radius_gear_m <= g.base_radius_gear_m:
-        problems.append((("gear", "tip_diameter_mm"), "tip circle must lie outside the base circle"))
+        problems.append(
+            (("gear", "tip_diameter_mm"), "tip circle must lie outside the base circle")
+        )
     if g.contact_start_m < 0:
         problems.append(
-            (("gear", "tip_diameter_mm"), "gear tip circle reaches beyond the pinion's base-circle tangency point (interference)")
+            (
+                ("gear", "tip_diameter_mm"),
+                "gear tip circle reaches beyond the pinion's base-circle tangency point (interference)",
+            )
         )
     if g.contact_end_m > g.line_of_action_length_m:
         problems.append(
-            (("pinion", "tip_diameter_mm"), "pinion tip circle reaches beyond the gear's base-circle tangency point (interference)")
+            (
+                ("pinion", "tip_diameter_mm"),
+                "pinion tip circle reaches beyond the gear's base-circle tangency point (interference)",
+            )
         )
     if not problems:
         problems += _root_clearance_violations(g)
@@ -178,7 +190,10 @@ def meshing_violations(geometry: PairGeometry) -> list[tuple[tuple[str, ...], st
         problems += _form_violations(g)
     if not problems and g.contact_ratio_transverse + g.contact_ratio_overlap < 1:
         problems.append(
-            (("pinion", "tip_diameter_mm"), f"total contact ratio {g.contact_ratio_transverse + g.contact_ratio_overlap:.3f} is below 1: the gears do not mesh continuously")
+            (
+                ("pinion", "tip_diameter_mm"),
+                f"total contact ratio {g.contact_ratio_transverse + g.contact_ratio_overlap:.3f} is below 1: the gears do not mesh continuously",
+            )
         )
     return problems
 
@@ -193,7 +208,10 @@ def _root_clearance_violations(g: PairGeometry) -> list[tuple[tuple[str, ...], s
         if tip + mate_root > g.center_distance_m:
             clearance_mm = (g.center_distance_m - tip - mate_root) / MM
             problems.append(
-                ((name, "tip_diameter_mm"), f"tip circle cuts the mating root circle (tip-to-root clearance {clearance_mm:.3f} mm < 0)")
+                (
+                    (name, "tip_diameter_mm"),
+                    f"tip circle cuts the mating root circle (tip-to-root clearance {clearance_mm:.3f} mm < 0)",
+                )
             )
     return problems
 
@@ -203,10 +221,16 @@ def _form_violations(g: PairGeometry) -> list[tuple[tuple[str, ...], str]]:
     tolerance = 1e-9
     if g.start_of_active_profile_diameter_pinion_m() / 2 < g.form_radius_pinion_m - tolerance:
         problems.append(
-            (("gear", "tip_diameter_mm"), "gear tip contacts the pinion below its form diameter (interference)")
+            (
+                ("gear", "tip_diameter_mm"),
+                "gear tip contacts the pinion below its form diameter (interference)",
+            )
         )
     if g.start_of_active_profile_diameter_gear_m() / 2 < g.form_radius_gear_m - tolerance:
         problems.append(
-            (("pinion", "tip_diameter_mm"), "pinion tip contacts the gear below its form diameter (interference)")
+            (
+                ("pinion", "tip_diameter_mm"),
+                "pinion tip contacts the gear below its form diameter (interference)",
+            )
         )
     return problems

@@ -112,7 +112,9 @@ def segment_forces_reference(
     return force, stiffness, d_b
 
 
-def weighted_stiffness(length: np.ndarray, weights: np.ndarray, k_c: float, k_b: float) -> np.ndarray:
+def weighted_stiffness(
+    length: np.ndarray, weights: np.ndarray, k_c: float, k_b: float
+) -> np.ndarray:
     """Eq. (2.30) with a contact weight η_i ∈ [0, 1] in place of H_i (N/m).
 
     η_i strictly between 0 and 1 is the set-valued Heaviside at ε_i = 0, used to resolve contact

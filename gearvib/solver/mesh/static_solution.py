@@ -50,7 +50,9 @@ def _solve(matrix: np.ndarray, rhs: np.ndarray) -> np.ndarray:
     rotations free on bearings without rotational stiffness: a rigid-body rotation)."""
     try:
         x = np.linalg.solve(matrix, rhs)
-        if np.all(np.isfinite(x)) and np.abs(matrix @ x - rhs).max() <= 1e-10 * max(np.abs(rhs).max(), 1e-300):
+        if np.all(np.isfinite(x)) and np.abs(matrix @ x - rhs).max() <= 1e-10 * max(
+            np.abs(rhs).max(), 1e-300
+        ):
             return x
     except np.linalg.LinAlgError:
         pass
@@ -120,7 +122,10 @@ class _Problem:
         bq = self.bearings @ q
         r = ((g + bq - applied) * self.scale)[self.free]
         reference = max(
-            np.abs(applied * self.scale).max(), np.abs(bq * self.scale).max(), np.abs(g * self.scale).max(), 1e-300
+            np.abs(applied * self.scale).max(),
+            np.abs(bq * self.scale).max(),
+            np.abs(g * self.scale).max(),
+            1e-300,
         )
         return float(np.abs(r).max() / reference)
 
@@ -187,7 +192,9 @@ def _resolve_cycle(
     q, moment = problem.solve(weights)
     eps = problem.gaps(q, weights)[toggling]
     eta = weights[toggling]
-    violation = np.where(eta <= 0.0, np.maximum(eps, 0.0), np.where(eta >= 1.0, np.maximum(-eps, 0.0), np.abs(eps)))
+    violation = np.where(
+        eta <= 0.0, np.maximum(eps, 0.0), np.where(eta >= 1.0, np.maximum(-eps, 0.0), np.abs(eps))
+    )
     return weights, q, moment, float(violation.max() / reference)
 
 
@@ -215,9 +222,15 @@ def solve_static(
     system = mesh.position_system(position)
     q_fixed = np.zeros(12) if q0 is None else np.asarray(q0, float).copy()
     q_fixed[free] = 0.0
-    problem = _Problem(mesh, system, bearings, mesh.torque_vector(torque_Nm), q_fixed, free, twist_rad)
+    problem = _Problem(
+        mesh, system, bearings, mesh.torque_vector(torque_Nm), q_fixed, free, twist_rad
+    )
     slots = system.length_m > 0
-    weights = slots.astype(float) if initial_weights is None else np.asarray(initial_weights, float) * slots
+    weights = (
+        slots.astype(float)
+        if initial_weights is None
+        else np.asarray(initial_weights, float) * slots
+    )
     history: list[bytes] = []
     fractional = np.zeros(0, dtype=int)
     complementarity = 0.0
@@ -232,11 +245,13 @@ def solve_static(
             exact[fractional] = weights[fractional]
         if np.array_equal(exact, weights):
             consistent = True
-            message = "contact state consistent" if not fractional.size else "toggling segments resolved"
+            message = (
+                "contact state consistent" if not fractional.size else "toggling segments resolved"
+            )
             break
         key = exact.astype(np.uint8).tobytes()
         if key in history:
-            cycle = [np.frombuffer(k, dtype=np.uint8) for k in history[history.index(key):]]
+            cycle = [np.frombuffer(k, dtype=np.uint8) for k in history[history.index(key) :]]
             toggling = np.flatnonzero(np.any(np.array(cycle) != cycle[0], axis=0))
             fractional = np.union1d(fractional, toggling)
             base = exact.copy()

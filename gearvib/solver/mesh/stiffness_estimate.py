@@ -40,14 +40,18 @@ class MeshStiffnessConstants:
     mesh_N_per_mm_um: float | None = None
 
 
-def profile_shift(teeth: int, thickness_mm: float | None, module_m: float, pressure_angle_rad: float) -> float:
+def profile_shift(
+    teeth: int, thickness_mm: float | None, module_m: float, pressure_angle_rad: float
+) -> float:
     """Transverse profile shift coefficient from the reference-circle tooth thickness."""
     if thickness_mm is None:
         return 0.0
     return (thickness_mm * MM / module_m - pi / 2) / (2 * tan(pressure_angle_rad))
 
 
-def iso6336_single_tooth(design: GearPairDesign, geometry: PairGeometry, youngs_modulus_GPa: float) -> tuple[float, float]:
+def iso6336_single_tooth(
+    design: GearPairDesign, geometry: PairGeometry, youngs_modulus_GPa: float
+) -> tuple[float, float]:
     """(c′, c_γα) in N/(mm·µm), ISO 6336-1 Method B for solid steel-like gears."""
     g = geometry
     beta = g.reference_helix_angle_rad
@@ -55,8 +59,12 @@ def iso6336_single_tooth(design: GearPairDesign, geometry: PairGeometry, youngs_
     z_n1 = g.teeth_pinion / (cos_base**2 * cos(beta))
     z_n2 = g.teeth_gear / (cos_base**2 * cos(beta))
     alpha = g.reference_pressure_angle_rad
-    x1 = profile_shift(g.teeth_pinion, design.pinion.transverse_tooth_thickness_mm, g.module_m, alpha) * cos(beta)
-    x2 = profile_shift(g.teeth_gear, design.gear.transverse_tooth_thickness_mm, g.module_m, alpha) * cos(beta)
+    x1 = profile_shift(
+        g.teeth_pinion, design.pinion.transverse_tooth_thickness_mm, g.module_m, alpha
+    ) * cos(beta)
+    x2 = profile_shift(
+        g.teeth_gear, design.gear.transverse_tooth_thickness_mm, g.module_m, alpha
+    ) * cos(beta)
     q = (
         0.04723
         + 0.15551 / z_n1
@@ -72,7 +80,9 @@ def iso6336_single_tooth(design: GearPairDesign, geometry: PairGeometry, youngs_
     return single, single * (0.75 * g.contact_ratio_transverse + 0.25)
 
 
-def split_local_bulk(single: float, mesh: float, contact_ratio: float, face_width_m: float, base_helix_rad: float) -> tuple[float, float]:
+def split_local_bulk(
+    single: float, mesh: float, contact_ratio: float, face_width_m: float, base_helix_rad: float
+) -> tuple[float, float]:
     """(k_c N/m², k_b N/m) from c′ and c_γα (N/(mm·µm)) by the two conditions of the module doc."""
     eps = max(contact_ratio, 1.05)
     mesh = single * (0.75 * eps + 0.25) if contact_ratio < 1.05 else mesh
@@ -105,7 +115,9 @@ def calibrate(
     return 1 / local_compliance, 1 / bulk_compliance
 
 
-def mesh_stiffness_constants(design: GearPairDesign, geometry: PairGeometry) -> MeshStiffnessConstants:
+def mesh_stiffness_constants(
+    design: GearPairDesign, geometry: PairGeometry
+) -> MeshStiffnessConstants:
     """k_c, k_b of ``design`` by its ``mesh_stiffness`` method."""
     spec = design.mesh_stiffness
     if isinstance(spec, GivenStiffness):
@@ -113,12 +125,17 @@ def mesh_stiffness_constants(design: GearPairDesign, geometry: PairGeometry) -> 
             spec.k_c_N_per_mm_per_um * N_PER_MM_UM, spec.k_b_N_per_um * N_PER_UM, "given"
         )
     if isinstance(spec, CalibratedStiffness):
-        force = design.torque_Nm / (geometry.base_radius_pinion_m * cos(geometry.base_helix_angle_rad))
+        force = design.torque_Nm / (
+            geometry.base_radius_pinion_m * cos(geometry.base_helix_angle_rad)
+        )
         k_c, k_b = calibrate(np.asarray(spec.ste_um), np.asarray(spec.contact_length_mm), force)
         return MeshStiffnessConstants(k_c, k_b, "calibrated")
     single, mesh = iso6336_single_tooth(design, geometry, spec.youngs_modulus_GPa)
     k_c, k_b = split_local_bulk(
-        single, mesh, geometry.contact_ratio_transverse, geometry.face_width_m, geometry.base_helix_angle_rad
+        single,
+        mesh,
+        geometry.contact_ratio_transverse,
+        geometry.face_width_m,
+        geometry.base_helix_angle_rad,
     )
     return MeshStiffnessConstants(k_c, k_b, "iso6336", single, mesh)
-

@@ -87,7 +87,11 @@ def profile_separation_m(
             h += mod.amount_um * UM * x ** _EXPONENT[mod.shape]
         elif isinstance(mod, RootRelief):
             start = _start_roll(mod, base_radius_m)
-            end = flank.sap_roll_rad if mod.end_roll_angle_deg is None else mod.end_roll_angle_deg * DEG
+            end = (
+                flank.sap_roll_rad
+                if mod.end_roll_angle_deg is None
+                else mod.end_roll_angle_deg * DEG
+            )
             span = max(start - end, 1e-12)
             x = np.clip((start - roll_rad) / span, 0.0, None)
             h += mod.amount_um * UM * x ** _EXPONENT[mod.shape]
@@ -97,7 +101,9 @@ def profile_separation_m(
                 if mod.center_roll_angle_deg is None
                 else mod.center_roll_angle_deg * DEG
             )
-            half = np.where(roll_rad >= centre, flank.tip_roll_rad - centre, centre - flank.sap_roll_rad)
+            half = np.where(
+                roll_rad >= centre, flank.tip_roll_rad - centre, centre - flank.sap_roll_rad
+            )
             h += mod.amount_um * UM * ((roll_rad - centre) / np.maximum(half, 1e-12)) ** 2
     return h
 
@@ -144,7 +150,9 @@ def separation_m(
     roll_p = b_m / g.base_radius_pinion_m
     roll_g = (g.line_of_action_length_m - b_m) / g.base_radius_gear_m
     h = (
-        profile_separation_m(design.pinion.modifications, roll_p, pinion_flank, g.base_radius_pinion_m)
+        profile_separation_m(
+            design.pinion.modifications, roll_p, pinion_flank, g.base_radius_pinion_m
+        )
         + profile_separation_m(design.gear.modifications, roll_g, gear_flank, g.base_radius_gear_m)
         + lead_separation_m(design.pinion.modifications, c_m, pinion_flank)
         + lead_separation_m(design.gear.modifications, c_m, gear_flank)
@@ -155,7 +163,11 @@ def separation_m(
 
 
 def misalignment_separation_m(
-    design: GearPairDesign, geometry: PairGeometry, b_m: np.ndarray, c_m: np.ndarray, twist_rad: float
+    design: GearPairDesign,
+    geometry: PairGeometry,
+    b_m: np.ndarray,
+    c_m: np.ndarray,
+    twist_rad: float,
 ) -> np.ndarray:
     """Separation of a rigid pinion pre-twist γ about E2: A_p γ / cos ψ, so that −h cos ψ = −A_p γ."""
     psi = geometry.base_helix_angle_rad
@@ -199,7 +211,10 @@ def separation_tables(
     g = geometry
     pinion_flank, gear_flank = flank_ranges(design, geometry)
     profile = profile_separation_m(
-        design.pinion.modifications, b_grid / g.base_radius_pinion_m, pinion_flank, g.base_radius_pinion_m
+        design.pinion.modifications,
+        b_grid / g.base_radius_pinion_m,
+        pinion_flank,
+        g.base_radius_pinion_m,
     ) + profile_separation_m(
         design.gear.modifications,
         (g.line_of_action_length_m - b_grid) / g.base_radius_gear_m,
@@ -261,19 +276,27 @@ def max_removal_m(body: GearBody, flank: FlankRange, base_radius_m: float) -> fl
     return float(profile.max() + lead.max())
 
 
-def tip_normal_thickness_m(body: GearBody, base_radius_m: float, module_m: float, base_helix_rad: float) -> float:
+def tip_normal_thickness_m(
+    body: GearBody, base_radius_m: float, module_m: float, base_helix_rad: float
+) -> float:
     """Normal tooth thickness at the tip circle (m), from the transverse thickness at the reference
     circle (default half the transverse pitch)."""
     reference_radius = module_m * body.teeth / 2
-    thickness = body.transverse_tooth_thickness_mm * MM if body.transverse_tooth_thickness_mm else np.pi * module_m / 2
+    thickness = (
+        body.transverse_tooth_thickness_mm * MM
+        if body.transverse_tooth_thickness_mm
+        else np.pi * module_m / 2
+    )
     tip_radius = body.tip_diameter_mm * MM / 2
 
     def involute(radius: float) -> float:
         alpha = np.arccos(min(base_radius_m / radius, 1.0))
         return float(np.tan(alpha) - alpha)
 
-    transverse_tip = 2 * tip_radius * (
-        thickness / (2 * reference_radius) + involute(reference_radius) - involute(tip_radius)
+    transverse_tip = (
+        2
+        * tip_radius
+        * (thickness / (2 * reference_radius) + involute(reference_radius) - involute(tip_radius))
     )
     base_helix_at_tip = np.arctan(np.tan(base_helix_rad) * tip_radius / base_radius_m)
     return float(transverse_tip * np.cos(base_helix_at_tip))

@@ -32,7 +32,14 @@ from gearvib.solver.mesh.equivalent_stiffness import THETA_P, moment_arms
 from gearvib.solver.mesh.force import PairMesh
 from gearvib.solver.mesh.spring_network import segment_forces
 
-FITTED = ("k_m_N_per_m", "k_t_Nm_per_rad", "b_bar_m", "c_bar_m", "mean_separation_m", "modification_moment_Nm")
+FITTED = (
+    "k_m_N_per_m",
+    "k_t_Nm_per_rad",
+    "b_bar_m",
+    "c_bar_m",
+    "mean_separation_m",
+    "modification_moment_Nm",
+)
 BETA_P = 2
 
 
@@ -53,7 +60,9 @@ class SurrogateBasis:
 
     def matrix(self, deflection: np.ndarray, twist: np.ndarray, phase: np.ndarray) -> np.ndarray:
         """Design matrix (n_samples × n_terms), terms in the row-major order of :attr:`shape`."""
-        p_d = legendre.legvander(scaled(deflection, self.deflection_range_m), self.deflection_degree)
+        p_d = legendre.legvander(
+            scaled(deflection, self.deflection_range_m), self.deflection_degree
+        )
         p_g = legendre.legvander(scaled(twist, self.twist_range_rad), self.twist_degree)
         fourier = [np.ones_like(phase)]
         for h in range(1, self.harmonics + 1):
@@ -79,14 +88,20 @@ class SurrogateFit:
     max_error: dict[str, float]
     samples: int
 
-    def evaluate_many(self, deflection_m: np.ndarray, twist_rad: np.ndarray, phase: np.ndarray) -> dict[str, np.ndarray]:
+    def evaluate_many(
+        self, deflection_m: np.ndarray, twist_rad: np.ndarray, phase: np.ndarray
+    ) -> dict[str, np.ndarray]:
         """The fitted quantities at arrays of (δ̄, γ, τ)."""
-        rows = self.basis.matrix(np.asarray(deflection_m, float), np.asarray(twist_rad, float), np.asarray(phase, float))
+        rows = self.basis.matrix(
+            np.asarray(deflection_m, float), np.asarray(twist_rad, float), np.asarray(phase, float)
+        )
         return {name: rows @ c.ravel() for name, c in self.coefficients.items()}
 
     def evaluate(self, deflection_m: float, twist_rad: float, phase: float) -> dict[str, float]:
         """The fitted quantities at one (δ̄, γ, τ)."""
-        values = self.evaluate_many(np.array([deflection_m]), np.array([twist_rad]), np.array([phase]))
+        values = self.evaluate_many(
+            np.array([deflection_m]), np.array([twist_rad]), np.array([phase])
+        )
         return {name: float(v[0]) for name, v in values.items()}
 
     def coefficient_array(self) -> np.ndarray:
@@ -98,11 +113,15 @@ def state_at(mesh: PairMesh, approach_m: float, twist_rad: float) -> np.ndarray:
     """q with θ_p = γ, θ_g = 0 and the pinion rotation giving the approach s (m)."""
     q = np.zeros(12)
     q[THETA_P] = twist_rad
-    q[BETA_P] = approach_m / (mesh.frame.base_radius_pinion_m * cos(mesh.frame.base_helix_angle_rad))
+    q[BETA_P] = approach_m / (
+        mesh.frame.base_radius_pinion_m * cos(mesh.frame.base_helix_angle_rad)
+    )
     return q
 
 
-def approach_for_deflection(mesh: PairMesh, position: float, twist_rad: float, deflections_m: np.ndarray) -> np.ndarray:
+def approach_for_deflection(
+    mesh: PairMesh, position: float, twist_rad: float, deflections_m: np.ndarray
+) -> np.ndarray:
     """Approach s (m) at which the exact contact state has mesh deflection F/k_m = each target."""
     system = mesh.position_system(position)
     a_p, _ = moment_arms(mesh.frame, system.b_m, system.c_m)
@@ -121,7 +140,11 @@ def approach_for_deflection(mesh: PairMesh, position: float, twist_rad: float, d
     approaches = np.empty(len(deflections_m))
     for index, target in enumerate(deflections_m):
         approaches[index] = brentq(
-            lambda s, t=float(target): deflection(s) - t, first_touch, target - float(base.min()), xtol=1e-16, rtol=1e-13
+            lambda s, t=float(target): deflection(s) - t,
+            first_touch,
+            target - float(base.min()),
+            xtol=1e-16,
+            rtol=1e-13,
         )
     return approaches
 
@@ -131,7 +154,9 @@ def surrogate_samples(
 ) -> dict[str, np.ndarray]:
     """Exact equivalent quantities (FITTED) on the grid deflections × phases at one twist (SI)."""
     cos_psi = cos(mesh.frame.base_helix_angle_rad)
-    rows: dict[str, list[float]] = {name: [] for name in (*FITTED, "deflection_m", "twist_rad", "phase")}
+    rows: dict[str, list[float]] = {
+        name: [] for name in (*FITTED, "deflection_m", "twist_rad", "phase")
+    }
     for phase in phases:
         for s in approach_for_deflection(mesh, float(phase), twist_rad, deflections_m):
             state = mesh.state(state_at(mesh, float(s), twist_rad), float(phase))
@@ -153,9 +178,13 @@ def fit_samples(samples: dict[str, np.ndarray], grid: "SurrogateGrid") -> Surrog
     and its least-squares solution the product of the three 1-D pseudo-inverses.
     """
     basis = grid.basis
-    p_d = legendre.legvander(scaled(grid.deflections_m, basis.deflection_range_m), basis.deflection_degree)
+    p_d = legendre.legvander(
+        scaled(grid.deflections_m, basis.deflection_range_m), basis.deflection_degree
+    )
     p_g = legendre.legvander(scaled(grid.twists_rad, basis.twist_range_rad), basis.twist_degree)
-    fourier = basis.matrix(np.zeros_like(grid.phases), np.zeros_like(grid.phases), grid.phases)[:, : basis.shape[2]]
+    fourier = basis.matrix(np.zeros_like(grid.phases), np.zeros_like(grid.phases), grid.phases)[
+        :, : basis.shape[2]
+    ]
     inverses = [np.linalg.pinv(m) for m in (p_g, fourier, p_d)]
     shape = (grid.twists_rad.size, grid.phases.size, grid.deflections_m.size)
     coefficients, rms_value, rms_error, max_error = {}, {}, {}, {}
@@ -168,7 +197,9 @@ def fit_samples(samples: dict[str, np.ndarray], grid: "SurrogateGrid") -> Surrog
         rms_value[name] = scale
         rms_error[name] = float(np.sqrt(np.mean(error**2)) / scale)
         max_error[name] = float(np.abs(error).max() / scale)
-    return SurrogateFit(basis, coefficients, rms_value, rms_error, max_error, samples=int(np.prod(shape)))
+    return SurrogateFit(
+        basis, coefficients, rms_value, rms_error, max_error, samples=int(np.prod(shape))
+    )
 
 
 def lobatto_nodes(lo: float, hi: float, count: int) -> np.ndarray:
@@ -194,7 +225,9 @@ def surrogate_grid(settings: SurrogateSettings) -> SurrogateGrid:
     twist = (radians(settings.twist_min_deg), radians(settings.twist_max_deg))
     return SurrogateGrid(
         deflections_m=lobatto_nodes(*deflection, settings.deflection_points),
-        twists_rad=lobatto_nodes(*twist, settings.twist_points) if twist[1] > twist[0] else np.array([twist[0]]),
+        twists_rad=lobatto_nodes(*twist, settings.twist_points)
+        if twist[1] > twist[0]
+        else np.array([twist[0]]),
         phases=np.arange(settings.positions) / settings.positions,
         basis=SurrogateBasis(
             settings.deflection_degree, settings.twist_degree, settings.harmonics, deflection, twist
@@ -210,5 +243,7 @@ def merge_samples(parts: list[dict[str, np.ndarray]]) -> dict[str, np.ndarray]:
 def fit_surrogate(mesh: PairMesh, settings: SurrogateSettings) -> SurrogateFit:
     """Sample the grid of ``settings`` on ``mesh`` and fit."""
     grid = surrogate_grid(settings)
-    parts = [surrogate_samples(mesh, grid.deflections_m, float(t), grid.phases) for t in grid.twists_rad]
+    parts = [
+        surrogate_samples(mesh, grid.deflections_m, float(t), grid.phases) for t in grid.twists_rad
+    ]
     return fit_samples(merge_samples(parts), grid)

@@ -66,9 +66,18 @@ def _scaled(v: float, lo: float, hi: float) -> tuple[float, float]:
 
 
 @njit(cache=True)
-def surrogate_force_kernel(params: np.ndarray, coefficients: np.ndarray, q: np.ndarray, position: float) -> np.ndarray:
+def surrogate_force_kernel(
+    params: np.ndarray, coefficients: np.ndarray, q: np.ndarray, position: float
+) -> np.ndarray:
     """g(q, position) (12,), SI. params: (r_p, r_g, B, e_p, e_g, ψ, δ_lo, δ_hi, γ_lo, γ_hi)."""
-    r_p, r_g, big_b, e_p, e_g, psi = params[0], params[1], params[2], params[3], params[4], params[5]
+    r_p, r_g, big_b, e_p, e_g, psi = (
+        params[0],
+        params[1],
+        params[2],
+        params[3],
+        params[4],
+        params[5],
+    )
     n_q, n_a, n_d, n_f = coefficients.shape
     s, co = sin(psi), cos(psi)
     gamma = q[THETA_P] - q[THETA_G]
@@ -91,7 +100,9 @@ def surrogate_force_kernel(params: np.ndarray, coefficients: np.ndarray, q: np.n
                 total += inner * p_gamma[d]
             poly[k, a] = total
     # δ̄ = r − Ā_p θ_p − Ā_g θ_g − h̄ cos ψ; Ā_p, Ā_g linear in b̄, c̄: one polynomial residual.
-    rigid = co * (q[9] - q[3] + q[2] * r_p + q[8] * r_g) + s * (q[11] - q[5] - q[0] * r_p - q[6] * r_g)
+    rigid = co * (q[9] - q[3] + q[2] * r_p + q[8] * r_g) + s * (
+        q[11] - q[5] - q[0] * r_p - q[6] * r_g
+    )
     offset = rigid + e_p * co * q[THETA_P] - (e_g * co + big_b * s) * q[THETA_G]
     b_weight = -s * q[THETA_P] + s * q[THETA_G]
     c_weight = -co * q[THETA_P] + co * q[THETA_G]
@@ -150,8 +161,20 @@ def surrogate_force_kernel(params: np.ndarray, coefficients: np.ndarray, q: np.n
     a_p = (c_bar - e_p) * co + b_bar * s
     a_g = -(c_bar - e_g) * co + (big_b - b_bar) * s
     force = k_m * delta
-    g[0], g[1], g[2], g[3], g[5] = -r_p * s * force, -a_p * force, r_p * co * force, -co * force, -s * force
-    g[6], g[7], g[8], g[9], g[11] = -r_g * s * force, -a_g * force, r_g * co * force, co * force, s * force
+    g[0], g[1], g[2], g[3], g[5] = (
+        -r_p * s * force,
+        -a_p * force,
+        r_p * co * force,
+        -co * force,
+        -s * force,
+    )
+    g[6], g[7], g[8], g[9], g[11] = (
+        -r_g * s * force,
+        -a_g * force,
+        r_g * co * force,
+        co * force,
+        s * force,
+    )
     spread = k_t * gamma - fitted[M_H]
     g[THETA_P] += spread
     g[THETA_G] -= spread
@@ -172,9 +195,13 @@ class SurrogateMesh:
         """Use the frame (radii, B, mass centres, ψ) of ``mesh``."""
         return cls(fit, mesh.frame)
 
-    def _fitted(self, deflection_m: float, gamma: float, position: float) -> tuple[dict[str, float], np.ndarray]:
+    def _fitted(
+        self, deflection_m: float, gamma: float, position: float
+    ) -> tuple[dict[str, float], np.ndarray]:
         values = self.fit.evaluate(deflection_m, gamma, position)
-        w_bar = deflection_rows(self.frame, np.array([values["b_bar_m"]]), np.array([values["c_bar_m"]]))[0]
+        w_bar = deflection_rows(
+            self.frame, np.array([values["b_bar_m"]]), np.array([values["c_bar_m"]])
+        )[0]
         return values, w_bar
 
     def generalized_force(self, q: np.ndarray, position: float) -> np.ndarray:
@@ -223,7 +250,9 @@ def _relative(approx: np.ndarray, exact: np.ndarray) -> tuple[float, float]:
     return float(np.sqrt(np.mean(error**2)) / scale), float(error.max() / scale)
 
 
-def validate_surrogate(mesh: PairMesh, fast: SurrogateMesh, states: int, seed: int = 0) -> SurrogateValidation:
+def validate_surrogate(
+    mesh: PairMesh, fast: SurrogateMesh, states: int, seed: int = 0
+) -> SurrogateValidation:
     """Compare the fit and the fast force with the contact model at random states.
 
     Each state draws (δ̄, γ, phase) uniformly inside the fitted ranges, finds the approach s of
@@ -256,7 +285,11 @@ def validate_surrogate(mesh: PairMesh, fast: SurrogateMesh, states: int, seed: i
         if state.k_m_N_per_m > 0:
             fitted = fast.fit.evaluate(state.mesh_deflection_m, twist, phase)
             for name in FITTED:
-                exact = (state.approach_m - state.mesh_deflection_m) / cos(psi) if name == "mean_separation_m" else getattr(state, name)
+                exact = (
+                    (state.approach_m - state.mesh_deflection_m) / cos(psi)
+                    if name == "mean_separation_m"
+                    else getattr(state, name)
+                )
                 exact_q[name].append(float(exact))
                 approx_q[name].append(fitted[name])
     errors = {name: _relative(np.array(approx_q[name]), np.array(exact_q[name])) for name in FITTED}
@@ -275,7 +308,9 @@ def validate_surrogate(mesh: PairMesh, fast: SurrogateMesh, states: int, seed: i
     )
 
 
-def surrogate_mesh(design: GearPairDesign, settings: SurrogateSettings, segments_per_line: int = 40) -> SurrogateMesh:
+def surrogate_mesh(
+    design: GearPairDesign, settings: SurrogateSettings, segments_per_line: int = 40
+) -> SurrogateMesh:
     """Fit ``settings`` on the Eq. (2.30) contact model of ``design`` and wrap it as a fast mesh."""
     mesh = PairMesh.from_design(design, segments_per_line=segments_per_line)
     return SurrogateMesh.from_mesh(fit_surrogate(mesh, settings), mesh)

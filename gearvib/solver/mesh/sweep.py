@@ -83,7 +83,9 @@ def torque_for_deflection(
     return torque, cycle
 
 
-def sweep_point(design: GearPairDesign, parameter: str, value: float, settings: SweepSettings) -> dict[str, float | bool]:
+def sweep_point(
+    design: GearPairDesign, parameter: str, value: float, settings: SweepSettings
+) -> dict[str, float | bool]:
     """Mesh-period means at one sweep value, in the units of ``MeshSweepPoint``."""
     if parameter == "mesh-deflection":
         torque, cycle = torque_for_deflection(design, value * 1e-6, settings)

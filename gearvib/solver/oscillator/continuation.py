@@ -75,8 +75,9 @@ def _jacobian(
         ym = y.copy()
         yp[k] += h
         ym[k] -= h
-        jac[:, k] = (_equations(p, yp * scale, order, printed)
-                     - _equations(p, ym * scale, order, printed)) / (2 * h)
+        jac[:, k] = (
+            _equations(p, yp * scale, order, printed) - _equations(p, ym * scale, order, printed)
+        ) / (2 * h)
     return f, jac
 
 
@@ -95,8 +96,14 @@ def _tangent(jac: np.ndarray, previous: np.ndarray) -> np.ndarray:
 
 @njit(cache=True)
 def _newton(
-    p: np.ndarray, y0: np.ndarray, scale: np.ndarray, order: int, printed: bool,
-    constraint: np.ndarray, target: float, tol: float,
+    p: np.ndarray,
+    y0: np.ndarray,
+    scale: np.ndarray,
+    order: int,
+    printed: bool,
+    constraint: np.ndarray,
+    target: float,
+    tol: float,
 ) -> tuple[np.ndarray, bool, int, np.ndarray]:
     """Solve the equations and constraint·y = target from y0.
 
@@ -231,7 +238,7 @@ def trace_branch(
             y = regain / scale[:3]
             _, jac = _jacobian(p, y, scale[:3], order, printed)
             t = _tangent(jac, t[:3])
-            probe = (regain + 1e-6 * t * scale[:3])
+            probe = regain + 1e-6 * t * scale[:3]
             if onset_function(p, probe[0], probe[1], order, printed) > 0.0:
                 t = -t
             h = min(h, 0.25 * step)
@@ -249,7 +256,11 @@ def trace_branch(
         if x.size == 4 and x[3] > math.pi - 1e-3:
             status = STATUS_FULL_LOSS
             break
-        if n > 20 and x.size == 3 and math.sqrt(np.sum((x - start) ** 2 / scale[:3] ** 2)) < 0.5 * step:
+        if (
+            n > 20
+            and x.size == 3
+            and math.sqrt(np.sum((x - start) ** 2 / scale[:3] ** 2)) < 0.5 * step
+        ):
             status = STATUS_CLOSED
             break
     return points[:n], switches[:n], status

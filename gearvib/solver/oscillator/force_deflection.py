@@ -26,7 +26,10 @@ class ForceDeflectionTable:
 
 
 def force_deflection_table(
-    design: GearPairDesign, deflection_m: np.ndarray, phases: np.ndarray, segments_per_line: int = 40
+    design: GearPairDesign,
+    deflection_m: np.ndarray,
+    phases: np.ndarray,
+    segments_per_line: int = 40,
 ) -> ForceDeflectionTable:
     """Tabulate the line-of-action mesh force of ``design`` for rotation-only deflections."""
     mesh = PairMesh.from_design(design, segments_per_line)

@@ -73,8 +73,9 @@ def _unloaded_deflection(deflection: np.ndarray, force: np.ndarray) -> np.ndarra
         below = np.nonzero(column <= 0.0)[0]
         if below.size == 0 or below[-1] >= column.size - 2:
             raise ExpansionError(
-                "force_N", f"f(x, t) must cross zero along deflection_um at phase index {j} "
-                "(the unloaded deflection g(t) of Eq. (4.2) must lie inside the table)"
+                "force_N",
+                f"f(x, t) must cross zero along deflection_um at phase index {j} "
+                "(the unloaded deflection g(t) of Eq. (4.2) must lie inside the table)",
             )
         i = below[-1]
         slope = (column[i + 2] - column[i + 1]) / (deflection[i + 2] - deflection[i + 1])
@@ -90,8 +91,9 @@ def _check_periodic(phase: np.ndarray, applied: np.ndarray) -> None:
     wrap = abs(applied[0] - applied[-1]) / (1.0 + phase[0] - phase[-1])
     if wrap > 4.0 * slopes.max() + 1e-9 * span:
         raise ExpansionError(
-            "applied_force_N", "F(t) is not periodic over the phase grid: it jumps between the "
-            "last and the first phase sample (give one period of F)"
+            "applied_force_N",
+            "F(t) is not periodic over the phase grid: it jumps between the "
+            "last and the first phase sample (give one period of F)",
         )
 
 
@@ -122,7 +124,11 @@ def expand_force_table(
     f0 = float(np.mean(load))
     if f0 <= 0.0:
         raise ExpansionError("applied_force_N", "the mean applied load F₀ must be positive")
-    g = _unloaded_deflection(x, f) if unloaded_deflection_m is None else np.asarray(unloaded_deflection_m, float)
+    g = (
+        _unloaded_deflection(x, f)
+        if unloaded_deflection_m is None
+        else np.asarray(unloaded_deflection_m, float)
+    )
     mean_force = f.mean(axis=1)
     if not (mean_force[0] < f0 < mean_force[-1]):
         raise ExpansionError("deflection_um", "the table does not reach the mean applied load F₀")
@@ -130,33 +136,42 @@ def expand_force_table(
     if crossings.size != 1:
         raise ExpansionError("force_N", "f(x, t) is not monotone in deflection at the mean load")
     k = int(crossings[0])
-    x_m = float(x[k] + (x[k + 1] - x[k]) * (f0 - mean_force[k]) / (mean_force[k + 1] - mean_force[k]))
+    x_m = float(
+        x[k] + (x[k + 1] - x[k]) * (f0 - mean_force[k]) / (mean_force[k + 1] - mean_force[k])
+    )
     g0, g_r, g_phase = fourier_coefficients(t, g, harmonics)
     d = x_m - g0
     if d <= 0.0:
-        raise ExpansionError("force_N", "the mean deflection x_m does not exceed the unloaded deflection g₀")
+        raise ExpansionError(
+            "force_N", "the mean deflection x_m does not exceed the unloaded deflection g₀"
+        )
     window = (x_m - window_fraction * d, x_m + window_fraction * d)
     if window[0] < x[0] or window[1] > x[-1]:
         raise ExpansionError(
-            "deflection_um", f"the table must cover the expansion window "
-            f"[{window[0] * 1e6:.4g}, {window[1] * 1e6:.4g}] µm (x_m ± {window_fraction}·d)"
+            "deflection_um",
+            f"the table must cover the expansion window "
+            f"[{window[0] * 1e6:.4g}, {window[1] * 1e6:.4g}] µm (x_m ± {window_fraction}·d)",
         )
     inside = (x >= window[0]) & (x <= window[1])
     if inside.sum() < fit_degree + 2:
         raise ExpansionError(
-            "deflection_um", f"only {int(inside.sum())} deflection samples inside the expansion "
-            f"window; at least {fit_degree + 2} are needed for a degree-{fit_degree} fit"
+            "deflection_um",
+            f"only {int(inside.sum())} deflection samples inside the expansion "
+            f"window; at least {fit_degree + 2} are needed for a degree-{fit_degree} fit",
         )
     if np.any(np.diff(f[inside], axis=0) <= 0.0):
         raise ExpansionError(
-            "force_N", "f(x, t) must be monotone (increasing) in deflection inside the expansion window "
-            "around the mean load"
+            "force_N",
+            "f(x, t) must be monotone (increasing) in deflection inside the expansion window "
+            "around the mean load",
         )
     u = (x[inside] - x_m) / d
     fit, residual_rms, scale = [], [], np.ptp(f[inside])
     for j in range(t.size):
         c = np.polynomial.polynomial.polyfit(u, f[inside, j], fit_degree)
-        residual_rms.append(np.sqrt(np.mean((np.polynomial.polynomial.polyval(u, c) - f[inside, j]) ** 2)))
+        residual_rms.append(
+            np.sqrt(np.mean((np.polynomial.polynomial.polyval(u, c) - f[inside, j]) ** 2))
+        )
         fit.append(c[:4] / d ** np.arange(4))
     taylor = np.array(fit).T
     beta = np.zeros((4, harmonics + 1))

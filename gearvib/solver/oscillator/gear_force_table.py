@@ -50,7 +50,10 @@ def applied_mesh_force(design: GearPairDesign) -> float:
 def _crossing(x: np.ndarray, mean_force: np.ndarray, level: float) -> float:
     """The deflection where the (ascending) period-mean force first reaches ``level``."""
     k = int(np.argmax(mean_force >= level))
-    return float(x[k - 1] + (x[k] - x[k - 1]) * (level - mean_force[k - 1]) / (mean_force[k] - mean_force[k - 1]))
+    return float(
+        x[k - 1]
+        + (x[k] - x[k - 1]) * (level - mean_force[k - 1]) / (mean_force[k] - mean_force[k - 1])
+    )
 
 
 def deflection_grid(
@@ -58,12 +61,16 @@ def deflection_grid(
 ) -> np.ndarray:
     """The deflection grid described in the module docstring, m."""
     load = applied_mesh_force(design)
-    unloaded = force_deflection_table(design, np.zeros(1), phases, segments_per_line).unloaded_deflection_m
+    unloaded = force_deflection_table(
+        design, np.zeros(1), phases, segments_per_line
+    ).unloaded_deflection_m
     low, high = float(unloaded.min()), float(unloaded.max())
     span = max(high - low, 1e-6)
     while True:
         x = np.linspace(low, high + span, PRELIMINARY_SAMPLES)
-        mean_force = force_deflection_table(design, x, phases, segments_per_line).force_N.mean(axis=1)
+        mean_force = force_deflection_table(design, x, phases, segments_per_line).force_N.mean(
+            axis=1
+        )
         if mean_force[-1] >= LOAD_MULTIPLE * load:
             break
         span *= 2.0
@@ -94,8 +101,14 @@ def gear_oscillator(
     table = force_deflection_table(design, x, phases, segments_per_line)
     load = applied_mesh_force(design)
     expansion = expand_force_table(
-        table.deflection_m, table.phases, table.force_N, np.array(load), table.equivalent_mass_kg,
-        1.0, window_fraction=window_fraction, fit_degree=fit_degree,
+        table.deflection_m,
+        table.phases,
+        table.force_N,
+        np.array(load),
+        table.equivalent_mass_kg,
+        1.0,
+        window_fraction=window_fraction,
+        fit_degree=fit_degree,
         unloaded_deflection_m=table.unloaded_deflection_m,
     )
     damping = 2.0 * damping_ratio * table.equivalent_mass_kg * expansion.omega_n_rad_per_s
@@ -106,4 +119,3 @@ def gear_oscillator(
         applied_force_N=load,
         damping_N_s_per_m=damping,
     )
-

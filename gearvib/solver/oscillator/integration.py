@@ -24,7 +24,17 @@ from gearvib.solver.oscillator.parameters import OscillatorParameters
 def rhs(theta: float, u: float, v: float, p: np.ndarray) -> float:
     """u'' of Eqs. (4.11)–(4.12) at phase θ = ΩT, deflection u and velocity v = u'."""
     a00, a01, a20, a30, a21, phi21, e1, psi1, mu, q1, rho1 = (
-        p[0], p[1], p[2], p[3], p[4], p[5], p[6], p[7], p[8], p[9], p[10]
+        p[0],
+        p[1],
+        p[2],
+        p[3],
+        p[4],
+        p[5],
+        p[6],
+        p[7],
+        p[8],
+        p[9],
+        p[10],
     )
     external = q1 * math.cos(theta - rho1)
     if u >= -1.0 + e1 * math.cos(theta - psi1):
@@ -73,8 +83,15 @@ def _period(p: np.ndarray, omega: float, u: float, v: float, n: int) -> tuple:
 
 @njit(cache=True)
 def _sweep(
-    p: np.ndarray, omegas: np.ndarray, u: float, v: float, n: int, window: int,
-    min_periods: int, max_periods: int, tol: float,
+    p: np.ndarray,
+    omegas: np.ndarray,
+    u: float,
+    v: float,
+    n: int,
+    window: int,
+    min_periods: int,
+    max_periods: int,
+    tol: float,
 ) -> tuple:
     m = omegas.size
     amplitude = np.zeros(m)
@@ -149,8 +166,15 @@ def sweep(
     """
     omegas = np.asarray(omegas, dtype=np.float64)
     out = _sweep(
-        parameters.as_array(), omegas, float(initial_state[0]), float(initial_state[1]),
-        steps_per_period, window_periods, min_periods, max_periods, tolerance,
+        parameters.as_array(),
+        omegas,
+        float(initial_state[0]),
+        float(initial_state[1]),
+        steps_per_period,
+        window_periods,
+        min_periods,
+        max_periods,
+        tolerance,
     )
     return SweepResult(
         omega=omegas,

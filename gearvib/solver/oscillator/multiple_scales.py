@@ -104,13 +104,30 @@ def frequency_response(
     ends_high = status == STATUS_LEFT_RANGE and trace[-1, 2] > sigma_high
     if not (ends_high and abs(trace[-1, 0] - high[0]) < 1e-3 * scale[0] + 0.05 * high[0]):
         back, back_switches, back_status = trace_branch(
-            p, high, -1.0, scale, sigma_low, sigma_high, step, 20 * points, order,
-            printed_threshold, tol,
+            p,
+            high,
+            -1.0,
+            scale,
+            sigma_low,
+            sigma_high,
+            step,
+            20 * points,
+            order,
+            printed_threshold,
+            tol,
         )
         branches.append((back[::-1], back_switches[::-1]))
         statuses.append(int(back_status))
-    return _assemble(parameters, p, branches, order, printed_threshold, linear_tolerance,
-                     onset_band, tuple(statuses))
+    return _assemble(
+        parameters,
+        p,
+        branches,
+        order,
+        printed_threshold,
+        linear_tolerance,
+        onset_band,
+        tuple(statuses),
+    )
 
 
 def _start(parameters: OscillatorParameters, p: np.ndarray, sigma: float, order: int) -> np.ndarray:
@@ -124,8 +141,14 @@ def _start(parameters: OscillatorParameters, p: np.ndarray, sigma: float, order:
 
 
 def _assemble(
-    parameters: OscillatorParameters, p: np.ndarray, branches: list, order: int, printed: bool,
-    linear_tolerance: float, onset_band: float, statuses: tuple[int, ...],
+    parameters: OscillatorParameters,
+    p: np.ndarray,
+    branches: list,
+    order: int,
+    printed: bool,
+    linear_tolerance: float,
+    onset_band: float,
+    statuses: tuple[int, ...],
 ) -> FrequencyResponse:
     rows = np.concatenate([trace for trace, _ in branches])
     onset = np.concatenate([switches for _, switches in branches])
@@ -136,15 +159,25 @@ def _assemble(
     linear = parameters.linear_amplitude(omega)
     loss = -delta[:, 0]
     region = np.where(
-        loss > onset_band, 4,
+        loss > onset_band,
+        4,
         np.where(loss > 0.0, 3, np.where(np.abs(a - linear) <= linear_tolerance * linear, 1, 2)),
     )
     region[onset] = 3
     stable = growth <= 0.0
     return FrequencyResponse(
-        order=order, omega=omega, amplitude=a, gamma=gamma, stable=stable,
-        growth_rate=growth, oscillatory=oscillatory, delta=delta, region=region, branch=branch,
-        onset=onset, second_order_ratio=ratio,
+        order=order,
+        omega=omega,
+        amplitude=a,
+        gamma=gamma,
+        stable=stable,
+        growth_rate=growth,
+        oscillatory=oscillatory,
+        delta=delta,
+        region=region,
+        branch=branch,
+        onset=onset,
+        second_order_ratio=ratio,
         stability_artefact=~stable & oscillatory & (loss > 0.0) & (loss <= onset_band),
         statuses=statuses,
     )
@@ -173,13 +206,21 @@ def onset_amplitude_printed(parameters: OscillatorParameters, gamma: float) -> f
 
 
 def response(
-    parameters: OscillatorParameters, amplitude: float, gamma: float, delta_0: float,
+    parameters: OscillatorParameters,
+    amplitude: float,
+    gamma: float,
+    delta_0: float,
     theta: np.ndarray,
 ) -> np.ndarray:
     """u at phases θ = ΩT of the steady state (a, γ), Eq. (4.30)."""
     return response_harmonics(
-        amplitude, gamma, parameters.alpha_0_0, parameters.alpha_2_0, parameters.alpha_3_0,
-        delta_0, np.asarray(theta, dtype=float),
+        amplitude,
+        gamma,
+        parameters.alpha_0_0,
+        parameters.alpha_2_0,
+        parameters.alpha_3_0,
+        delta_0,
+        np.asarray(theta, dtype=float),
     )
 
 
@@ -213,8 +254,13 @@ def predicted_sweep(
         if moved is None:
             before = _amplitude_at(curve, position)
             position = _nearest_solution(curve, segments, target, before)
-            jumps.append({"Omega": float(target), "amplitude_from": before,
-                          "amplitude_to": _amplitude_at(curve, position)})
+            jumps.append(
+                {
+                    "Omega": float(target),
+                    "amplitude_from": before,
+                    "amplitude_to": _amplitude_at(curve, position),
+                }
+            )
         else:
             position = moved
         amplitudes[k] = _amplitude_at(curve, position)

@@ -67,7 +67,12 @@ class NumericalSeparation:
 
 
 def response_harmonics(
-    a: float, gamma: float, alpha_0_0: float, alpha_2_0: float, alpha_3_0: float, delta_0: float,
+    a: float,
+    gamma: float,
+    alpha_0_0: float,
+    alpha_2_0: float,
+    alpha_3_0: float,
+    delta_0: float,
     theta: np.ndarray,
 ) -> np.ndarray:
     """u(θ) of Eq. (4.30) with θ = ΩT (non-dimensional deflection)."""
@@ -104,7 +109,9 @@ def separation_numerical(
     converged = False
     intervals: list[tuple[float, float]] = []
     for _ in range(iterations):
-        gap = response_harmonics(a, gamma, alpha_0_0, alpha_2_0, alpha_3_0, delta_0, theta) - boundary
+        gap = (
+            response_harmonics(a, gamma, alpha_0_0, alpha_2_0, alpha_3_0, delta_0, theta) - boundary
+        )
         intervals = _loss_intervals(gap, step)
         updated = -sum(end - start for start, end in intervals) / (2.0 * np.pi)
         if abs(updated - delta_0) < 1e-10:

@@ -33,20 +33,34 @@ def slow_flow(
     if order == 1:
         d0, d1, d2, nu1, nu2, _ = separation_closed_form_jit(a, gamma, 0.0, 0.0, 0.0, printed)
     else:
-        d0, d1, d2, nu1, nu2, _ = separation_closed_form_jit(
-            a, gamma, p[6], p[7], p[2], printed
-        )
+        d0, d1, d2, nu1, nu2, _ = separation_closed_form_jit(a, gamma, p[6], p[7], p[2], printed)
     return slow_flow_terms(p, a, gamma, sigma, order, d0, d1, d2, nu1, nu2)
 
 
 @njit(cache=True)
 def slow_flow_terms(
-    p: np.ndarray, a: float, gamma: float, sigma: float, order: int,
-    d0: float, d1: float, d2: float, nu1: float, nu2: float,
+    p: np.ndarray,
+    a: float,
+    gamma: float,
+    sigma: float,
+    order: int,
+    d0: float,
+    d1: float,
+    d2: float,
+    nu1: float,
+    nu2: float,
 ) -> tuple[float, float]:
     """(G₁, G₂) for given separation quantities Δ₀, Δ₁, Δ₂, ν₁, ν₂ (Eqs. (4.28), (4.33))."""
     a00, a01, a20, a30, a21, phi21, mu, q1, rho1 = (
-        p[0], p[1], p[2], p[3], p[4], p[5], p[8], p[9], p[10]
+        p[0],
+        p[1],
+        p[2],
+        p[3],
+        p[4],
+        p[5],
+        p[8],
+        p[9],
+        p[10],
     )
     cg = a01 * math.cos(gamma) - q1 * math.cos(gamma - rho1)
     sg = a01 * math.sin(gamma) - q1 * math.sin(gamma - rho1)
@@ -135,7 +149,11 @@ def point_properties(
         if order == 2:
             f1, f2 = slow_flow_terms(p, a[i], gamma[i], sigma[i], 1, d0, d1, d2, nu1, nu2)
             s1, s2 = slow_flow_terms(p, a[i], gamma[i], sigma[i], 2, d0, d1, d2, nu1, nu2)
-            size = (abs(a[i] * sigma[i]) + abs(0.5 * d0 * a[i]) + abs(0.375 * p[3] * a[i] ** 3)
-                    + 0.5 * (abs(p[1]) + abs(p[9])))
+            size = (
+                abs(a[i] * sigma[i])
+                + abs(0.5 * d0 * a[i])
+                + abs(0.375 * p[3] * a[i] ** 3)
+                + 0.5 * (abs(p[1]) + abs(p[9]))
+            )
             ratio[i] = max(abs(s1 - f1), abs(s2 - f2)) / max(size, 1e-300)
     return delta, growth, oscillatory, ratio

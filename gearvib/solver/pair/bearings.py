@@ -21,7 +21,9 @@ def body_bearing_matrix(body: GearBody) -> np.ndarray:
         along_loa = np.array([0.0, arm, 0.0, 1.0, 0.0, 0.0])
         across = np.array([-arm, 0.0, 0.0, 0.0, 1.0, 0.0])
         axial = np.array([0.0, 0.0, 0.0, 0.0, 0.0, 1.0])
-        matrix += bearing.k_radial_N_per_m * (np.outer(along_loa, along_loa) + np.outer(across, across))
+        matrix += bearing.k_radial_N_per_m * (
+            np.outer(along_loa, along_loa) + np.outer(across, across)
+        )
         matrix += bearing.k_axial_N_per_m * np.outer(axial, axial)
         matrix[0, 0] += bearing.kappa_tilt_Nm_per_rad
         matrix[1, 1] += bearing.kappa_tilt_Nm_per_rad

@@ -83,7 +83,9 @@ def integrate_cycles(  # type: ignore[no-untyped-def]
     for cycle in range(cycles):
         for step in range(steps_per_cycle):
             pos = step * dpos
-            a1, g = _acceleration(kernel, kernel_args, inv_mass, damping, stiffness, f_ext, q, v, pos)
+            a1, g = _acceleration(
+                kernel, kernel_args, inv_mass, damping, stiffness, f_ext, q, v, pos
+            )
             force = 0.0
             for i in range(n):
                 force += force_row[i] * g[i]
@@ -95,13 +97,19 @@ def integrate_cycles(  # type: ignore[no-untyped-def]
                 forces[k] = force
             q2 = q + 0.5 * dt * v
             v2 = v + 0.5 * dt * a1
-            a2, _ = _acceleration(kernel, kernel_args, inv_mass, damping, stiffness, f_ext, q2, v2, pos + 0.5 * dpos)
+            a2, _ = _acceleration(
+                kernel, kernel_args, inv_mass, damping, stiffness, f_ext, q2, v2, pos + 0.5 * dpos
+            )
             q3 = q + 0.5 * dt * v2
             v3 = v + 0.5 * dt * a2
-            a3, _ = _acceleration(kernel, kernel_args, inv_mass, damping, stiffness, f_ext, q3, v3, pos + 0.5 * dpos)
+            a3, _ = _acceleration(
+                kernel, kernel_args, inv_mass, damping, stiffness, f_ext, q3, v3, pos + 0.5 * dpos
+            )
             q4 = q + dt * v3
             v4 = v + dt * a3
-            a4, _ = _acceleration(kernel, kernel_args, inv_mass, damping, stiffness, f_ext, q4, v4, pos + dpos)
+            a4, _ = _acceleration(
+                kernel, kernel_args, inv_mass, damping, stiffness, f_ext, q4, v4, pos + dpos
+            )
             q = q + dt / 6.0 * (v + 2.0 * v2 + 2.0 * v3 + v4)
             v = v + dt / 6.0 * (a1 + 2.0 * a2 + 2.0 * a3 + a4)
         ends[cycle, :n] = q
@@ -167,7 +175,9 @@ class LoadedSystem:
     """Projector removing free rigid-body motion (its drift is not a lack of periodicity)."""
 
 
-def _residual(ends: np.ndarray, lag: int, scale: float, omega: float, loaded: LoadedSystem) -> float:
+def _residual(
+    ends: np.ndarray, lag: int, scale: float, omega: float, loaded: LoadedSystem
+) -> float:
     if ends.shape[0] <= lag:
         return np.inf
     lengths = loaded.length_scale
@@ -201,8 +211,18 @@ def run_to_steady_state(
     residual, lag_one, cycles = np.inf, np.inf, 0
     while cycles < settings.max_cycles:
         q_s, f_s, block_ends, lost, q, v = integrate_cycles(
-            loaded.kernel, loaded.kernel_args, loaded.inv_mass, loaded.damping, loaded.stiffness,
-            loaded.f_ext, loaded.force_row, q, v, mesh_frequency_Hz, steps, BLOCK_CYCLES,
+            loaded.kernel,
+            loaded.kernel_args,
+            loaded.inv_mass,
+            loaded.damping,
+            loaded.stiffness,
+            loaded.f_ext,
+            loaded.force_row,
+            q,
+            v,
+            mesh_frequency_Hz,
+            steps,
+            BLOCK_CYCLES,
             settings.samples_per_cycle,
         )
         cycles += BLOCK_CYCLES

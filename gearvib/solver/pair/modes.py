@@ -137,7 +137,9 @@ def modes_of_matrix(
     for frequency, shape in zip(frequencies[keep], shapes[:, keep].T):
         shape = _oriented(shape, system)
         bearing, k_m_share, k_t_share = (
-            _energies(system, mesh_matrix, shape) if frequency >= RIGID_FREQUENCY_HZ else ((), 0.0, 0.0)
+            _energies(system, mesh_matrix, shape)
+            if frequency >= RIGID_FREQUENCY_HZ
+            else ((), 0.0, 0.0)
         )
         found.append(PairMode(float(frequency), shape, bearing, k_m_share, k_t_share, None))
     return _with_roles(found)
@@ -147,7 +149,9 @@ def pair_modes(
     system: PairSystem, stiffness: Stiffness = "secant", remove_driveline_rotation: bool = True
 ) -> list[PairMode]:
     """Modes of (K_m + B, M) with K_m the cycle-mean secant or tangent mesh matrix."""
-    return modes_of_matrix(system, system.cycle.mean_stiffness(stiffness), remove_driveline_rotation)
+    return modes_of_matrix(
+        system, system.cycle.mean_stiffness(stiffness), remove_driveline_rotation
+    )
 
 
 def _with_roles(modes: list[PairMode]) -> list[PairMode]:

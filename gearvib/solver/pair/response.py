@@ -89,7 +89,9 @@ def prepare_response(
         stiffness=total,
         damping=modal_damping_matrix(system.mass, total, damping_ratio),
         harmonics=static_harmonics(system.cycle.q_static),
-        settings=IntegrationSettings(highest_frequency_Hz=HIGHEST_MODE_MARGIN * highest, **integration),
+        settings=IntegrationSettings(
+            highest_frequency_Hz=HIGHEST_MODE_MARGIN * highest, **integration
+        ),
         include_speed_terms=include_speed_terms,
         lengths=lengths,
         modes=modes_of_matrix(system, mesh_matrix),
@@ -122,7 +124,9 @@ class PointData:
     cycles: int
 
 
-def _speed_matrices(setup: ResponseSetup, mesh_frequency_Hz: float) -> tuple[np.ndarray, np.ndarray]:
+def _speed_matrices(
+    setup: ResponseSetup, mesh_frequency_Hz: float
+) -> tuple[np.ndarray, np.ndarray]:
     if not setup.include_speed_terms:
         return np.zeros((12, 12)), np.zeros((12, 12))
     omega = setup.system.pinion_speed_rad_s(mesh_frequency_Hz)
@@ -145,8 +149,14 @@ def _point(
     for rows in system.bearing_rows:
         rms = np.std(q @ rows.rows[:3].T, axis=0) * 1e6
         bearings.append(
-            {"body": rows.body, "index": rows.index, "position_mm": rows.position_mm,
-             "rms_x_um": float(rms[0]), "rms_y_um": float(rms[1]), "rms_z_um": float(rms[2])}
+            {
+                "body": rows.body,
+                "index": rows.index,
+                "position_mm": rows.position_mm,
+                "rms_x_um": float(rms[0]),
+                "rms_y_um": float(rms[1]),
+                "rms_z_um": float(rms[2]),
+            }
         )
     twist_spectrum = _spectrum(twist, cycles)
     return {
@@ -173,15 +183,22 @@ def linear_point(setup: ResponseSetup, mesh_frequency_Hz: float) -> PointData:
     system = setup.system
     speed_damping, speed_stiffness = _speed_matrices(setup, mesh_frequency_Hz)
     response = harmonic_response(
-        system.mass, setup.damping, setup.stiffness, setup.harmonics, mesh_frequency_Hz,
-        speed_damping, speed_stiffness,
+        system.mass,
+        setup.damping,
+        setup.stiffness,
+        setup.harmonics,
+        mesh_frequency_Hz,
+        speed_damping,
+        speed_stiffness,
     )
     cycles = 2
     phases = np.arange(cycles * setup.settings.samples_per_cycle) / setup.settings.samples_per_cycle
     q = harmonic_time_history(response, phases)
     q_static = harmonic_time_history(setup.harmonics, phases)
     mesh_matrix = setup.stiffness - system.bearings
-    generalized = system.torque_vector - q_static @ system.bearings.T + (q - q_static) @ mesh_matrix.T
+    generalized = (
+        system.torque_vector - q_static @ system.bearings.T + (q - q_static) @ mesh_matrix.T
+    )
     force = generalized @ system.force_row
     lost = force <= 0
     return PointData(
@@ -211,14 +228,21 @@ def _loaded(setup: ResponseSetup, mesh_frequency_Hz: float) -> LoadedSystem:
     )
 
 
-def initial_state(setup: ResponseSetup, mesh_frequency_Hz: float, start: str) -> tuple[np.ndarray, np.ndarray]:
+def initial_state(
+    setup: ResponseSetup, mesh_frequency_Hz: float, start: str
+) -> tuple[np.ndarray, np.ndarray]:
     """(q, q̇) at mesh phase 0: on the static solution q_s(t) or the linear steady state."""
     harmonics = setup.harmonics
     if start == "linear":
         speed_damping, speed_stiffness = _speed_matrices(setup, mesh_frequency_Hz)
         harmonics = harmonic_response(
-            setup.system.mass, setup.damping, setup.stiffness, harmonics, mesh_frequency_Hz,
-            speed_damping, speed_stiffness,
+            setup.system.mass,
+            setup.damping,
+            setup.stiffness,
+            harmonics,
+            mesh_frequency_Hz,
+            speed_damping,
+            speed_stiffness,
         )
     rate = 2j * np.pi * mesh_frequency_Hz * np.arange(harmonics.shape[0])
     q = harmonic_time_history(harmonics, np.zeros(1))[0]
@@ -268,7 +292,9 @@ def sweep_band(
     return points, details
 
 
-def _histories(mesh: Any, q: np.ndarray, phases: np.ndarray) -> tuple[dict[str, list[Any]], list[Any]]:
+def _histories(
+    mesh: Any, q: np.ndarray, phases: np.ndarray
+) -> tuple[dict[str, list[Any]], list[Any]]:
     states = [mesh.state(qi, float(p)) for qi, p in zip(q, phases)]
     history = {
         "phase": phases.tolist(),
@@ -283,7 +309,9 @@ def _histories(mesh: Any, q: np.ndarray, phases: np.ndarray) -> tuple[dict[str, 
     return history, states
 
 
-def contact_pattern(states: Sequence[Any], base_radius_pinion_m: float, face_width_m: float) -> dict[str, Any]:
+def contact_pattern(
+    states: Sequence[Any], base_radius_pinion_m: float, face_width_m: float
+) -> dict[str, Any]:
     """Largest segment load per length (N/mm) on a pinion roll-angle × face grid."""
     b = np.concatenate([s.b_m for s in states])
     c = np.concatenate([s.c_m for s in states])
@@ -293,9 +321,13 @@ def contact_pattern(states: Sequence[Any], base_radius_pinion_m: float, face_wid
     roll = np.degrees(b[used] / base_radius_pinion_m)
     load = force[used] / length[used] * 1e-3
     roll_edges = np.linspace(roll.min(), roll.max() + 1e-9, PATTERN_GRID[0] + 1)
-    face_edges = np.linspace(-face_width_m / 2 * 1e3, face_width_m / 2 * 1e3 + 1e-9, PATTERN_GRID[1] + 1)
+    face_edges = np.linspace(
+        -face_width_m / 2 * 1e3, face_width_m / 2 * 1e3 + 1e-9, PATTERN_GRID[1] + 1
+    )
     i = np.clip(np.searchsorted(roll_edges, roll, side="right") - 1, 0, PATTERN_GRID[0] - 1)
-    j = np.clip(np.searchsorted(face_edges, c[used] * 1e3, side="right") - 1, 0, PATTERN_GRID[1] - 1)
+    j = np.clip(
+        np.searchsorted(face_edges, c[used] * 1e3, side="right") - 1, 0, PATTERN_GRID[1] - 1
+    )
     grid = np.zeros(PATTERN_GRID)
     np.maximum.at(grid, (i, j), load)
     return {
@@ -305,7 +337,9 @@ def contact_pattern(states: Sequence[Any], base_radius_pinion_m: float, face_wid
     }
 
 
-def response_detail(setup: ResponseSetup, steady: SteadyState, f: float, sweep: str) -> dict[str, Any]:
+def response_detail(
+    setup: ResponseSetup, steady: SteadyState, f: float, sweep: str
+) -> dict[str, Any]:
     """Time histories, contact patterns and dynamic natural frequencies at one frequency."""
     system = setup.system
     samples = setup.settings.samples_per_cycle
@@ -314,7 +348,8 @@ def response_detail(setup: ResponseSetup, steady: SteadyState, f: float, sweep: 
     dynamic, states = _histories(system.mesh, steady.q[::stride], phases)
     static, static_states = _histories(system.mesh, system.cycle.q_static, system.cycle.positions)
     dynamic_matrix = np.mean(
-        [system.mesh.secant_stiffness(qi, float(p)) for qi, p in zip(steady.q[::stride], phases)], axis=0
+        [system.mesh.secant_stiffness(qi, float(p)) for qi, p in zip(steady.q[::stride], phases)],
+        axis=0,
     )
     dynamic_modes = modes_of_matrix(system, dynamic_matrix)
     radius, face = system.base_radius_pinion_m, system.face_width_m

@@ -18,8 +18,18 @@ from gearvib.solver.pair.inertia import centripetal_matrix, gyroscopic_matrix, m
 
 MM = 1e-3
 DOF_NAMES = (
-    "phi_p", "theta_p", "beta_p", "x_p", "y_p", "z_p",
-    "phi_g", "theta_g", "beta_g", "x_g", "y_g", "z_g",
+    "phi_p",
+    "theta_p",
+    "beta_p",
+    "x_p",
+    "y_p",
+    "z_p",
+    "phi_g",
+    "theta_g",
+    "beta_g",
+    "x_g",
+    "y_g",
+    "z_g",
 )
 Stiffness = Literal["secant", "tangent"]
 
@@ -106,7 +116,9 @@ def deflection_row(
     return row
 
 
-def _bearing_rows(body: GearBody, name: Literal["pinion", "gear"], offset: int) -> list[BearingRows]:
+def _bearing_rows(
+    body: GearBody, name: Literal["pinion", "gear"], offset: int
+) -> list[BearingRows]:
     e = body.center_of_mass_mm * MM
     found = []
     for index, bearing in enumerate(body.bearings):

@@ -40,6 +40,11 @@ def twist_model(
 def twist_model_of(mass: np.ndarray, mesh_matrix: np.ndarray, bearings: np.ndarray) -> TwistModel:
     """Eq. (3.20) from the 12-DOF mass, mesh and bearing matrices (DOF order of Eq. 3.7)."""
     return twist_model(
-        mass[1, 1], mass[7, 7], mesh_matrix[1, 1], mesh_matrix[7, 7], mesh_matrix[1, 7],
-        bearings[1, 1], bearings[7, 7],
+        mass[1, 1],
+        mass[7, 7],
+        mesh_matrix[1, 1],
+        mesh_matrix[7, 7],
+        mesh_matrix[1, 7],
+        bearings[1, 1],
+        bearings[7, 7],
     )

@@ -81,14 +81,25 @@ def twist_sample(
     secant, tangent, residuals = [], [], []
     converged, weights = True, None
     for phase in np.arange(positions) / positions:
-        solution = solve_static(mesh, bearings, torque_Nm, float(phase), twist_rad=twist_rad, initial_weights=weights)
+        solution = solve_static(
+            mesh, bearings, torque_Nm, float(phase), twist_rad=twist_rad, initial_weights=weights
+        )
         weights = np.round(solution.weights)
         converged &= solution.converged
         residuals.append(solution.residual)
-        s, t = mesh.secant_stiffness(solution.q, float(phase)), mesh.tangent_stiffness(solution.q, float(phase))
+        s, t = (
+            mesh.secant_stiffness(solution.q, float(phase)),
+            mesh.tangent_stiffness(solution.q, float(phase)),
+        )
         secant.append([s[i, j] for i, j in TWIST_ENTRIES])
         tangent.append([t[i, i] if i == j else 0.5 * (t[i, j] + t[j, i]) for i, j in TWIST_ENTRIES])
-    return TwistSample(twist_rad, np.mean(secant, axis=0), np.mean(tangent, axis=0), bool(converged), max(residuals))
+    return TwistSample(
+        twist_rad,
+        np.mean(secant, axis=0),
+        np.mean(tangent, axis=0),
+        bool(converged),
+        max(residuals),
+    )
 
 
 def twist_moment_harmonics(
@@ -100,7 +111,9 @@ def twist_moment_harmonics(
     """
     moments, weights = [], None
     for phase in np.arange(positions) / positions:
-        solution = solve_static(mesh, bearings, torque_Nm, float(phase), twist_rad=0.0, initial_weights=weights)
+        solution = solve_static(
+            mesh, bearings, torque_Nm, float(phase), twist_rad=0.0, initial_weights=weights
+        )
         weights = np.round(solution.weights)
         moments.append([solution.state.pinion_twist_moment_Nm, solution.state.gear_twist_moment_Nm])
     spectrum = 2 * np.fft.rfft(np.array(moments), axis=0) / positions
@@ -125,7 +138,9 @@ class TwistStiffnessFit:
     max_error: np.ndarray
 
 
-def fit_twist_stiffness(twists_rad: np.ndarray, values: np.ndarray, degree: int) -> TwistStiffnessFit:
+def fit_twist_stiffness(
+    twists_rad: np.ndarray, values: np.ndarray, degree: int
+) -> TwistStiffnessFit:
     """Polynomials of ``degree`` through ``values`` (n, 3) sampled at ``twists_rad`` (one at γ = 0).
 
     The constant term is the γ = 0 sample, so that the linear model is the small-motion one
@@ -218,7 +233,9 @@ class TwistMode:
             if n % 2:
                 coef[(n - 1) // 2] += alpha * comb(n, (n - 1) // 2) / 2 ** (n - 1)
         if self.alpha.size:
-            coef[1] -= 5.0 / 6.0 * self.alpha[0] ** 2 / self.omega0_rad_s**2 + self.cross_coefficient
+            coef[1] -= (
+                5.0 / 6.0 * self.alpha[0] ** 2 / self.omega0_rad_s**2 + self.cross_coefficient
+            )
         return Polynomial(coef)
 
     def backbone_rad_s(self, amplitude_rad: np.ndarray) -> np.ndarray:
@@ -269,7 +286,9 @@ class ResponseBranchPoint:
     stable: bool
 
 
-def primary_resonance(mode: TwistMode, moments: np.ndarray, mesh_frequency_Hz: float) -> list[ResponseBranchPoint]:
+def primary_resonance(
+    mode: TwistMode, moments: np.ndarray, mesh_frequency_Hz: float
+) -> list[ResponseBranchPoint]:
     """All fixed points at one mesh frequency for first-harmonic moments ``moments`` (2,) complex."""
     force = complex(mode.shape @ moments)
     f_mod = abs(force) / mode.modal_mass
@@ -284,8 +303,10 @@ def primary_resonance(mode: TwistMode, moments: np.ndarray, mesh_frequency_Hz: f
     real = [float(r.real) for r in roots if abs(r.imag) <= ROOT_IMAG_TOL * scale]
     positive = sorted(value for value in real if value > 0)
     other = mode.other_shape[0] - mode.other_shape[1]
-    non_resonant = other * complex(mode.other_shape @ moments) / (
-        mode.other_stiffness - omega**2 * mode.other_mass + 1j * omega * mode.other_damping
+    non_resonant = (
+        other
+        * complex(mode.other_shape @ moments)
+        / (mode.other_stiffness - omega**2 * mode.other_mass + 1j * omega * mode.other_damping)
     )
     slope = increment.deriv()
     points = []
@@ -294,15 +315,25 @@ def primary_resonance(mode: TwistMode, moments: np.ndarray, mesh_frequency_Hz: f
         nu_minus = float(detuning(a2))
         beta = float(np.arctan2(2 * mu * omega * a, nu_minus * a))
         nu_prime = float(2 * a * slope(a2))
-        determinant = mu**2 + nu_minus**2 / (4 * omega**2) + nu_minus * a * nu_prime / (4 * omega**2)
+        determinant = (
+            mu**2 + nu_minus**2 / (4 * omega**2) + nu_minus * a * nu_prime / (4 * omega**2)
+        )
         resonant = a * np.exp(1j * (np.angle(force) - beta))
-        points.append(ResponseBranchPoint(mesh_frequency_Hz, a, beta, float(abs(resonant + non_resonant)), determinant > 0))
+        points.append(
+            ResponseBranchPoint(
+                mesh_frequency_Hz, a, beta, float(abs(resonant + non_resonant)), determinant > 0
+            )
+        )
     return points
 
 
-def linear_twist_response(oscillator: TwistOscillator, moments: np.ndarray, mesh_frequency_Hz: float) -> float:
+def linear_twist_response(
+    oscillator: TwistOscillator, moments: np.ndarray, mesh_frequency_Hz: float
+) -> float:
     """|γ| (rad) of the linear Eq. (3.20) by a direct complex solve: (K − Ω²M + iΩC) Θ = M₁."""
     omega = 2 * np.pi * mesh_frequency_Hz
-    dynamic = oscillator.linear_stiffness() - omega**2 * oscillator.mass + 1j * omega * oscillator.damping
+    dynamic = (
+        oscillator.linear_stiffness() - omega**2 * oscillator.mass + 1j * omega * oscillator.damping
+    )
     theta = np.linalg.solve(dynamic, moments)
     return float(abs(theta[0] - theta[1]))

@@ -167,10 +167,20 @@ def search_block(block: Block, criteria: Criteria) -> BlockResult:
 def _merge(parts: list[BlockResult], criteria: Criteria) -> BlockResult:
     columns = {
         name: np.concatenate([getattr(part, name) for part in parts])
-        for name in ("sun_teeth", "ring_teeth", "planet_teeth", "gear_ratio", "ratio_error", "score")
+        for name in (
+            "sun_teeth",
+            "ring_teeth",
+            "planet_teeth",
+            "gear_ratio",
+            "ratio_error",
+            "score",
+        )
     }
     order = rank_order(
-        columns["score"], columns["ratio_error"], columns["sun_teeth"], columns["ring_teeth"],
+        columns["score"],
+        columns["ratio_error"],
+        columns["sun_teeth"],
+        columns["ring_teeth"],
         criteria.rank_by,
     )[: criteria.max_results]
     return BlockResult(

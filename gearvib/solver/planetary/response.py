@@ -263,7 +263,10 @@ def member_levels(loads: list[MemberLoads], row: int) -> Array:
     return np.stack(
         [
             np.stack(
-                [relative_levels(getattr(m, s)[:, row], m.planet_scale[:, row]) for s in LOAD_SOURCES],
+                [
+                    relative_levels(getattr(m, s)[:, row], m.planet_scale[:, row])
+                    for s in LOAD_SOURCES
+                ],
                 axis=1,
             )
             for m in loads

@@ -27,7 +27,9 @@ def test_helical_lines_are_inclined_spaced_and_clipped() -> None:
         seg = slice(k * n, (k + 1) * n)
         slope = np.diff(lines.b_m[seg]) / np.diff(lines.c_m[seg])
         np.testing.assert_allclose(slope, tan(geometry.base_helix_angle_rad), rtol=1e-12)
-        assert np.all((lines.b_m[seg] >= field.b_start_m - 1e-12) & (lines.b_m[seg] <= field.b_end_m + 1e-12))
+        assert np.all(
+            (lines.b_m[seg] >= field.b_start_m - 1e-12) & (lines.b_m[seg] <= field.b_end_m + 1e-12)
+        )
         assert np.all((lines.c_m[seg] >= -0.01) & (lines.c_m[seg] <= 0.01))
     # Neighbouring lines are one transverse base pitch apart at equal c.
     k0, k1 = active[0], active[1]
@@ -50,7 +52,9 @@ def test_spur_contact_alternates_between_one_and_two_pairs() -> None:
     design = _design("table2.1-unmodified-spur")
     geometry = pair_geometry(design)
     field = contact_field(design, geometry, 10)
-    totals = np.array([contact_lines(field, geometry, p).total_length_m for p in np.arange(1000) / 1000])
+    totals = np.array(
+        [contact_lines(field, geometry, p).total_length_m for p in np.arange(1000) / 1000]
+    )
     assert set(np.round(totals * 1e3, 9)) == {20.0, 40.0}
     two_pair_fraction = np.mean(totals > 0.03)
     assert two_pair_fraction == pytest.approx(geometry.contact_ratio_transverse - 1, abs=2e-3)

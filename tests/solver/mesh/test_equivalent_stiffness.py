@@ -23,32 +23,71 @@ def printed_eq_2_18(frame: MeshFrame, eq: EquivalentStiffness) -> np.ndarray:
     ((β_p, x_p) = −k_m r_p c², coupling (β_p, φ_g) = −k_m r_p r_g s c)."""
     s, c = sin(frame.base_helix_angle_rad), cos(frame.base_helix_angle_rad)
     rp, rg, km, kt, ap, ag = (
-        frame.base_radius_pinion_m, frame.base_radius_gear_m, eq.k_m, eq.k_t, eq.A_p, eq.A_g,
+        frame.base_radius_pinion_m,
+        frame.base_radius_gear_m,
+        eq.k_m,
+        eq.k_t,
+        eq.A_p,
+        eq.A_g,
     )
-    pp = np.array([
-        [km * rp**2 * s**2, km * rp * ap * s, -km * rp**2 * s * c, km * rp * s * c, 0, km * rp * s**2],
-        [0, km * ap**2 + kt, -km * rp * ap * c, km * ap * c, 0, km * ap * s],
-        [0, 0, km * rp**2 * c**2, -km * rp * c**2, 0, -km * rp * s * c],
-        [0, 0, 0, km * c**2, 0, km * s * c],
-        [0, 0, 0, 0, 0, 0],
-        [0, 0, 0, 0, 0, km * s**2],
-    ])
-    gg = np.array([
-        [km * rg**2 * s**2, km * rg * ag * s, -km * rg**2 * s * c, -km * rg * s * c, 0, -km * rg * s**2],
-        [0, km * ag**2 + kt, -km * rg * ag * c, -km * ag * c, 0, -km * ag * s],
-        [0, 0, km * rg**2 * c**2, km * rg * c**2, 0, km * rg * s * c],
-        [0, 0, 0, km * c**2, 0, km * s * c],
-        [0, 0, 0, 0, 0, 0],
-        [0, 0, 0, 0, 0, km * s**2],
-    ])
-    pg = np.array([
-        [km * rp * rg * s**2, km * rp * ag * s, -km * rp * rg * s * c, -km * rp * s * c, 0, -km * rp * s**2],
-        [km * rg * ap * s, km * ap * ag - kt, -km * rg * ap * c, -km * ap * c, 0, -km * ap * s],
-        [-km * rp * rg * s * c, -km * rp * ag * c, km * rp * rg * c**2, km * rp * c**2, 0, km * rp * s * c],
-        [km * rg * s * c, km * ag * c, -km * rg * c**2, -km * c**2, 0, -km * s * c],
-        [0, 0, 0, 0, 0, 0],
-        [km * rg * s**2, km * ag * s, -km * rg * s * c, -km * s * c, 0, -km * s**2],
-    ])
+    pp = np.array(
+        [
+            [
+                km * rp**2 * s**2,
+                km * rp * ap * s,
+                -km * rp**2 * s * c,
+                km * rp * s * c,
+                0,
+                km * rp * s**2,
+            ],
+            [0, km * ap**2 + kt, -km * rp * ap * c, km * ap * c, 0, km * ap * s],
+            [0, 0, km * rp**2 * c**2, -km * rp * c**2, 0, -km * rp * s * c],
+            [0, 0, 0, km * c**2, 0, km * s * c],
+            [0, 0, 0, 0, 0, 0],
+            [0, 0, 0, 0, 0, km * s**2],
+        ]
+    )
+    gg = np.array(
+        [
+            [
+                km * rg**2 * s**2,
+                km * rg * ag * s,
+                -km * rg**2 * s * c,
+                -km * rg * s * c,
+                0,
+                -km * rg * s**2,
+            ],
+            [0, km * ag**2 + kt, -km * rg * ag * c, -km * ag * c, 0, -km * ag * s],
+            [0, 0, km * rg**2 * c**2, km * rg * c**2, 0, km * rg * s * c],
+            [0, 0, 0, km * c**2, 0, km * s * c],
+            [0, 0, 0, 0, 0, 0],
+            [0, 0, 0, 0, 0, km * s**2],
+        ]
+    )
+    pg = np.array(
+        [
+            [
+                km * rp * rg * s**2,
+                km * rp * ag * s,
+                -km * rp * rg * s * c,
+                -km * rp * s * c,
+                0,
+                -km * rp * s**2,
+            ],
+            [km * rg * ap * s, km * ap * ag - kt, -km * rg * ap * c, -km * ap * c, 0, -km * ap * s],
+            [
+                -km * rp * rg * s * c,
+                -km * rp * ag * c,
+                km * rp * rg * c**2,
+                km * rp * c**2,
+                0,
+                km * rp * s * c,
+            ],
+            [km * rg * s * c, km * ag * c, -km * rg * c**2, -km * c**2, 0, -km * s * c],
+            [0, 0, 0, 0, 0, 0],
+            [km * rg * s**2, km * ag * s, -km * rg * s * c, -km * s * c, 0, -km * s**2],
+        ]
+    )
     k = np.zeros((12, 12))
     k[:6, :6] = np.triu(pp) + np.triu(pp, 1).T
     k[6:, 6:] = np.triu(gg) + np.triu(gg, 1).T
@@ -59,7 +98,9 @@ def printed_eq_2_18(frame: MeshFrame, eq: EquivalentStiffness) -> np.ndarray:
 
 @pytest.mark.parametrize("name", ["table2.1-modified-helical", "table2.1-unmodified-spur"])
 def test_eq_2_9_equals_eq_2_18_with_partial_contact_loss(name: str) -> None:
-    mesh = PairMesh.from_design(GearPairDesign.model_validate(load_example(f"mesh--{name}")["design"]))
+    mesh = PairMesh.from_design(
+        GearPairDesign.model_validate(load_example(f"mesh--{name}")["design"])
+    )
     rng = np.random.default_rng(5)
     checked = 0
     for _ in range(40):
@@ -78,8 +119,12 @@ def test_eq_2_9_equals_eq_2_18_with_partial_contact_loss(name: str) -> None:
         k_29 = load_distribution_matrix(system.rows, stiffness)
         eq = equivalent_parameters(mesh.frame, stiffness, system.b_m, system.c_m)
         scale = np.abs(k_29).max()
-        np.testing.assert_allclose(printed_eq_2_18(mesh.frame, eq), k_29, rtol=0, atol=1e-12 * scale)
-        np.testing.assert_allclose(equivalent_matrix(mesh.frame, eq), k_29, rtol=0, atol=1e-12 * scale)
+        np.testing.assert_allclose(
+            printed_eq_2_18(mesh.frame, eq), k_29, rtol=0, atol=1e-12 * scale
+        )
+        np.testing.assert_allclose(
+            equivalent_matrix(mesh.frame, eq), k_29, rtol=0, atol=1e-12 * scale
+        )
     assert checked >= 10
 
 

@@ -15,7 +15,9 @@ from gearvib.solver.mesh.force import (
 
 
 def _mesh(name: str, **kwargs: object) -> PairMesh:
-    return PairMesh.from_design(GearPairDesign.model_validate(load_example(f"mesh--{name}")["design"]), **kwargs)  # type: ignore[arg-type]
+    return PairMesh.from_design(
+        GearPairDesign.model_validate(load_example(f"mesh--{name}")["design"]), **kwargs
+    )  # type: ignore[arg-type]
 
 
 def _random_q(rng: np.random.Generator, mesh: PairMesh) -> np.ndarray:
@@ -71,7 +73,9 @@ def test_generalized_force_is_eq_2_9_times_q_minus_eq_2_10_modification_force() 
         matrix = mesh.secant_stiffness(q, position)
         modification = matrix @ q - mesh.generalized_force(q, position)
         kh = float(k @ h)
-        assert modification[2] == pytest.approx(mesh.frame.base_radius_pinion_m * c**2 * kh, rel=1e-9)
+        assert modification[2] == pytest.approx(
+            mesh.frame.base_radius_pinion_m * c**2 * kh, rel=1e-9
+        )
         assert modification[3] == pytest.approx(-(c**2) * kh, rel=1e-9)
         assert modification[9] == pytest.approx(c**2 * kh, rel=1e-9)
 
@@ -115,11 +119,17 @@ def test_torque_vector_and_tangent_inside_a_contact_set() -> None:
     f = mesh.torque_vector(200.0)
     assert f[2] == 200.0 and f[8] == pytest.approx(200.0 * 35 / 27, rel=1e-3)
     driveline = np.zeros(12)
-    driveline[2], driveline[8] = 1 / mesh.frame.base_radius_pinion_m, -1 / mesh.frame.base_radius_gear_m
+    driveline[2], driveline[8] = (
+        1 / mesh.frame.base_radius_pinion_m,
+        -1 / mesh.frame.base_radius_gear_m,
+    )
     assert f @ driveline == pytest.approx(0, abs=1e-9), "the rigid driveline rotation does no work"
     q = np.zeros(12)
     q[2] = 5e-6 / mesh.frame.base_radius_pinion_m
     np.testing.assert_allclose(
-        mesh.tangent_stiffness(q, 0.4, step_m=1e-10), mesh.secant_stiffness(q, 0.4), rtol=1e-5, atol=1e-3
+        mesh.tangent_stiffness(q, 0.4, step_m=1e-10),
+        mesh.secant_stiffness(q, 0.4),
+        rtol=1e-5,
+        atol=1e-3,
     )
     assert mesh.mesh_period_rad == pytest.approx(2 * np.pi / 27)

@@ -8,7 +8,9 @@ from gearvib.solver.mesh.involute import meshing_violations, pair_geometry
 
 
 def table21() -> GearPairDesign:
-    return GearPairDesign.model_validate(load_example("geometry--table2.1-modified-helical")["design"])
+    return GearPairDesign.model_validate(
+        load_example("geometry--table2.1-modified-helical")["design"]
+    )
 
 
 def test_table21_geometry() -> None:
@@ -25,22 +27,32 @@ def test_table21_geometry() -> None:
 def test_reference_pressure_angle_input_is_equivalent() -> None:
     design = table21()
     g = pair_geometry(design)
-    alt = design.model_copy(update={
-        "transverse_operating_pressure_angle_deg": None,
-        "transverse_pressure_angle_deg": g.reference_pressure_angle_rad * 180 / 3.141592653589793,
-    })
-    assert pair_geometry(alt).operating_pressure_angle_rad == pytest.approx(g.operating_pressure_angle_rad, rel=1e-12)
+    alt = design.model_copy(
+        update={
+            "transverse_operating_pressure_angle_deg": None,
+            "transverse_pressure_angle_deg": g.reference_pressure_angle_rad
+            * 180
+            / 3.141592653589793,
+        }
+    )
+    assert pair_geometry(alt).operating_pressure_angle_rad == pytest.approx(
+        g.operating_pressure_angle_rad, rel=1e-12
+    )
 
 
 def test_interference_and_low_contact_ratio_are_reported() -> None:
     design = table21()
-    big_tip = design.model_copy(update={"gear": design.gear.model_copy(update={"tip_diameter_mm": 130.0})})
+    big_tip = design.model_copy(
+        update={"gear": design.gear.model_copy(update={"tip_diameter_mm": 130.0})}
+    )
     assert meshing_violations(pair_geometry(big_tip))[0][0] == ("gear", "tip_diameter_mm")
-    stubby = design.model_copy(update={
-        "base_helix_angle_deg": 0.0,
-        "pinion": design.pinion.model_copy(update={"tip_diameter_mm": 76.0}),
-        "gear": design.gear.model_copy(update={"tip_diameter_mm": 97.0}),
-    })
+    stubby = design.model_copy(
+        update={
+            "base_helix_angle_deg": 0.0,
+            "pinion": design.pinion.model_copy(update={"tip_diameter_mm": 76.0}),
+            "gear": design.gear.model_copy(update={"tip_diameter_mm": 97.0}),
+        }
+    )
     location, message = meshing_violations(pair_geometry(stubby))[0]
     assert location == ("pinion", "tip_diameter_mm")
     assert "contact ratio" in message

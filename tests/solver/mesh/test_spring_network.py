@@ -27,7 +27,9 @@ def test_bulk_deflection_matches_bisection_oracle() -> None:
     for _ in range(200):
         delta, length = _random_case(rng)
         exact = bulk_deflection(delta, length, K_C, K_B)
-        assert exact == pytest.approx(bulk_deflection_reference(delta, length, K_C, K_B), rel=1e-12, abs=1e-20)
+        assert exact == pytest.approx(
+            bulk_deflection_reference(delta, length, K_C, K_B), rel=1e-12, abs=1e-20
+        )
         # Eq. (2.28) holds exactly for the sorted solution.
         carried = K_C * np.sum(length * np.maximum(delta - exact, 0.0))
         assert K_B * exact == pytest.approx(carried, rel=1e-12)

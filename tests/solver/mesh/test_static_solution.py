@@ -30,8 +30,10 @@ def test_equilibrium_residual_and_transmitted_force(name: str) -> None:
         if solution.fractional_segments == 0:  # the kernel's hard contact state is the solution's
             g = mesh.generalized_force(solution.q, position)
             free = [j for j in range(12) if j != 8]
-            unbalanced = ((g + bearings @ solution.q - mesh.torque_vector(200.0)) / np.where(
-                np.isin(np.arange(12), [0, 1, 2, 6, 7, 8]), r_p, 1.0))[free]
+            unbalanced = (
+                (g + bearings @ solution.q - mesh.torque_vector(200.0))
+                / np.where(np.isin(np.arange(12), [0, 1, 2, 6, 7, 8]), r_p, 1.0)
+            )[free]
             assert np.abs(unbalanced).max() < 1e-9 * solution.state.F_N
 
 
@@ -75,12 +77,16 @@ def test_toggling_contact_sets_are_resolved_as_complementarity() -> None:
             assert np.abs(eps[partial]).max() < 1e-9 * state.mesh_deflection_m
             hard = (w == 1) | (w == 0)
             exact = mesh.contact_weights(mesh.position_system(position), solution.q)
-            np.testing.assert_array_equal(exact[hard & (np.abs(eps) > 1e-12)], w[hard & (np.abs(eps) > 1e-12)])
+            np.testing.assert_array_equal(
+                exact[hard & (np.abs(eps) > 1e-12)], w[hard & (np.abs(eps) > 1e-12)]
+            )
     assert resolved > 0
 
 
 def test_series_network_converges_without_fractional_contact() -> None:
-    design = GearPairDesign.model_validate(load_example("mesh--table2.1-modified-helical")["design"])
+    design = GearPairDesign.model_validate(
+        load_example("mesh--table2.1-modified-helical")["design"]
+    )
     mesh = PairMesh.from_design(design, network="series")
     bearings = bearing_matrix(design)
     for position in np.linspace(0, 1, 8, endpoint=False):

@@ -38,7 +38,11 @@ def test_calibrated_design_uses_design_torque() -> None:
     force = 200.0 / (g.base_radius_pinion_m * cos(g.base_helix_angle_rad))
     length = np.repeat([28.0, 35.0], 5)
     ste = force * (1 / 4494e6 + 1 / (256e9 * length * 1e-3)) * 1e6
-    document["mesh_stiffness"] = {"method": "calibrated", "ste_um": ste.tolist(), "contact_length_mm": length.tolist()}
+    document["mesh_stiffness"] = {
+        "method": "calibrated",
+        "ste_um": ste.tolist(),
+        "contact_length_mm": length.tolist(),
+    }
     constants = mesh_stiffness_constants(GearPairDesign.model_validate(document), g)
     assert constants.k_c_N_per_m2 == pytest.approx(256e9, rel=1e-9)
     assert constants.k_b_N_per_m == pytest.approx(4494e6, rel=1e-9)
@@ -48,11 +52,17 @@ def test_iso6336_level_and_split() -> None:
     """Standard spur pair z = 20/40, x = 0: q′ = 0.04723 + 0.15551/20 + 0.25791/40 → c′ = 0.8/q′."""
     document = load_example("mesh--table2.1-unmodified-spur")["design"]
     document.update(
-        transverse_operating_pressure_angle_deg=None, transverse_pressure_angle_deg=20.0,
-        center_distance_mm=90.0, transverse_module_mm=3.0,
+        transverse_operating_pressure_angle_deg=None,
+        transverse_pressure_angle_deg=20.0,
+        center_distance_mm=90.0,
+        transverse_module_mm=3.0,
     )
-    document["pinion"].update(teeth=20, tip_diameter_mm=66.0, root_diameter_mm=52.5, transverse_tooth_thickness_mm=None)
-    document["gear"].update(teeth=40, tip_diameter_mm=126.0, root_diameter_mm=112.5, transverse_tooth_thickness_mm=None)
+    document["pinion"].update(
+        teeth=20, tip_diameter_mm=66.0, root_diameter_mm=52.5, transverse_tooth_thickness_mm=None
+    )
+    document["gear"].update(
+        teeth=40, tip_diameter_mm=126.0, root_diameter_mm=112.5, transverse_tooth_thickness_mm=None
+    )
     design = GearPairDesign.model_validate(document)
     g = pair_geometry(design)
     single, mesh = iso6336_single_tooth(design, g, 206.0)

@@ -19,7 +19,9 @@ from gearvib.solver.pair.bearings import bearing_matrix
 
 @pytest.fixture(scope="module")
 def mesh() -> PairMesh:
-    return PairMesh.from_design(GearPairDesign.model_validate(load_example("mesh--table2.1-modified-helical")["design"]))
+    return PairMesh.from_design(
+        GearPairDesign.model_validate(load_example("mesh--table2.1-modified-helical")["design"])
+    )
 
 
 @pytest.fixture(scope="module")
@@ -31,7 +33,9 @@ def test_sampled_state_is_the_rotation_only_static_solution(mesh: PairMesh) -> N
     """The (δ̄, γ) state equals the Section 2.3.3 static solution (pinion rotation free, θp = γ)."""
     design = mesh.design
     twist = np.radians(0.03)
-    static = solve_position(mesh, bearing_matrix(design), 300.0, 0.37, "rotation", "specified", twist)
+    static = solve_position(
+        mesh, bearing_matrix(design), 300.0, 0.37, "rotation", "specified", twist
+    )
     s = approach_for_deflection(mesh, 0.37, twist, np.array([static.state.mesh_deflection_m]))[0]
     state = mesh.state(state_at(mesh, s, twist), 0.37)
     assert state.F_N == pytest.approx(static.state.F_N, rel=1e-9)

@@ -39,7 +39,7 @@ def test_time_varying_linear_contact() -> None:
     f = np.clip(k * (x[:, None] - g), 0, None)
     load = 500.0
     e = expand_force_table(x, PHASE, f, load, 0.5, 10.0)
-    x_m_expected = (load / k0 + np.mean(k * g) / k0)  # mean of k(x_m − g) = F
+    x_m_expected = load / k0 + np.mean(k * g) / k0  # mean of k(x_m − g) = F
     assert abs(e.x_m_m - x_m_expected) < 1e-12
     assert abs(e.alpha[1, 1] - kappa) < 1e-6
     assert abs(e.parameters.e_1 - g1 / e.d_m) < 1e-3 * g1 / e.d_m

@@ -22,13 +22,24 @@ from gearvib.solver.oscillator.multiple_scales import (
 )
 
 # Table 4.2, Figure 4.7 column (dissertation): the Table 2.1/2.2 helical pair at 200 N·m.
-TABLE_4_2_FIG_4_7 = {"alpha_0_0": 0.727, "alpha_0_1": 0.069, "alpha_2_0": 0.209, "alpha_2_1": 0.313,
-                     "alpha_3_0": -0.037, "phi_2_1": -2.891, "e_1": 0.167, "psi_1": -3.293, "d_um": 4.350}
+TABLE_4_2_FIG_4_7 = {
+    "alpha_0_0": 0.727,
+    "alpha_0_1": 0.069,
+    "alpha_2_0": 0.209,
+    "alpha_2_1": 0.313,
+    "alpha_3_0": -0.037,
+    "phi_2_1": -2.891,
+    "e_1": 0.167,
+    "psi_1": -3.293,
+    "d_um": 4.350,
+}
 
 
 @pytest.fixture(scope="module")
 def design() -> GearPairDesign:
-    return GearPairDesign.model_validate(load_example("multiple-scales--table2.1-modified-helical")["design"])
+    return GearPairDesign.model_validate(
+        load_example("multiple-scales--table2.1-modified-helical")["design"]
+    )
 
 
 @pytest.fixture(scope="module")
@@ -43,12 +54,19 @@ def _angle(a: float, b: float) -> float:
 def test_grid_covers_contact_onset_and_window(design: GearPairDesign, gear: GearOscillator) -> None:
     table, e = gear.table, gear.expansion
     assert table.phases.size == 32 and table.deflection_m.size == 161
-    assert np.all(table.force_N[0] == 0.0) and table.deflection_m[0] < table.unloaded_deflection_m.min()
+    assert (
+        np.all(table.force_N[0] == 0.0)
+        and table.deflection_m[0] < table.unloaded_deflection_m.min()
+    )
     assert table.deflection_m[-1] >= e.x_m_m + 1.2 * e.d_m
-    assert gear.applied_force_N == pytest.approx(200.0 / 0.035200, rel=1e-4)  # T_p / r_p, base radius
+    assert gear.applied_force_N == pytest.approx(
+        200.0 / 0.035200, rel=1e-4
+    )  # T_p / r_p, base radius
     assert applied_mesh_force(design) == gear.applied_force_N
     # c = 2μmω_n with m = I_pI_g/(I_pr_g² + I_gr_p²) (Section 4.2.1).
-    assert gear.damping_N_s_per_m == pytest.approx(2 * 0.03 * table.equivalent_mass_kg * e.omega_n_rad_per_s)
+    assert gear.damping_N_s_per_m == pytest.approx(
+        2 * 0.03 * table.equivalent_mass_kg * e.omega_n_rad_per_s
+    )
     assert e.parameters.mu == 0.03 and e.parameters.q_1 == pytest.approx(0.0, abs=1e-12)
     assert e.fit_rms_relative < 0.005 and abs(e.mean_load_mismatch) < 0.01
 
@@ -72,7 +90,11 @@ def test_table_4_2_figure_4_7(gear: GearOscillator) -> None:
 
 
 def _table_amplitudes(
-    gear: GearOscillator, table: ForceDeflectionTable, omegas: np.ndarray, states: list, periods: int
+    gear: GearOscillator,
+    table: ForceDeflectionTable,
+    omegas: np.ndarray,
+    states: list,
+    periods: int,
 ) -> np.ndarray:
     """Eq. (4.1) with the tabulated f(x, t) itself, m x'' + c x' + f(x, t) = F, by RK4.
 
@@ -93,7 +115,8 @@ def _table_amplitudes(
         j = min(int(q), samples - 1)
         b = q - j
         f = (1 - b) * ((1 - a) * force[i, j] + a * force[i + 1, j]) + b * (
-            (1 - a) * force[i, j + 1] + a * force[i + 1, j + 1])
+            (1 - a) * force[i, j + 1] + a * force[i + 1, j + 1]
+        )
         return -2 * e.parameters.mu * v - (np.where(s < 0, 0.0, f) - gear.applied_force_N) / scale
 
     n, last = 128, 20
@@ -123,10 +146,17 @@ def _kept_terms_table(gear: GearOscillator) -> ForceDeflectionTable:
     dx = table.deflection_m[:, None] - e.x_m_m
     force = np.zeros((table.deflection_m.size, theta.size))
     for i in range(4):
-        b = e.beta[i, 0] + (e.beta[i, 1] * np.cos(theta - e.beta_phase_rad[i, 1]) if i in (0, 2) else 0.0)
+        b = e.beta[i, 0] + (
+            e.beta[i, 1] * np.cos(theta - e.beta_phase_rad[i, 1]) if i in (0, 2) else 0.0
+        )
         force += b * dx**i
-    return ForceDeflectionTable(table.deflection_m, table.phases, force, table.unloaded_deflection_m,
-                                table.equivalent_mass_kg)
+    return ForceDeflectionTable(
+        table.deflection_m,
+        table.phases,
+        force,
+        table.unloaded_deflection_m,
+        table.equivalent_mass_kg,
+    )
 
 
 def test_closed_form_against_integration_of_the_table(gear: GearOscillator) -> None:
@@ -143,11 +173,21 @@ def test_closed_form_against_integration_of_the_table(gear: GearOscillator) -> N
     curve = frequency_response(p, 0.7, 1.2, points=600)
     omegas = np.array([0.8, 1.0, 1.1])
     amplitudes, positions, _ = predicted_sweep(curve, omegas)
-    states = [initial_state(p, o, a, interpolate_along(curve.gamma, s), interpolate_along(curve.delta[:, 0], s))
-              for o, a, s in zip(omegas, amplitudes, positions)]
-    polynomial = np.array([sweep(p, np.array([o]), s, min_periods=150, max_periods=150).amplitude[0]
-                           for o, s in zip(omegas, states)])
-    kept = _table_amplitudes(gear, _kept_terms_table(gear), omegas[[0, 2]], [states[0], states[2]], 150)
+    states = [
+        initial_state(
+            p, o, a, interpolate_along(curve.gamma, s), interpolate_along(curve.delta[:, 0], s)
+        )
+        for o, a, s in zip(omegas, amplitudes, positions)
+    ]
+    polynomial = np.array(
+        [
+            sweep(p, np.array([o]), s, min_periods=150, max_periods=150).amplitude[0]
+            for o, s in zip(omegas, states)
+        ]
+    )
+    kept = _table_amplitudes(
+        gear, _kept_terms_table(gear), omegas[[0, 2]], [states[0], states[2]], 150
+    )
     np.testing.assert_allclose(kept, polynomial[[0, 2]], rtol=0.01)
     np.testing.assert_allclose(amplitudes, polynomial, rtol=0.03)
     table = _table_amplitudes(gear, gear.table, omegas, states, 150)

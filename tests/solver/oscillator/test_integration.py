@@ -7,18 +7,35 @@ from gearvib.solver.oscillator.integration import rhs, sweep
 from gearvib.solver.oscillator.parameters import OscillatorParameters
 
 FIG_4_4 = OscillatorParameters(
-    alpha_0_0=2 / 3, alpha_0_1=2 / 75, alpha_2_0=0.25, alpha_3_0=-1 / 24, alpha_2_1=0.0,
-    phi_2_1=0.0, e_1=0.1, psi_1=0.0, mu=0.0082, q_1=0.0, rho_1=0.0,
+    alpha_0_0=2 / 3,
+    alpha_0_1=2 / 75,
+    alpha_2_0=0.25,
+    alpha_3_0=-1 / 24,
+    alpha_2_1=0.0,
+    phi_2_1=0.0,
+    e_1=0.1,
+    psi_1=0.0,
+    mu=0.0082,
+    q_1=0.0,
+    rho_1=0.0,
 )
 
 
-def _reference_amplitude(p: OscillatorParameters, omega: float, state: tuple, periods: int) -> float:
+def _reference_amplitude(
+    p: OscillatorParameters, omega: float, state: tuple, periods: int
+) -> float:
     """First-harmonic amplitude over the last 10 of ``periods`` periods (DOP853, rtol 1e-10)."""
     vector = p.as_array()
     period = 2 * np.pi / omega
     solution = solve_ivp(
-        lambda t, y: [y[1], rhs(omega * t, y[0], y[1], vector)], (0, periods * period), list(state),
-        method="DOP853", rtol=1e-10, atol=1e-12, max_step=period / 64, dense_output=True,
+        lambda t, y: [y[1], rhs(omega * t, y[0], y[1], vector)],
+        (0, periods * period),
+        list(state),
+        method="DOP853",
+        rtol=1e-10,
+        atol=1e-12,
+        max_step=period / 64,
+        dense_output=True,
     )
     t = np.linspace((periods - 10) * period, periods * period, 10 * 512, endpoint=False)
     u = solution.sol(t)[0]
@@ -33,7 +50,11 @@ def test_rk4_matches_scipy_without_and_with_contact_loss() -> None:
         periods, state = 80, (0.0, 0.0)
         ours = sweep(p, np.array([omega]), state, min_periods=periods, max_periods=periods)
         reference = _reference_amplitude(p, omega, state, periods)
-        assert abs(ours.amplitude[0] - reference) < 2e-3 * reference, (omega, ours.amplitude, reference)
+        assert abs(ours.amplitude[0] - reference) < 2e-3 * reference, (
+            omega,
+            ours.amplitude,
+            reference,
+        )
     assert ours.losses_per_period[0] == 1.0
 
 

@@ -16,12 +16,30 @@ from gearvib.solver.oscillator.multiple_scales import (
 from gearvib.solver.oscillator.parameters import OscillatorParameters
 
 FIG_4_4 = OscillatorParameters(
-    alpha_0_0=2 / 3, alpha_0_1=2 / 75, alpha_2_0=0.25, alpha_3_0=-1 / 24, alpha_2_1=0.0,
-    phi_2_1=0.0, e_1=0.1, psi_1=0.0, mu=0.0082, q_1=0.0, rho_1=0.0,
+    alpha_0_0=2 / 3,
+    alpha_0_1=2 / 75,
+    alpha_2_0=0.25,
+    alpha_3_0=-1 / 24,
+    alpha_2_1=0.0,
+    phi_2_1=0.0,
+    e_1=0.1,
+    psi_1=0.0,
+    mu=0.0082,
+    q_1=0.0,
+    rho_1=0.0,
 )
 SPHERE = OscillatorParameters(
-    alpha_0_0=2 / 3, alpha_0_1=0.0, alpha_2_0=2 / 7, alpha_3_0=-1 / 21, alpha_2_1=0.0,
-    phi_2_1=0.0, e_1=0.0, psi_1=0.0, mu=0.008, q_1=0.08 / 3, rho_1=0.0,
+    alpha_0_0=2 / 3,
+    alpha_0_1=0.0,
+    alpha_2_0=2 / 7,
+    alpha_3_0=-1 / 21,
+    alpha_2_1=0.0,
+    phi_2_1=0.0,
+    e_1=0.0,
+    psi_1=0.0,
+    mu=0.008,
+    q_1=0.08 / 3,
+    rho_1=0.0,
 )
 
 
@@ -63,7 +81,9 @@ def test_cubic_only_is_the_forced_duffing_oscillator() -> None:
     p = OscillatorParameters(0.0, 0.006, 0.0, 0.05, 0.0, 0.0, 0.0, 0.0, 0.004, 0.0, 0.0)
     first = frequency_response(p, 0.9, 1.1, order=1, points=600)
     a, sigma = first.amplitude, first.omega - 1
-    residual = p.mu**2 * a**2 + (sigma - 0.375 * p.alpha_3_0 * a**2) ** 2 * a**2 - p.alpha_0_1**2 / 4
+    residual = (
+        p.mu**2 * a**2 + (sigma - 0.375 * p.alpha_3_0 * a**2) ** 2 * a**2 - p.alpha_0_1**2 / 4
+    )
     assert np.max(np.abs(residual)) < 1e-10
     assert first.fold_indices.size == 2 and (~first.stable).any()
     second = frequency_response(p, 0.9, 1.1, order=2, points=600)
@@ -109,11 +129,17 @@ def test_fig44_stability_artefact_is_labelled_and_integration_stays(fig44: dict)
     curve = fig44["curve"]
     marked = np.nonzero(curve.stability_artefact)[0]
     assert marked.size > 0 and np.all(~curve.stable[marked] & curve.oscillatory[marked])
-    assert np.all(np.abs(curve.omega[marked] - 0.97) < 0.01) and np.all(-curve.delta[marked, 0] <= 0.05)
-    assert not np.any(curve.stability_artefact & ~curve.oscillatory) and np.any(~curve.stable & ~curve.oscillatory)
+    assert np.all(np.abs(curve.omega[marked] - 0.97) < 0.01) and np.all(
+        -curve.delta[marked, 0] <= 0.05
+    )
+    assert not np.any(curve.stability_artefact & ~curve.oscillatory) and np.any(
+        ~curve.stable & ~curve.oscillatory
+    )
     i = marked[marked.size // 2]
-    state = initial_state(FIG_4_4, curve.omega[i], curve.amplitude[i], curve.gamma[i], curve.delta[i, 0])
-    settled = sweep(FIG_4_4, curve.omega[i:i + 1], state, min_periods=300, max_periods=300)
+    state = initial_state(
+        FIG_4_4, curve.omega[i], curve.amplitude[i], curve.gamma[i], curve.delta[i, 0]
+    )
+    settled = sweep(FIG_4_4, curve.omega[i : i + 1], state, min_periods=300, max_periods=300)
     assert curve.growth_rate[i] * 300 * 2 * math.pi / curve.omega[i] > 10
     assert abs(settled.amplitude[0] / curve.amplitude[i] - 1) < 0.05
 

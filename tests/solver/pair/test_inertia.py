@@ -31,5 +31,7 @@ def test_speed_ratio_and_centripetal_matrix() -> None:
     design = table_2_1_design()
     assert np.isclose(speed_ratio(design), -27 / 35)
     c = centripetal_matrix(design)
-    assert np.allclose(np.diag(c)[[0, 1, 6, 7]], [0.008, 0.008, 0.008 * (27 / 35) ** 2, 0.008 * (27 / 35) ** 2])
+    assert np.allclose(
+        np.diag(c)[[0, 1, 6, 7]], [0.008, 0.008, 0.008 * (27 / 35) ** 2, 0.008 * (27 / 35) ** 2]
+    )
     assert np.count_nonzero(c) == 4

@@ -28,15 +28,26 @@ LENGTHS = np.array([0.04] * 3 + [1.0] * 3 + [0.04] * 3 + [1.0] * 3)
 
 def _linear_time_invariant(separation_m: float) -> object:
     return standin_system(
-        table_2_1_design(), separation_m=separation_m, k_m_fluctuation=0.0, k_t_fluctuation=0.0,
-        c_shuttle_m=0.0, b_shuttle_pitches=0.0,
+        table_2_1_design(),
+        separation_m=separation_m,
+        k_m_fluctuation=0.0,
+        k_t_fluctuation=0.0,
+        c_shuttle_m=0.0,
+        b_shuttle_pitches=0.0,
     )
 
 
 def _loaded(system, damping: np.ndarray) -> LoadedSystem:  # type: ignore[no-untyped-def]
     return LoadedSystem(
-        system.kernel, system.mesh.kernel_args, 1 / np.diag(system.mass), damping,
-        system.bearings, system.torque_vector, system.force_row, LENGTHS, free_motion_projector(system),
+        system.kernel,
+        system.mesh.kernel_args,
+        1 / np.diag(system.mass),
+        damping,
+        system.bearings,
+        system.torque_vector,
+        system.force_row,
+        LENGTHS,
+        free_motion_projector(system),
     )
 
 
@@ -48,9 +59,15 @@ def test_steady_state_matches_the_frequency_domain_solution(mesh_frequency_Hz: f
     damping = modal_damping_matrix(system.mass, stiffness, 0.05)
     settings = IntegrationSettings(highest_frequency_Hz=6620.0)
     steady = run_to_steady_state(
-        _loaded(system, damping), system.cycle.q_static[0], np.zeros(12), mesh_frequency_Hz, settings
+        _loaded(system, damping),
+        system.cycle.q_static[0],
+        np.zeros(12),
+        mesh_frequency_Hz,
+        settings,
     )
-    linear = harmonic_response(system.mass, damping, stiffness, static_harmonics(system.cycle.q_static), mesh_frequency_Hz)
+    linear = harmonic_response(
+        system.mass, damping, stiffness, static_harmonics(system.cycle.q_static), mesh_frequency_Hz
+    )
     assert steady.converged and steady.residual < settings.tolerance
     assert steady.period_cycles == 1 and steady.contact_loss_fraction == 0.0
     rms_nonlinear = np.std(steady.q @ system.dte_row)
@@ -58,16 +75,28 @@ def test_steady_state_matches_the_frequency_domain_solution(mesh_frequency_Hz: f
     assert abs(rms_nonlinear - rms_linear) / rms_linear < 0.01
 
 
-def _free_decay_frequency(system, shape: np.ndarray, frequency_Hz: float, highest_Hz: float) -> float:  # type: ignore[no-untyped-def]
+def _free_decay_frequency(
+    system, shape: np.ndarray, frequency_Hz: float, highest_Hz: float
+) -> float:  # type: ignore[no-untyped-def]
     """Undamped free vibration from the static solution plus one mode shape; frequency by FFT peak."""
     samples, cycles = 64, 40
     base = frequency_Hz / 4
     steps = IntegrationSettings(highest_Hz).steps_per_cycle(base)
     q_static = system.cycle.q_static[0]
     q, *_ = integrate_cycles(
-        system.kernel, system.mesh.kernel_args, 1 / np.diag(system.mass), np.zeros((12, 12)),
-        system.bearings, system.torque_vector, system.force_row, q_static + 1e-6 * shape,
-        np.zeros(12), base, steps, cycles, samples,
+        system.kernel,
+        system.mesh.kernel_args,
+        1 / np.diag(system.mass),
+        np.zeros((12, 12)),
+        system.bearings,
+        system.torque_vector,
+        system.force_row,
+        q_static + 1e-6 * shape,
+        np.zeros(12),
+        base,
+        steps,
+        cycles,
+        samples,
     )
     modal = (q - q_static) @ system.mass @ shape
     spectrum = np.abs(np.fft.rfft(modal * np.hanning(modal.size), n=64 * modal.size))
@@ -80,7 +109,9 @@ def test_free_decay_gives_the_modal_frequencies() -> None:
     system = _linear_time_invariant(0.0)
     frequencies, shapes, _ = natural_modes(system.cycle.secant + system.bearings, system.mass)
     for index in (int(np.argmax(frequencies)), 6, 1):
-        measured = _free_decay_frequency(system, shapes[:, index], frequencies[index], frequencies.max())
+        measured = _free_decay_frequency(
+            system, shapes[:, index], frequencies[index], frequencies.max()
+        )
         assert abs(measured - frequencies[index]) / frequencies[index] < 1e-3
 
 
@@ -91,7 +122,9 @@ def test_step_refinement_converges() -> None:
     damping = modal_damping_matrix(system.mass, stiffness, 0.05)
     rms = []
     for steps_per_period in (4, 16, 64):
-        settings = IntegrationSettings(highest_frequency_Hz=4 * 6620.0, steps_per_period=steps_per_period)
+        settings = IntegrationSettings(
+            highest_frequency_Hz=4 * 6620.0, steps_per_period=steps_per_period
+        )
         steady = run_to_steady_state(
             _loaded(system, damping), system.cycle.q_static[0], np.zeros(12), 6400.0, settings
         )
@@ -105,8 +138,12 @@ def test_step_refinement_converges() -> None:
 def test_unconverged_point_is_reported_with_its_residual() -> None:
     system = standin_system(table_2_1_design(), separation_m=1e-7)
     damping = modal_damping_matrix(system.mass, system.cycle.secant + system.bearings, 0.02)
-    settings = IntegrationSettings(highest_frequency_Hz=6620.0, max_cycles=4, min_cycles=2, tolerance=1e-9)
-    steady = run_to_steady_state(_loaded(system, damping), np.zeros(12), np.zeros(12), 500.0, settings)
+    settings = IntegrationSettings(
+        highest_frequency_Hz=6620.0, max_cycles=4, min_cycles=2, tolerance=1e-9
+    )
+    steady = run_to_steady_state(
+        _loaded(system, damping), np.zeros(12), np.zeros(12), 500.0, settings
+    )
     assert not steady.converged and steady.period_cycles is None
     assert np.isfinite(steady.residual) and steady.residual > 1e-9
     assert steady.cycles == 4 and steady.q.shape == (4 * 64, 12)

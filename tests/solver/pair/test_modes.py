@@ -33,7 +33,11 @@ def test_energy_shares_add_up_and_roles_follow_the_largest_mesh_energy() -> None
 
 def test_twist_spring_recovers_k_t_of_eq_2_18() -> None:
     system = standin_system(
-        table_2_1_design(), k_t_fluctuation=0.0, k_m_fluctuation=0.0, c_shuttle_m=0.0, b_shuttle_pitches=0.0
+        table_2_1_design(),
+        k_t_fluctuation=0.0,
+        k_m_fluctuation=0.0,
+        c_shuttle_m=0.0,
+        b_shuttle_pitches=0.0,
     )
     assert np.isclose(twist_spring(system.cycle.secant), 4.0e4, rtol=1e-9)
 
@@ -61,7 +65,9 @@ def test_driveline_rotation_is_the_only_rigid_mode_of_table_2_1() -> None:
 def test_spur_pair_without_axial_bearings_has_free_axial_modes() -> None:
     design = table_2_1_design(helix_deg=0.0)
     free_axial = [b.model_copy(update={"k_axial_N_per_m": 0.0}) for b in design.pinion.bearings]
-    design = design.model_copy(update={"pinion": design.pinion.model_copy(update={"bearings": free_axial})})
+    design = design.model_copy(
+        update={"pinion": design.pinion.model_copy(update={"bearings": free_axial})}
+    )
     free = unconstrained_modes(standin_system(design), remove_driveline_rotation=True)
     assert free.shape[1] == 1
     assert np.argmax(np.abs(free[:, 0])) == 5

@@ -45,14 +45,20 @@ def test_without_nonlinearity_the_curve_is_the_linear_eq_3_20_response() -> None
     for f in np.linspace(200.0, 1500.0, 27):
         (point,) = primary_resonance(mode, MOMENT, f)
         assert point.stable
-        assert point.twist_amplitude_rad == pytest.approx(linear_twist_response(oscillator, MOMENT, f), rel=1e-9)
+        assert point.twist_amplitude_rad == pytest.approx(
+            linear_twist_response(oscillator, MOMENT, f), rel=1e-9
+        )
 
 
 def test_hardening_backbone_and_multivalued_stability() -> None:
     oscillator = _oscillator(np.array([BASE, SLOPE, CURVE]).T)
     mode = twist_mode(oscillator, 0.02)
     increment = mode.stiffness_increment()
-    expected = 0.75 * mode.alpha[1] - 5 / 6 * mode.alpha[0] ** 2 / mode.omega0_rad_s**2 - mode.cross_coefficient
+    expected = (
+        0.75 * mode.alpha[1]
+        - 5 / 6 * mode.alpha[0] ** 2 / mode.omega0_rad_s**2
+        - mode.cross_coefficient
+    )
     assert increment.coef[1] == pytest.approx(expected)
     assert mode.cross_coefficient != 0.0
     assert mode.backbone_rad_s(np.radians([0.0]))[0] == pytest.approx(mode.omega0_rad_s)
@@ -71,11 +77,15 @@ def _integrate(oscillator, mode, f: float, start: np.ndarray) -> float:  # type:
     def rhs(t: float, y: np.ndarray) -> np.ndarray:
         u, v = y[:2], y[2:]
         moment = (MOMENT * np.exp(1j * omega * t)).real
-        return np.concatenate([v, inv_mass @ (moment - oscillator.damping @ v - oscillator.restoring_moment(u))])
+        return np.concatenate(
+            [v, inv_mass @ (moment - oscillator.damping @ v - oscillator.restoring_moment(u))]
+        )
 
     period = 1 / f
     samples = np.linspace(60 * period, 80 * period, 20 * 64, endpoint=False)
-    solution = solve_ivp(rhs, (0.0, 80 * period), start, t_eval=samples, rtol=1e-9, atol=1e-14, method="DOP853")
+    solution = solve_ivp(
+        rhs, (0.0, 80 * period), start, t_eval=samples, rtol=1e-9, atol=1e-14, method="DOP853"
+    )
     assert solution.success, solution.message
     gamma = solution.y[0] - solution.y[1]
     return float(2 * np.abs(np.fft.rfft(gamma)[20]) / gamma.size)

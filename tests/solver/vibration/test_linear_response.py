@@ -14,7 +14,9 @@ from gearvib.solver.vibration.modal_damping import modal_damping_matrix
 
 def test_harmonics_rebuild_a_band_limited_static_solution() -> None:
     phases = np.arange(24) / 24
-    signal = np.outer(1.0 + 0.3 * np.cos(2 * np.pi * phases) + 0.1 * np.sin(6 * np.pi * phases), np.ones(12))
+    signal = np.outer(
+        1.0 + 0.3 * np.cos(2 * np.pi * phases) + 0.1 * np.sin(6 * np.pi * phases), np.ones(12)
+    )
     harmonics = static_harmonics(signal)
     assert np.allclose(harmonic_time_history(harmonics, phases), signal)
     assert np.allclose(harmonic_rms(harmonics), np.sqrt(0.3**2 / 2 + 0.1**2 / 2))
@@ -37,6 +39,11 @@ def test_speed_terms_enter_the_dynamic_stiffness() -> None:
     harmonics = static_harmonics(system.cycle.q_static)
     plain = harmonic_response(system.mass, damping, stiffness, harmonics, 3000.0)
     softened = harmonic_response(
-        system.mass, damping, stiffness, harmonics, 3000.0, speed_stiffness=-(2e3**2) * system.centripetal
+        system.mass,
+        damping,
+        stiffness,
+        harmonics,
+        3000.0,
+        speed_stiffness=-(2e3**2) * system.centripetal,
     )
     assert not np.allclose(plain, softened)
