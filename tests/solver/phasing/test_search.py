@@ -35,13 +35,18 @@ def criteria(harmonics: tuple[int, ...] = (1, 2, 3), **changes: object) -> Crite
     return Criteria(**(base | changes))
 
 
-@pytest.mark.parametrize("spacing", ["equal", "diametrically-opposed"])
-@pytest.mark.parametrize("planets", [3, 4, 6])
+SPACING_CASES = [("equal", 3), ("equal", 4), ("equal", 6)] + [
+    ("diametrically-opposed", planets) for planets in (4, 6)
+]
+"""Diametrically opposed spacing needs an even planet count: (diametrically-opposed, 3) is no
+layout, so it is not a case."""
+
+
+@pytest.mark.parametrize(("spacing", "planets"), SPACING_CASES)
 def test_vanishing_groups_match_rules(spacing: str, planets: int) -> None:
-    if spacing == "diametrically-opposed" and planets % 2:
-        return
     sun = np.arange(12, 40)
     in_plane, axial = vanishing_groups(sun, planets, spacing, 8)
+    compared = 0
     for row, z_s in enumerate(sun):
         angles = equal_angles(planets)
         if spacing != "equal":
@@ -55,6 +60,8 @@ def test_vanishing_groups_match_rules(spacing: str, planets: int) -> None:
             h.vanishing["carrier"].radial_force for h in rules.harmonics
         ]
         assert axial[row].tolist() == [h.vanishing["carrier"].torque for h in rules.harmonics]
+        compared += 1
+    assert compared >= len(sun) // 2, f"only {compared} sun tooth counts were compared"
 
 
 def brute_force(block: Block, crit: Criteria) -> set[tuple[int, int]]:
