@@ -1,0 +1,122 @@
+"""Compare an example's result with the result stored from main before the restructuring.
+
+``tests/data/example_results/<name>.json.gz`` holds the standard output of ``gearvib run
+examples/<name>.json`` as it was before the solver and analyses were restructured (issue 14).
+:func:`assert_matches_stored` walks the stored and the new result together:
+
+- every non-numeric leaf (string, boolean, ``null``) and every dict's key set must be equal
+  exactly, and every list must have the stored length;
+- every numeric leaf ``x`` must satisfy ``|x - stored| <= rel * max(|x|, |stored|, floor)``,
+  where ``floor`` is the largest magnitude in the numeric array the leaf belongs to (the
+  outermost list whose leaves are all numbers, stored side). A value that is numerically zero
+  next to large entries of its array (a round-off residue) is thus compared to
+  ``rel × max |array|`` absolutely; a scalar outside any array is compared purely relatively.
+  NaN equals NaN.
+
+The first differing JSON path (``$.modes[3].frequency_hz``) is reported.
+"""
+
+import gzip
+import json
+import math
+from pathlib import Path
+from typing import Any
+
+STORED_DIR = Path(__file__).parent / "data" / "example_results"
+
+
+def stored_result(name: str) -> Any:
+    """The stored result of example ``name`` (file stem of ``examples/<name>.json``)."""
+    with gzip.open(STORED_DIR / f"{name}.json.gz", "rt", encoding="utf-8") as stream:
+        return json.load(stream)
+
+
+def stored_names() -> list[str]:
+    """Names of every example that has a stored result."""
+    return sorted(path.name.removesuffix(".json.gz") for path in STORED_DIR.glob("*.json.gz"))
+
+
+def assert_matches_stored(name: str, result: dict[str, Any], rel: float = 1e-12) -> None:
+    """Fail with the first differing JSON path unless ``result`` equals the stored result.
+
+    ``result`` is the parsed JSON of ``gearvib run examples/<name>.json``; numbers agree to
+    ``rel`` relative with the array-magnitude floor described in the module docstring.
+    """
+    difference = first_difference(stored_result(name), result, rel)
+    if difference is not None:
+        raise AssertionError(f"example {name}: {difference}")
+
+
+def first_difference(stored: Any, actual: Any, rel: float) -> str | None:
+    """Describe the first leaf where ``actual`` departs from ``stored``, or None if none does."""
+    return _compare(stored, actual, "$", rel, None)
+
+
+def _is_number(value: Any) -> bool:
+    return isinstance(value, int | float) and not isinstance(value, bool)
+
+
+def _numeric_array_scale(value: Any) -> float | None:
+    """Largest finite magnitude of a list nest whose leaves are all numbers; None otherwise."""
+    if _is_number(value):
+        return abs(value) if math.isfinite(value) else 0.0
+    if not isinstance(value, list):
+        return None
+    scale = 0.0
+    for item in value:
+        item_scale = _numeric_array_scale(item)
+        if item_scale is None:
+            return None
+        scale = max(scale, item_scale)
+    return scale
+
+
+def _compare(stored: Any, actual: Any, path: str, rel: float, floor: float | None) -> str | None:
+    if _is_number(stored) and _is_number(actual):
+        return _compare_numbers(float(stored), float(actual), path, rel, floor or 0.0)
+    if isinstance(stored, dict) and isinstance(actual, dict):
+        return _compare_dicts(stored, actual, path, rel)
+    if isinstance(stored, list) and isinstance(actual, list):
+        return _compare_lists(stored, actual, path, rel, floor)
+    if type(stored) is not type(actual) or stored != actual:
+        return f"{path}: stored {stored!r}, got {actual!r}"
+    return None
+
+
+def _compare_numbers(
+    stored: float, actual: float, path: str, rel: float, floor: float
+) -> str | None:
+    if stored == actual or (math.isnan(stored) and math.isnan(actual)):
+        return None
+    tolerance = rel * max(abs(stored), abs(actual), floor)
+    if abs(actual - stored) <= tolerance:
+        return None
+    return f"{path}: stored {stored!r}, got {actual!r} (tolerance {tolerance:.3g})"
+
+
+def _compare_dicts(
+    stored: dict[str, Any], actual: dict[str, Any], path: str, rel: float
+) -> str | None:
+    if stored.keys() != actual.keys():
+        missing = sorted(stored.keys() - actual.keys())
+        extra = sorted(actual.keys() - stored.keys())
+        return f"{path}: keys differ (missing {missing}, extra {extra})"
+    for key, value in stored.items():
+        difference = _compare(value, actual[key], f"{path}.{key}", rel, None)
+        if difference is not None:
+            return difference
+    return None
+
+
+def _compare_lists(
+    stored: list[Any], actual: list[Any], path: str, rel: float, floor: float | None
+) -> str | None:
+    if len(stored) != len(actual):
+        return f"{path}: stored length {len(stored)}, got {len(actual)}"
+    if floor is None:
+        floor = _numeric_array_scale(stored)
+    for index, (stored_item, actual_item) in enumerate(zip(stored, actual, strict=True)):
+        difference = _compare(stored_item, actual_item, f"{path}[{index}]", rel, floor)
+        if difference is not None:
+            return difference
+    return None
