@@ -1,4 +1,5 @@
-"""API keys: ``GEARVIB_API_KEYS`` lists accepted keys, hashed (``sha256:<hex>``, recommended) or plain.
+"""API keys: ``GEARVIB_API_KEYS`` lists accepted keys,
+hashed (``sha256:<hex>``, recommended) or plain.
 
 When the list is not empty, every route of the protected routers (designs and jobs: every write
 and every read of a stored design, spec or result) needs ``Authorization: Bearer <key>`` or

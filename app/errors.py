@@ -24,7 +24,8 @@ HTTP_ERROR_LOCS: dict[int, list[str | int]] = {401: ["header", "authorization"],
 
 
 class ErrorEntry(BaseModel):
-    """One problem: where (``loc``, e.g. ``["body", "design", "pinion", "teeth"]``), what, which kind."""
+    """One problem: where (``loc``, e.g. ``["body",
+    "design", "pinion", "teeth"]``), what, which kind."""
 
     loc: list[str | int]
     msg: str

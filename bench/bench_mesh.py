@@ -69,7 +69,8 @@ def main() -> None:
         f"  every position from full contact, γ = 0 specified:                {cold * 1e3:8.1f} ms"
     )
     print(
-        f"  every position from full contact, twist free on bearings:          {free_twist * 1e3:8.1f} ms"
+        "  every position from full contact, twist free on bearings:         "
+        f" {free_twist * 1e3:8.1f} ms"
     )
     print(f"  target < 500 ms: {'met' if max(warm, cold, free_twist) < 0.5 else 'NOT met'}")
 
@@ -88,7 +89,8 @@ def main() -> None:
     print(f"  numba kernel called from Python: {from_python * 1e6:8.2f} µs/call")
     print(f"  plain-numpy reference (oracle):  {reference * 1e6:8.2f} µs/call")
     print(
-        f"  speed-up {reference / in_numba:6.1f}x inside numba, {reference / from_python:6.1f}x from Python (target ≥ 20x)"
+        f"  speed-up {reference / in_numba:6.1f}x inside numba, "
+        f"{reference / from_python:6.1f}x from Python (target ≥ 20x)"
     )
 
 

@@ -48,23 +48,26 @@ def main() -> None:
     print(f"surrogate fit (default settings): {fit_s:.2f} s")
     for name in setups:
         print(
-            f"{name:9s}: {timings[name]:.2f} s for {len(FREQUENCIES)} points, {cycles[name]} mesh cycles "
-            f"({timings[name] / cycles[name] * 1e3:.2f} ms per cycle)"
+            f"{name:9s}: {timings[name]:.2f} s for {len(FREQUENCIES)} points, {cycles[name]} mesh "
+            f"cycles ({timings[name] / cycles[name] * 1e3:.2f} ms per cycle)"
         )
     print(
-        f"speed ratio (sweep time contact / surrogate): {timings['contact'] / timings['surrogate']:.2f}"
+        "speed ratio (sweep time contact / surrogate): "
+        f"{timings['contact'] / timings['surrogate']:.2f}"
     )
     per_cycle = (timings["contact"] / cycles["contact"]) / (
         timings["surrogate"] / cycles["surrogate"]
     )
     print(f"speed ratio per integrated mesh cycle: {per_cycle:.2f}")
     print(
-        "f_mesh Hz | RMS DTE contact, surrogate µm (diff %) | RMS twist contact, surrogate deg (diff %)"
+        "f_mesh Hz | RMS DTE contact, surrogate µm (diff %) | RMS twist "
+        "contact, surrogate deg (diff %)"
     )
     for c, s in zip(points["contact"], points["surrogate"]):
         print(
-            f"{c.mesh_frequency_Hz:8.1f} | {c.rms_dte_um:.3f}, {s.rms_dte_um:.3f} ({(s.rms_dte_um / c.rms_dte_um - 1) * 100:+.1f}) | "
-            f"{c.rms_twist_deg:.5f}, {s.rms_twist_deg:.5f} ({(s.rms_twist_deg / c.rms_twist_deg - 1) * 100:+.1f})"
+            f"{c.mesh_frequency_Hz:8.1f} | {c.rms_dte_um:.3f}, {s.rms_dte_um:.3f} "
+            f"({(s.rms_dte_um / c.rms_dte_um - 1) * 100:+.1f}) | {c.rms_twist_deg:.5f}, "
+            f"{s.rms_twist_deg:.5f} ({(s.rms_twist_deg / c.rms_twist_deg - 1) * 100:+.1f})"
         )
 
 

@@ -70,7 +70,8 @@ def main() -> None:
         f"{int(curve.branch.max()) + 1} branch(es), {curve.fold_indices.size} folds"
     )
     print(
-        f"closed form: best {best * 1e3:.1f} ms, median {median * 1e3:.1f} ms of 5   (target < 200 ms)"
+        f"closed form: best {best * 1e3:.1f} ms, median "
+        f"{median * 1e3:.1f} ms of 5   (target < 200 ms)"
     )
     fine = np.linspace(OMEGA_MIN, OMEGA_MAX, POINTS)
     seconds, periods, unconverged, jumps = _sweeps(fine)
@@ -86,8 +87,9 @@ def main() -> None:
     coarse = OMEGA_MIN + 0.005 * np.arange(round((OMEGA_MAX - OMEGA_MIN) / 0.005) + 1)
     seconds, periods, unconverged, jumps = _sweeps(coarse)
     print(
-        f"reference, analysis default ΔΩ = 0.005: {coarse.size} frequencies each, {periods} periods, "
-        f"jumps up {jumps[0]:.3f} / down {jumps[1]:.3f}: {seconds:.2f} s, {seconds / best:.0f}x (best)"
+        f"reference, analysis default ΔΩ = 0.005: {coarse.size} frequencies each, {periods} "
+        f"periods, jumps up {jumps[0]:.3f} / down {jumps[1]:.3f}: {seconds:.2f} s, "
+        f"{seconds / best:.0f}x (best)"
     )
 
 

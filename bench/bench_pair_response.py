@@ -86,8 +86,9 @@ def main() -> None:
         )
         dte = max((p for p in pts if p.mesh_frequency_Hz > 4000), key=lambda p: p.rms_dte_um)
         print(
-            f"{sweep:>4}: twist peak {twist.mesh_frequency_Hz:.0f} Hz ({twist.rms_twist_deg * 1e3:.2f} mdeg), "
-            f"largest subharmonic {sub.mesh_frequency_Hz:.0f} Hz ({sub.subharmonic_twist_deg * 1e3:.3f} mdeg), "
+            f"{sweep:>4}: twist peak {twist.mesh_frequency_Hz:.0f} Hz "
+            f"({twist.rms_twist_deg * 1e3:.2f} mdeg), largest subharmonic "
+            f"{sub.mesh_frequency_Hz:.0f} Hz ({sub.subharmonic_twist_deg * 1e3:.3f} mdeg), "
             f"mesh-deflection peak {dte.mesh_frequency_Hz:.0f} Hz ({dte.rms_dte_um:.2f} µm, "
             f"contact loss {dte.contact_loss_fraction:.2f})"
         )

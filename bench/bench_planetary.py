@@ -56,10 +56,12 @@ def main() -> None:
     print(f"p=20 full eigenproblem (K assembly + eigh):  {t_full:7.2f} ms")
     print(f"p=20 full eigenproblem + classification:     {t_full_cls:7.2f} ms")
     print(
-        f"p=20 reduced problems (frequencies, types):  {t_red:7.2f} ms  -> {t_full / t_red:5.1f}x faster (target >= 10x)"
+        f"p=20 reduced problems (frequencies, types):  {t_red:7.2f} ms  -> "
+        f"{t_full / t_red:5.1f}x faster (target >= 10x)"
     )
     print(
-        f"p=20 reduced problems + rebuilt full shapes: {t_red_shapes:7.2f} ms  -> {t_full / t_red_shapes:5.1f}x faster"
+        f"p=20 reduced problems + rebuilt full shapes: {t_red_shapes:7.2f} ms  -> "
+        f"{t_full / t_red_shapes:5.1f}x faster"
     )
 
 

@@ -52,7 +52,8 @@ class Settings(BaseSettings):
 
     @property
     def visibility_timeout_s(self) -> int:
-        """Seconds before the broker redelivers an unacknowledged chunk (default: hard limit + 600)."""
+        """Seconds before the broker redelivers an
+        unacknowledged chunk (default: hard limit + 600)."""
         return self.broker_visibility_timeout_s or self.task_hard_time_limit_s + 600
 
     @property

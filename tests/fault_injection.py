@@ -1,6 +1,6 @@
 """Fault injection for the fault tests: worker processes found through /proc and killed, a
-private redis-server to stop and restart, a service with Celery workers on it, slow sweeps to interrupt, chunk attempts read from
-the store."""
+private redis-server to stop and restart, a service with Celery workers on it, slow sweeps to
+interrupt, chunk attempts read from the store."""
 
 import os
 import signal

@@ -19,7 +19,8 @@ JOBS = "/api/v1/jobs"
 
 
 def distinct_specs(count: int) -> list[dict[str, Any]]:
-    """``count`` geometry jobs of the Table 2.1 spur pair, each with its own torque (own spec hash)."""
+    """``count`` geometry jobs of the Table 2.1 spur
+    pair, each with its own torque (own spec hash)."""
     base = load_example("geometry--table2.1-unmodified-spur")
     specs = []
     for i in range(count):
@@ -68,9 +69,9 @@ class LoadReport:
         """The figures, one per line."""
         out = [
             (
-                f"jobs {len(self.job_ids)} ({len(set(self.job_ids))} distinct ids), requests {self.requests}, "
-                f"errors {len(self.errors)}, wall {self.wall_s:.1f} s, "
-                f"throughput {self.requests / self.wall_s:.0f} requests/s, "
+                f"jobs {len(self.job_ids)} ({len(set(self.job_ids))} distinct ids), requests "
+                f"{self.requests}, errors {len(self.errors)}, wall {self.wall_s:.1f} s, throughput "
+                f"{self.requests / self.wall_s:.0f} requests/s, "
                 f"{len(self.results) / self.wall_s:.1f} jobs/s"
             ),
             f"result reads before success answered 409: {self.results_refused_early}",
@@ -82,7 +83,8 @@ class LoadReport:
         ):
             p50, p95, top = percentiles(values)
             out.append(
-                f"{name:<6} n={len(values):>5}  p50 {1e3 * p50:6.1f} ms  p95 {1e3 * p95:6.1f} ms  max {1e3 * top:6.1f} ms"
+                f"{name:<6} n={len(values):>5}  p50 {1e3 * p50:6.1f} ms  p95 {1e3 * p95:6.1f} "
+                f"ms  max {1e3 * top:6.1f} ms"
             )
         return out
 

@@ -27,12 +27,14 @@ def check_limits(settings: Settings) -> None:
     if soft >= hard:
         # Celery's prefork pool arms the hard limit only once the soft one has passed.
         raise ValueError(
-            f"GEARVIB_TASK_SOFT_TIME_LIMIT_S ({soft}) must be below GEARVIB_TASK_HARD_TIME_LIMIT_S ({hard})"
+            f"GEARVIB_TASK_SOFT_TIME_LIMIT_S ({soft}) must be below "
+            f"GEARVIB_TASK_HARD_TIME_LIMIT_S ({hard})"
         )
     if visibility <= hard:
         raise ValueError(
-            f"GEARVIB_BROKER_VISIBILITY_TIMEOUT_S ({visibility}) must exceed GEARVIB_TASK_HARD_TIME_LIMIT_S "
-            f"({hard}): a chunk still running would be handed to a second worker"
+            f"GEARVIB_BROKER_VISIBILITY_TIMEOUT_S ({visibility}) must exceed "
+            f"GEARVIB_TASK_HARD_TIME_LIMIT_S ({hard}): a chunk still running would "
+            "be handed to a second worker"
         )
 
 

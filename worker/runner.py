@@ -14,7 +14,8 @@ class CeleryRunner:
     name = "celery"
 
     def submit(self, job_id: str, chunk_indices: list[int]) -> None:
-        """Queue one task per chunk; :class:`RunnerUnavailable` when the broker does not take them."""
+        """Queue one task per chunk; :class:`RunnerUnavailable`
+        when the broker does not take them."""
         try:
             for idx in chunk_indices:
                 celery_app.send_task(TASK_RUN_CHUNK, args=[job_id, idx])

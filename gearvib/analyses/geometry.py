@@ -97,7 +97,8 @@ def run_geometry(
 ANALYSES = [
     whole_analysis(
         name="geometry",
-        summary="Derived geometry: base radii, pressure angles, path of contact, contact ratios; planetary assembly and mesh phases.",
+        summary="Derived geometry: base radii, pressure angles, path of contact, contact ratios; "
+        "planetary assembly and mesh phases.",
         design_type=GeometryDesign,
         options_model=GeometryOptions,
         result_model=GeometryResult,

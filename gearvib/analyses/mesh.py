@@ -1,4 +1,5 @@
-"""Analyses ``mesh`` (one static mesh cycle) and ``mesh-sweep`` (mesh-period averages vs a parameter)."""
+"""Analyses ``mesh`` (one static mesh cycle) and
+``mesh-sweep`` (mesh-period averages vs a parameter)."""
 
 from math import degrees
 
@@ -62,7 +63,8 @@ def check_mesh_design(
             deepest = int(np.argmax([abs(mod.amount_um) for mod in body.modifications]))
             raise InputRuleError(
                 (*location, name, "modifications", deepest, "amount_um"),
-                f"modifications remove {removal * UM:.1f} µm, deeper than half the tip tooth thickness ({half_tip * UM:.1f} µm)",
+                f"modifications remove {removal * UM:.1f} µm, deeper than half the tip tooth "
+                f"thickness ({half_tip * UM:.1f} µm)",
             )
     try:
         constants = mesh_stiffness_constants(design, geometry)
@@ -272,7 +274,8 @@ def assemble_sweep(
 ANALYSES = [
     whole_analysis(
         name="mesh",
-        summary="Static mesh cycle of a gear pair (Ch. 2): transmission error, equivalent stiffnesses, twist moments, contact pattern.",
+        summary="Static mesh cycle of a gear pair (Ch. 2): transmission error, equivalent "
+        "stiffnesses, twist moments, contact pattern.",
         design_type=GearPairDesign,
         options_model=MeshOptions,
         result_model=MeshResult,
@@ -281,7 +284,8 @@ ANALYSES = [
     ),
     Analysis(
         name="mesh-sweep",
-        summary="Mesh-period averaged equivalent stiffnesses versus torque, mesh deflection, twist, face width or modification amplitude (Ch. 2).",
+        summary="Mesh-period averaged equivalent stiffnesses versus torque, mesh deflection, "
+        "twist, face width or modification amplitude (Ch. 2).",
         design_type=GearPairDesign,
         options_model=MeshSweepOptions,
         result_model=MeshSweepResult,

@@ -85,8 +85,9 @@ def assemble_surrogate(
             harmonics=basis.harmonics,
             deflection_range_um=[v * 1e6 for v in basis.deflection_range_m],
             twist_range_deg=[degrees(v) for v in basis.twist_range_rad],
-            terms="c[a][d][f]: a Legendre degree in x_δ, d in x_γ; F_0 = 1, F_{2h−1} = cos(2πh·phase), "
-            "F_{2h} = sin(2πh·phase), phase in mesh periods; P_n Legendre polynomials",
+            terms="c[a][d][f]: a Legendre degree in x_δ, d in x_γ; F_0 = 1, "
+            "F_{2h−1} = cos(2πh·phase), F_{2h} = sin(2πh·phase), phase in mesh "
+            "periods; P_n Legendre polynomials",
         ),
         quantities=[
             SurrogateQuantity(
@@ -115,7 +116,8 @@ def assemble_surrogate(
 ANALYSES = [
     Analysis(
         name="mesh-surrogate",
-        summary="Fitted k_m, k_t, b̄, c̄ (Legendre in mesh deflection and twist, Fourier in mesh phase) with fit and validation errors (Sec. 7.2.1).",
+        summary="Fitted k_m, k_t, b̄, c̄ (Legendre in mesh deflection and twist, Fourier in mesh "
+        "phase) with fit and validation errors (Sec. 7.2.1).",
         design_type=GearPairDesign,
         options_model=MeshSurrogateOptions,
         result_model=MeshSurrogateResult,

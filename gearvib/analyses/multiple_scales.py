@@ -2,9 +2,10 @@
 
 Designs: the non-dimensional parameters of Table 4.1, a force-deflection table, Hertz
 sphere/half-space contact, or a gear pair (its f(x, t) from the Chapter 2 mesh model, m and
-F = T_p/r_p from Section 4.2.1, damping ratio ``options.damping_ratio``). Chunks: one for the closed form and, when
-``options.numerical`` is true, frequency bands of the speed-up and speed-down sweeps; each band
-starts ``numerical_overlap_Omega`` outside its range from the closed-form state of its sweep.
+F = T_p/r_p from Section 4.2.1, damping ratio ``options.damping_ratio``). Chunks: one for the closed
+form and, when ``options.numerical`` is true, frequency bands of the speed-up and speed-down sweeps;
+each band starts ``numerical_overlap_Omega`` outside its range from the closed-form state of its
+sweep.
 """
 
 import math
@@ -199,7 +200,8 @@ def check(design: Any, options: MultipleScalesOptions) -> None:
                 raise InputRuleError(("design", error.field), error.message) from error
             raise InputRuleError(
                 ("options", "expansion_window_fraction"),
-                f"the Chapter 2 force-deflection table of this pair cannot be expanded: {error.message}",
+                "the Chapter 2 force-deflection table of this pair cannot "
+                f"be expanded: {error.message}",
             ) from error
 
 

@@ -301,8 +301,8 @@ def assemble_response(
         integration=(
             f"fixed-step RK4, ≥ {options.steps_per_period} steps per period of the highest natural "
             f"frequency ({results[0]['modes']['highest_Hz']:.0f} Hz incl. 10 % margin) and ≥ "
-            f"{MIN_STEPS_PER_MESH_CYCLE} per mesh cycle; steady state when the state repeats over two "
-            f"mesh cycles within {options.steady_state_tolerance:g} of the response amplitude "
+            f"{MIN_STEPS_PER_MESH_CYCLE} per mesh cycle; steady state when the state repeats over "
+            f"two mesh cycles within {options.steady_state_tolerance:g} of the response amplitude "
             f"(default {DEFAULT_STEPS_PER_PERIOD} steps: per-period frequency error ≈ 1e-5)"
         ),
         unsteady_points=sum(not p["steady_state"] for p in points),
@@ -335,7 +335,8 @@ def response_surrogate(
 ANALYSES = [
     whole_analysis(
         "pair-modes",
-        "Natural modes of a gear pair with modal strain energy, mesh-deflection and twist modes (Ch. 3)",
+        "Natural modes of a gear pair with modal strain energy, "
+        "mesh-deflection and twist modes (Ch. 3)",
         GearPairDesign,
         PairModesOptions,
         PairModesResult,

@@ -101,7 +101,8 @@ def _check_geometry(design: PlanetaryDesign, at: Loc) -> None:
         _fail(
             at,
             ("design", "ring", "base_radius_mm"),
-            "rule: (r_r - r_p)/cos(Φ_rp) must equal the sun-side centre distance (r_s + r_p)/cos(Φ_sp)",
+            "rule: (r_r - r_p)/cos(Φ_rp) must equal the sun-side centre "
+            "distance (r_s + r_p)/cos(Φ_sp)",
         )
     for planet in geometry.assembly.planets:
         if not planet.assemblable:
@@ -112,7 +113,8 @@ def _check_geometry(design: PlanetaryDesign, at: Loc) -> None:
                 at,
                 field,
                 f"rule: (Z_s + Z_r)·(ψ_i − ψ_1)/360° must be an integer; planet {planet.planet} at "
-                f"{planet.angle_deg:.3f}° cannot be assembled (nearest {planet.nearest_angle_deg:.3f}°)",
+                f"{planet.angle_deg:.3f}° cannot be assembled (nearest "
+                f"{planet.nearest_angle_deg:.3f}°)",
             )
     if geometry.min_planet_tip_clearance_mm <= 0:
         field = (
@@ -123,7 +125,8 @@ def _check_geometry(design: PlanetaryDesign, at: Loc) -> None:
         _fail(
             at,
             field,
-            f"rule: adjacent planets collide (tip circles of {geometry.planet_tip_diameter_mm:.2f} mm overlap)",
+            "rule: adjacent planets collide (tip circles of "
+            f"{geometry.planet_tip_diameter_mm:.2f} mm overlap)",
         )
 
 
@@ -266,7 +269,8 @@ def _mode_entries(
 def _signatures(
     model: PlanetaryModel, frequencies: np.ndarray, shapes: np.ndarray, tolerance: float
 ) -> list[list[list[float]]]:
-    """Tracking signature of every frequency group (see :mod:`gearvib.solver.vibration.mode_tracking`)."""
+    """Tracking signature of every frequency group (see
+    :mod:`gearvib.solver.vibration.mode_tracking`)."""
     weighted = shapes * np.sqrt(body_mass_diagonal(model))[:, None]
     out = []
     for members in frequency_groups(frequencies, tolerance):
@@ -400,9 +404,10 @@ ANALYSES = [
     Analysis(
         name="planetary-modes",
         summary=(
-            "Planetary modal analysis (Chapter 5): natural frequencies, mode types (rotational-axial, "
-            "translational-tilting, planet), multiplicities, modal energies and animated shapes; "
-            "parameter sweeps with mode tracking; optional carrier speed (gyroscopic)."
+            "Planetary modal analysis (Chapter 5): natural frequencies, mode types "
+            "(rotational-axial, translational-tilting, planet), multiplicities, modal "
+            "energies and animated shapes; parameter sweeps with mode tracking; "
+            "optional carrier speed (gyroscopic)."
         ),
         design_type=PlanetaryDesign,
         options_model=PlanetaryModesOptions,

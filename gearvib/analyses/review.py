@@ -94,7 +94,9 @@ def assemble_review(design: Any, options: ReviewOptions, results: list[JSONDict]
 ANALYSES = [
     Analysis(
         name="review",
-        summary="Design review: declarative checks (resonance, transmission error, contact pattern, twist, dynamics, phasing, assembly) with a pass/fail verdict, JUnit report and comparison with a baseline.",
+        summary="Design review: declarative checks (resonance, transmission error, contact "
+        "pattern, twist, dynamics, phasing, assembly) with a pass/fail verdict, JUnit report and "
+        "comparison with a baseline.",
         design_type=ReviewDesign,
         options_model=ReviewOptions,
         result_model=ReviewResult,

@@ -1,4 +1,5 @@
-"""Analysis ``twist-response``: closed-form primary resonance of the gear-pair twist mode (Sec. 7.2.2).
+"""Analysis ``twist-response``: closed-form primary
+resonance of the gear-pair twist mode (Sec. 7.2.2).
 
 Fan-out: one chunk per twist sample (a static mesh cycle with γ specified) and one reference
 chunk (free static solution: γ_s, the twist-moment harmonics, Eq. 3.20 from the 12-DOF mean
@@ -236,7 +237,8 @@ def assemble(
 ANALYSES = [
     Analysis(
         name="twist-response",
-        summary="Exploratory closed-form twist-mode resonance from polynomial k(γ) (Sec. 7.2.2); check against pair-response",
+        summary="Exploratory closed-form twist-mode resonance from polynomial k(γ) (Sec. 7.2.2); "
+        "check against pair-response",
         design_type=GearPairDesign,
         options_model=TwistResponseOptions,
         result_model=TwistResponseResult,

@@ -68,7 +68,8 @@ def review_remotely(document: dict[str, Any], url: str, timeout_s: float) -> dic
 
 
 def cmd_review(args: argparse.Namespace) -> None:
-    """Review a design: report on stdout, JUnit to a file, exit 1 on a failed check or regression."""
+    """Review a design: report on stdout, JUnit to a
+    file, exit 1 on a failed check or regression."""
     from gearvib.review.junit import render_junit
 
     document = _review_document(args.spec)
@@ -104,7 +105,8 @@ def register(commands: Any) -> None:
     review.add_argument("--junit", metavar="FILE", help="write the report as JUnit XML")
     review.add_argument(
         "--url",
-        help="run through the service at this base URL instead of locally (API key: $GEARVIB_API_KEY)",
+        help="run through the service at this base URL instead of locally "
+        "(API key: $GEARVIB_API_KEY)",
     )
     review.add_argument(
         "--progress", action="store_true", help="show a progress bar on stderr (local runs)"

@@ -220,7 +220,8 @@ def parse_backup(document: Any) -> Backup:
     version = document.get("format_version")
     if version != FORMAT_VERSION:
         raise BackupFormatError(
-            f"format_version {version!r} is not readable by gearvib {__version__} (reads {FORMAT_VERSION})"
+            f"format_version {version!r} is not readable by gearvib "
+            f"{__version__} (reads {FORMAT_VERSION})"
         )
     try:
         return Backup.model_validate(document)

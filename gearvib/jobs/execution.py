@@ -51,7 +51,10 @@ def hard_limit_error(idx: int) -> str:
 def lost_chunk_error(idx: int, losses: int) -> str:
     """Why a job failed whose chunk ``idx`` died with its worker process ``losses`` times."""
     limit = get_settings().max_chunk_attempts
-    return f"chunk {idx} was lost with its worker process {losses} times (GEARVIB_MAX_CHUNK_ATTEMPTS={limit})"
+    return (
+        f"chunk {idx} was lost with its worker process {losses} times "
+        f"(GEARVIB_MAX_CHUNK_ATTEMPTS={limit})"
+    )
 
 
 class StoreProgress:

@@ -333,7 +333,8 @@ class JobStore:
 
     # chunk life cycle ----------------------------------------------------------------------
     def start_chunk(self, job_id: str, idx: int) -> int:
-        """Mark a chunk running (and its job, the first time); returns its attempt number (1, 2, ...)."""
+        """Mark a chunk running (and its job, the first
+        time); returns its attempt number (1, 2, ...)."""
         where = (chunks.c.job_id == job_id, chunks.c.idx == idx)
         with self.engine.begin() as connection:
             connection.execute(

@@ -116,7 +116,8 @@ def check_applies(design: Any, checks: list[Any], design_location: tuple[str | i
         if design.kind not in kind.kinds:
             raise InputRuleError(
                 ("options", "checks", index, "check"),
-                f"check '{check.check}' applies to {' and '.join(kind.kinds)} designs, not {design.kind}",
+                f"check '{check.check}' applies to {' and '.join(kind.kinds)} "
+                f"designs, not {design.kind}",
             )
         for spec in kind.specs(design, check):
             try:
@@ -125,7 +126,8 @@ def check_applies(design: Any, checks: list[Any], design_location: tuple[str | i
                 first = error.errors(include_url=False)[0]
                 raise InputRuleError(
                     ("options", "checks", index),
-                    f"{spec['analysis']} cannot run with the options this check derives: {first['msg']}",
+                    f"{spec['analysis']} cannot run with the options this "
+                    f"check derives: {first['msg']}",
                 ) from error
             try:
                 REGISTRY[parsed.analysis].check(parsed.design, parsed.options)

@@ -38,8 +38,9 @@ def _frequency_change(
         baseline=b,
         design=a,
         change_percent=shift,
-        message=f"{len(large)} natural frequencies shifted by more than {settings.frequency_shift_percent:g} %; "
-        f"the largest, number {index + 1}: {b:.1f} → {a:.1f} Hz ({shift:+.1f} %)",
+        message=f"{len(large)} natural frequencies shifted by more than "
+        f"{settings.frequency_shift_percent:g} %; the largest, number {index + 1}: {b:.1f} → "
+        f"{a:.1f} Hz ({shift:+.1f} %)",
     )
 
 
@@ -60,7 +61,8 @@ def _entry_changes(
                 regression=before.passed,
                 change_percent=change,
                 **values,
-                message=f"{name} {'now fails' if before.passed else 'now passes'}: {after.explanation}",
+                message=f"{name} {'now fails' if before.passed else 'now passes'}: "
+                f"{after.explanation}",
             )
         )
     old, new = margin(before), margin(after)
@@ -77,7 +79,8 @@ def _entry_changes(
                 regression=True,
                 change_percent=change,
                 **values,
-                message=f"{name}: margin to the limit {after.limit:g} {unit} down from {100 * old:.1f} % to {100 * new:.1f} % of it",
+                message=f"{name}: margin to the limit {after.limit:g} {unit} down from "
+                f"{100 * old:.1f} % to {100 * new:.1f} % of it",
             )
         )
     if (
@@ -92,7 +95,8 @@ def _entry_changes(
                 regression=True,
                 change_percent=change,
                 **values,
-                message=f"{name}: {before.measured:.3g} → {after.measured:.3g} {unit} ({change:+.1f} %)",
+                message=f"{name}: {before.measured:.3g} → "
+                f"{after.measured:.3g} {unit} ({change:+.1f} %)",
             )
         )
     shifted = _frequency_change(

@@ -74,8 +74,8 @@ def render_junit(result: ReviewResult | dict[str, Any], timestamp: datetime | No
             tag = "error" if entry.details.get("error") else "failure"
             failure = ET.SubElement(case, tag, {"message": entry.explanation, "type": entry.check})
             failure.text = (
-                f"measured {_figure(entry.measured)} {entry.unit}, limit {entry.comparison} {entry.limit:g} {entry.unit}; "
-                f"{_origin(entry)}"
+                f"measured {_figure(entry.measured)} {entry.unit}, limit {entry.comparison} "
+                f"{entry.limit:g} {entry.unit}; {_origin(entry)}"
             )
     ET.SubElement(suite, "system-out").text = _summary(review)
     ET.SubElement(suite, "system-err")

@@ -1,4 +1,5 @@
-"""Checks on the static mesh cycle (``mesh`` analysis): transmission error, contact pattern, twist moments.
+"""Checks on the static mesh cycle (``mesh`` analysis):
+transmission error, contact pattern, twist moments.
 
 Every operating point is one ``mesh`` job on the design with ``torque_Nm`` (and for the contact
 pattern ``relative_twist_deg``) replaced, options ``{"positions": 32}`` (one mesh period, the
@@ -77,7 +78,8 @@ def transmission_error(
     reasons = [
         (
             f"peak-to-peak STE {ptp:.3g} µm at {_where(point)} "
-            f"{'exceeds' if ptp > check.peak_to_peak_limit_um else 'within'} {check.peak_to_peak_limit_um:g} µm"
+            f"{'exceeds' if ptp > check.peak_to_peak_limit_um else 'within'} "
+            f"{check.peak_to_peak_limit_um:g} µm"
         )
     ]
     return Verdict(
@@ -90,7 +92,8 @@ def transmission_error(
 
 
 def pattern_figures(result: JSON) -> tuple[float, float, float]:
-    """Load centroid offset from mid face (mm), edge load (% of peak) and least contact (% of nominal).
+    """Load centroid offset from mid face (mm), edge
+    load (% of peak) and least contact (% of nominal).
 
     From the mesh-cycle mean line load on the (roll angle × face) grid: the face profile sums it
     over roll angle, the edge load is the largest cell load in the outermost face cells.
@@ -124,7 +127,8 @@ def contact_pattern(design: GearPairDesign, check: ContactPatternCheck, reader: 
             failures.append(f"edge loading {edge:.0f} % of peak at {_where(point)}")
         if contact <= check.min_contact_percent:
             failures.append(
-                f"contact {'lost totally' if contact == 0 else f'down to {contact:.0f} %'} at {_where(point)}"
+                f"contact {'lost totally' if contact == 0 else f'down to {contact:.0f} %'} at "
+                f"{_where(point)}"
             )
     assert worst is not None
     offset, point, origin = worst
@@ -166,7 +170,7 @@ def twist_moment(design: GearPairDesign, check: TwistMomentCheck, reader: Reader
         passed,
         percent,
         origin,
-        f"{body} twist moment fluctuates by {percent:.2f} % of the torque (peak to peak) at {_where(point)}, "
-        f"{'within' if passed else 'above'} {check.limit_percent_of_torque:g} %",
+        f"{body} twist moment fluctuates by {percent:.2f} % of the torque (peak to peak) at "
+        f"{_where(point)}, {'within' if passed else 'above'} {check.limit_percent_of_torque:g} %",
         {"body": body, "torque_Nm": point["torque_Nm"]},
     )

@@ -95,8 +95,9 @@ def _margin_verdict(
     passed = approach.margin_percent >= margin_percent
     relation = "≥" if passed else "<"
     explanation = (
-        f"{approach.mode} at {approach.frequency_Hz:.1f} Hz comes within {approach.margin_percent:.2f} % "
-        f"of mesh harmonic {approach.harmonic} at {approach.speed_rpm:.0f} rpm ({relation} {margin_percent:g} %)"
+        f"{approach.mode} at {approach.frequency_Hz:.1f} Hz comes within "
+        f"{approach.margin_percent:.2f} % of mesh harmonic {approach.harmonic} at "
+        f"{approach.speed_rpm:.0f} rpm ({relation} {margin_percent:g} %)"
     )
     return Verdict(
         passed,
@@ -115,7 +116,8 @@ def _margin_verdict(
 
 
 def resonance(design: ReviewedDesign, check: ResonanceCheck, reader: Reader) -> Verdict:
-    """Campbell check of every natural frequency (pair-modes or planetary-modes, default options)."""
+    """Campbell check of every natural frequency
+    (pair-modes or planetary-modes, default options)."""
     result, origin = reader.read(modes_spec(design))
     modes = _natural_modes(result, check.max_frequency_Hz)
     approach = closest_approach(
@@ -127,7 +129,8 @@ def resonance(design: ReviewedDesign, check: ResonanceCheck, reader: Reader) -> 
 
 
 def twist_mode(design: GearPairDesign, check: TwistModeCheck, reader: Reader) -> Verdict:
-    """Campbell check of the mesh-twist mode (pair-modes: modes of role mesh-twist, else Eq. 3.20)."""
+    """Campbell check of the mesh-twist mode (pair-modes:
+    modes of role mesh-twist, else Eq. 3.20)."""
     result, origin = reader.read(modes_spec(design))
     twist = [
         (f"mode {m['index']} (mesh-twist)", m["frequency_Hz"])
@@ -200,7 +203,8 @@ def dynamic_response(
     reasons = [
         (
             f"{quantity} peaks at {measured:.3g} µm at {frequency:.0f} Hz mesh "
-            f"({frequency / hz_per_rpm:.0f} rpm), {'above' if too_high else 'within'} {check.limit_um:g} µm"
+            f"({frequency / hz_per_rpm:.0f} rpm), "
+            f"{'above' if too_high else 'within'} {check.limit_um:g} µm"
         )
     ]
     if loss:

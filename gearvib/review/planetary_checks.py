@@ -28,7 +28,8 @@ def phasing(design: PlanetaryDesign, check: PhasingCheck, reader: Reader) -> Ver
             if level > check.max_relative_level:
                 cancelled_by_rule = rules[harmonic][named.member][named.quantity]
                 left.append(
-                    f"{at}: {level:.3g} of full addition{' (rules say cancelled)' if cancelled_by_rule else ''}"
+                    f"{at}: {level:.3g} of full "
+                    f"addition{' (rules say cancelled)' if cancelled_by_rule else ''}"
                 )
     explanation = (
         ("not cancelled: " + "; ".join(left))
@@ -55,8 +56,9 @@ def assembly(design: PlanetaryDesign, check: AssemblyCheck, reader: Reader) -> V
     if deviation > check.max_deviation_deg:
         worst = max(result["assembly"]["planets"], key=lambda p: abs(p["deviation_deg"]))
         problems.append(
-            f"planet {worst['planet']} at {worst['angle_deg']:.3f}° is {deviation:.3f}° from the nearest "
-            f"assemblable angle {worst['nearest_angle_deg']:.3f}° (step {result['assembly']['angle_step_deg']:.3f}°)"
+            f"planet {worst['planet']} at {worst['angle_deg']:.3f}° is {deviation:.3f}° from the "
+            f"nearest assemblable angle {worst['nearest_angle_deg']:.3f}° (step "
+            f"{result['assembly']['angle_step_deg']:.3f}°)"
         )
     if clearance < check.min_tip_clearance_mm:
         problems.append(
@@ -65,7 +67,8 @@ def assembly(design: PlanetaryDesign, check: AssemblyCheck, reader: Reader) -> V
             f"at least {check.min_tip_clearance_mm:g} mm clearance needed"
         )
     explanation = "; ".join(problems) or (
-        f"every planet assemblable (Z_s + Z_r = {result['assembly']['tooth_sum']}), tip clearance {clearance:.2f} mm"
+        f"every planet assemblable (Z_s + Z_r = {result['assembly']['tooth_sum']}), tip "
+        f"clearance {clearance:.2f} mm"
     )
     return Verdict(
         not problems,

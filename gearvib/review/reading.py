@@ -56,7 +56,8 @@ class Reader:
 
 @dataclass(frozen=True)
 class Verdict:
-    """What a check found: the deciding figure (against the check's limit), and why it passed or failed."""
+    """What a check found: the deciding figure (against
+    the check's limit), and why it passed or failed."""
 
     passed: bool
     measured: float | None

@@ -13,7 +13,8 @@ MAX_TABLE_AXIS = 512
 MAX_SWEEP_POINTS = 400
 """Values of one parameter sweep (each value is a separate solution, usually a chunk)."""
 MAX_LIST_ITEMS = 64
-"""Entries of a structured list: modifications of a gear, planets, planet overrides, requirements."""
+"""Entries of a structured list: modifications of a
+gear, planets, planet overrides, requirements."""
 MAX_NAME_LENGTH = 200
 """Characters of a name or a dotted parameter path."""
 MAX_STIFFNESS = 1e15

@@ -97,5 +97,6 @@ class HertzContactInput(Schema):
     mu: float = Field(gt=0, lt=1, description="Damping ratio μ.")
     boundary_matched: bool = Field(
         default=True,
-        description="Use α₂,₀ = 2/7, α₃,₀ = −1/21 matched to contact loss (ref. [69]) instead of 1/4, −1/24.",
+        description="Use α₂,₀ = 2/7, α₃,₀ = −1/21 matched to contact loss (ref. "
+        "[69]) instead of 1/4, −1/24.",
     )

@@ -28,7 +28,8 @@ class GearBody(Inertia):
     form_diameter_mm: float | None = Field(
         default=None,
         gt=0,
-        description="True involute form diameter, mm (default: the larger of root and base diameters).",
+        description="True involute form diameter, mm (default: the larger "
+        "of root and base diameters).",
     )
     transverse_tooth_thickness_mm: float | None = Field(
         default=None,

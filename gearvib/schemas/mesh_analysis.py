@@ -19,15 +19,19 @@ class MeshModelOptions(Schema):
     )
     network: NetworkChoice = Field(
         default="eq-2.30",
-        description="Segment force law: the dissertation's Eq. (2.30) parallel springs, or the exact series network.",
+        description="Segment force law: the dissertation's Eq. (2.30) parallel springs, "
+        "or the exact series network.",
     )
     support: SupportChoice = Field(
         default="bearings",
-        description="bearings: all DOFs free on the bearings (gear rotation is the reference); rotation: only the pinion rotation free (Sections 2.3.2–2.3.3).",
+        description="bearings: all DOFs free on the bearings (gear rotation is the reference); "
+        "rotation: only the pinion rotation free (Sections 2.3.2–2.3.3).",
     )
     twist_mode: TwistChoice = Field(
         default="specified",
-        description="How the design's relative_twist_deg acts: specified (θp − θg held by an E2 moment on the pinion) or mounting (a rigid pre-twist added to the separations, the twist then free).",
+        description="How the design's relative_twist_deg acts: specified (θp − θg held by "
+        "an E2 moment on the pinion) or mounting (a rigid pre-twist added to the "
+        "separations, the twist then free).",
     )
 
 
@@ -57,7 +61,8 @@ class MeshCycleArrays(ResultSchema):
     position: list[float] = Field(description="Mesh phase, mesh periods.")
     pinion_rotation_deg: list[float] = Field(description="Nominal pinion rotation, deg.")
     ste_um: list[float] = Field(
-        description="Static transmission error: normal approach at the centre of stiffness (= δ for unmodified teeth, Eq. 2.31), µm."
+        description="Static transmission error: normal approach at the centre of stiffness (= δ "
+        "for unmodified teeth, Eq. 2.31), µm."
     )
     mesh_deflection_um: list[float] = Field(description="Mesh deflection δ̄ = F / k_m, µm.")
     k_m_N_per_m: list[float] = Field(description="Translational mesh stiffness k_m, Eq. (2.19).")
@@ -175,7 +180,8 @@ class ContactPatternResult(ResultSchema):
         description="Nominal contact lines at the instantaneous position."
     )
     frames: list[ContactPatternFrame] = Field(
-        description="Instantaneous pattern at every position of mesh_cycle (same order), for a mesh-position slider."
+        description="Instantaneous pattern at every position of mesh_cycle (same "
+        "order), for a mesh-position slider."
     )
 
 
@@ -203,7 +209,9 @@ class MeshSweepOptions(MeshModelOptions):
     """Options of ``mesh-sweep``: one mesh cycle per value, each an independent chunk."""
 
     parameter: SweepParameter = Field(
-        description="torque (N·m); mesh-deflection (µm, torque found per point); twist (relative_twist_deg, deg); face-width (both faces, mm; explicit lead spans scale with it); modification-amplitude (every modification's amount, µm; 0 removes them)."
+        description="torque (N·m); mesh-deflection (µm, torque found per point); twist "
+        "(relative_twist_deg, deg); face-width (both faces, mm; explicit lead spans scale with "
+        "it); modification-amplitude (every modification's amount, µm; 0 removes them)."
     )
     values: list[float] = Field(
         min_length=1,

@@ -1,4 +1,5 @@
-"""Options and result of ``mesh-surrogate`` (Section 7.2.1) and the surrogate settings of the dynamics."""
+"""Options and result of ``mesh-surrogate`` (Section
+7.2.1) and the surrogate settings of the dynamics."""
 
 from typing import Literal, Self
 
@@ -80,8 +81,8 @@ class MeshSurrogateOptions(SurrogateSettings):
         default=200,
         ge=1,
         le=5000,
-        description="Random off-grid states (δ̄, γ, phase inside the ranges, random bearing displacements) "
-        "at which the surrogate is compared with the full contact model.",
+        description="Random off-grid states (δ̄, γ, phase inside the ranges, random bearing "
+        "displacements) at which the surrogate is compared with the full contact model.",
     )
 
 
@@ -105,7 +106,8 @@ class SurrogateQuantity(ResultSchema):
     """
 
     name: str = Field(
-        description="k_m_N_per_m, k_t_Nm_per_rad, b_bar_m, c_bar_m, mean_separation_m (h̄) or modification_moment_Nm (M_h)."
+        description="k_m_N_per_m, k_t_Nm_per_rad, b_bar_m, c_bar_m, mean_separation_m (h̄) or "
+        "modification_moment_Nm (M_h)."
     )
     coefficients: list[list[list[float]]] = Field(
         description="c[a][d][f], SI units of the quantity."

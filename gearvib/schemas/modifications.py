@@ -9,9 +9,11 @@ from typing import Annotated, Literal, Self
 
 from pydantic import Field, model_validator
 
-from gearvib.schemas.common import Schema
+from gearvib.schemas.common import MAX_TABLE_AXIS, Schema
 
-ReliefShape = Literal["linear", "parabolic"]
+ReliefShape = Literal["linear", "parabolic", "arc"]
+"""Growth law of a relief over its length: x, x² (x = fraction of the length) or a circular arc
+tangent to the unmodified surface at the start through the amount at the end."""
 
 
 class _ProfileStart(Schema):
@@ -104,7 +106,75 @@ class HelixSlope(Schema):
     amount_um: float = Field(ge=-500, le=500, description="Removal difference across the face, µm.")
 
 
+class ProfileSlope(Schema):
+    """Linear profile (slope) modification: −amount/2 at the start of active profile, +amount/2
+    at the tip, linear in roll angle."""
+
+    type: Literal["profile-slope"] = "profile-slope"
+    amount_um: float = Field(
+        ge=-500, le=500, description="Removal at the tip minus at the SAP, µm."
+    )
+
+
+class Topography(Schema):
+    """Removal on a grid of profile × face positions, bilinear in roll angle × face position.
+
+    Give the profile nodes as roll angles or as diameters (converted to roll angles); face positions
+    are from this gear's mid face. Outside the grid the edge values hold.
+    """
+
+    type: Literal["topography"] = "topography"
+    roll_angles_deg: list[float] | None = Field(
+        default=None,
+        min_length=2,
+        max_length=MAX_TABLE_AXIS,
+        description="Profile nodes as roll angles, increasing, deg.",
+    )
+    diameters_mm: list[float] | None = Field(
+        default=None,
+        min_length=2,
+        max_length=MAX_TABLE_AXIS,
+        description="Profile nodes as diameters, increasing, mm.",
+    )
+    face_positions_mm: list[float] = Field(
+        min_length=2,
+        max_length=MAX_TABLE_AXIS,
+        description="Face nodes from mid face, increasing, mm.",
+    )
+    amounts_um: list[list[float]] = Field(
+        min_length=2,
+        max_length=MAX_TABLE_AXIS,
+        description="Removal, µm: one row per profile node, one value per face node.",
+    )
+
+    @model_validator(mode="after")
+    def _grid(self) -> Self:
+        if (self.roll_angles_deg is None) == (self.diameters_mm is None):
+            raise ValueError("give exactly one of roll_angles_deg and diameters_mm")
+        profile = self.roll_angles_deg or self.diameters_mm or []
+        for name, nodes in (
+            ("profile nodes", profile),
+            ("face_positions_mm", self.face_positions_mm),
+        ):
+            if any(b <= a for a, b in zip(nodes, nodes[1:], strict=False)):
+                raise ValueError(f"{name} must increase strictly")
+        if len(self.amounts_um) != len(profile):
+            raise ValueError("amounts_um needs one row per profile node")
+        if any(len(row) != len(self.face_positions_mm) for row in self.amounts_um):
+            raise ValueError("each row of amounts_um needs one value per face position")
+        if any(abs(value) > 500 for row in self.amounts_um for value in row):
+            raise ValueError("amounts_um must lie within ±500 µm")
+        return self
+
+
 Modification = Annotated[
-    TipRelief | RootRelief | ProfileCrown | LeadCrown | LeadEndRelief | HelixSlope,
+    TipRelief
+    | RootRelief
+    | ProfileCrown
+    | ProfileSlope
+    | LeadCrown
+    | LeadEndRelief
+    | HelixSlope
+    | Topography,
     Field(discriminator="type"),
 ]

@@ -1,4 +1,5 @@
-"""Options and result of the `multiple-scales` analysis (Chapter 4, closed-form nonlinear response)."""
+"""Options and result of the `multiple-scales` analysis
+(Chapter 4, closed-form nonlinear response)."""
 
 from typing import Literal, Self
 

@@ -1,4 +1,5 @@
-"""Options and results of the gear-pair dynamics analyses `pair-modes` and `pair-response` (Ch. 3)."""
+"""Options and results of the gear-pair dynamics
+analyses `pair-modes` and `pair-response` (Ch. 3)."""
 
 from typing import Literal, Self
 
@@ -36,8 +37,8 @@ class _MeshModelOptions(Schema):
     )
     remove_rigid_body_rotation: bool = Field(
         default=True,
-        description="Drop the driveline rotation r_p β_p = −r_g β_g that bearings without rotational "
-        "stiffness leave free. Any other unconstrained rigid-body mode is rejected.",
+        description="Drop the driveline rotation r_p β_p = −r_g β_g that bearings without "
+        "rotational stiffness leave free. Any other unconstrained rigid-body mode is rejected.",
     )
 
 
@@ -187,16 +188,16 @@ class PairResponseOptions(_MeshModelOptions):
     )
     mesh_model: MeshModelChoice = Field(
         default="contact",
-        description="Mesh force of the nonlinear integration: 'contact' (the Chapter 2 contact lines, "
-        "exact state every step) or 'surrogate' (the fitted k_m, k_t, b̄, c̄ of Section 7.2.1, see "
-        "the mesh-surrogate analysis; faster, errors of a few %). The static cycle, K_m, the linear "
-        "solution and the detail histories always use the contact model.",
+        description="Mesh force of the nonlinear integration: 'contact' (the Chapter 2 contact "
+        "lines, exact state every step) or 'surrogate' (the fitted k_m, k_t, b̄, c̄ of Section "
+        "7.2.1, see the mesh-surrogate analysis; faster, errors of a few %). The static cycle, "
+        "K_m, the linear solution and the detail histories always use the contact model.",
     )
     surrogate: SurrogateSettings | None = Field(
         default=None,
-        description="Fitted ranges and basis of the surrogate (used when mesh_model is 'surrogate'; "
-        "null: the SurrogateSettings defaults); the ranges should cover the deflections and "
-        "twists the response reaches.",
+        description="Fitted ranges and basis of the surrogate (used when mesh_model is "
+        "'surrogate'; null: the SurrogateSettings defaults); the ranges should cover the "
+        "deflections and twists the response reaches.",
     )
 
     @model_validator(mode="after")

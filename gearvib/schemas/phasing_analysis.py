@@ -26,7 +26,8 @@ Category = Literal["in-phase", "sequential-phase", "counter-phase", "out-of-phas
 LoadGroup = Literal["radial_force", "tilting_moment", "axial_thrust", "torque"]
 Member = Literal["sun", "ring", "carrier"]
 Vector3 = Annotated[tuple[float, float, float], Strict(False)]
-"""(x, y, z): a JSON array of three numbers (the numbers stay strict; a JSON array is not a tuple)."""
+"""(x, y, z): a JSON array of three numbers (the
+numbers stay strict; a JSON array is not a tuple)."""
 
 
 class MeshLoadSamples(Schema):

@@ -1,4 +1,5 @@
-"""Single-stage helical planetary set: everything of Table 5.1 plus tooth counts and planet positions.
+"""Single-stage helical planetary set: everything of
+Table 5.1 plus tooth counts and planet positions.
 
 Helix angles are signed base helix angles; enter the same sign on both meshes for a set whose
 axial planet mesh forces cancel (see ERRATA.md on Table 5.1).

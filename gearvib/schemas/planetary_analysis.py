@@ -33,8 +33,9 @@ class PlanetaryModesOptions(Schema):
     method: Literal["full", "reduced"] = Field(
         default="full",
         description=(
-            "'full': eigenproblem (5.26) of all 6(p+3) coordinates, then classification; "
-            "'reduced': the reduced problems (5.76), (5.97), (5.105) (tuned, p >= 3, equal spacing)."
+            "'full': eigenproblem (5.26) of all 6(p+3) coordinates, then "
+            "classification; 'reduced': the reduced problems (5.76), (5.97), (5.105) "
+            "(tuned, p >= 3, equal spacing)."
         ),
     )
     allow_rigid_body_modes: bool = Field(
@@ -45,7 +46,8 @@ class PlanetaryModesOptions(Schema):
         default=1e-5,
         gt=0,
         lt=1,
-        description="Relative residual of Eqs. (5.51)-(5.56), mass-weighted, below which a property holds.",
+        description="Relative residual of Eqs. (5.51)-(5.56), mass-weighted, "
+        "below which a property holds.",
     )
     degeneracy_tolerance: float = Field(
         default=1e-6, gt=0, lt=1, description="Relative frequency difference treated as repeated."
@@ -71,7 +73,8 @@ class PlanetaryModesOptions(Schema):
 
 
 class BodyMotion(ResultSchema):
-    """Mass-normalised modal motion of one body, in the fixed basis {E} (per unit modal coordinate)."""
+    """Mass-normalised modal motion of one body, in the
+    fixed basis {E} (per unit modal coordinate)."""
 
     body: str
     phi_rad: float = Field(description="Rotation about E1.")

@@ -50,7 +50,8 @@ class _Check(Schema):
         default=None,
         min_length=1,
         max_length=100,
-        description="Name in the report and the JUnit test case (default: the check name, numbered if repeated).",
+        description="Name in the report and the JUnit test case (default: the check "
+        "name, numbered if repeated).",
     )
 
 
@@ -65,7 +66,8 @@ class _CampbellCheck(_Check):
 
 
 class ResonanceCheck(_CampbellCheck):
-    """Campbell check: no natural frequency within margin_percent of mesh harmonics 1…H over the range.
+    """Campbell check: no natural frequency within
+    margin_percent of mesh harmonics 1…H over the range.
 
     Reads pair-modes or planetary-modes with default options; measured: the closest approach, %.
     """
@@ -77,7 +79,8 @@ class ResonanceCheck(_CampbellCheck):
 
 
 class TransmissionErrorCheck(_Check):
-    """Static transmission error: peak-to-peak and its first mesh harmonics at the operating torques.
+    """Static transmission error: peak-to-peak and its
+    first mesh harmonics at the operating torques.
 
     Reads mesh (positions 32) per torque; measured: the largest peak-to-peak STE, µm.
     """
@@ -93,7 +96,8 @@ class TransmissionErrorCheck(_Check):
 
 
 class ContactPatternCheck(_Check):
-    """Contact pattern centred, no edge loading, no total contact loss (static, every torque × misalignment).
+    """Contact pattern centred, no edge loading, no total
+    contact loss (static, every torque × misalignment).
 
     Reads mesh (positions 32) per torque × relative twist; measured: the largest offset of the
     load centroid from mid face, mm (edge load and least contact in details).
@@ -105,7 +109,8 @@ class ContactPatternCheck(_Check):
         default=None,
         min_length=1,
         max_length=MAX_OPERATING_POINTS,
-        description="Relative twists γ (the design's relative_twist_deg) to check, deg (default: the design's).",
+        description="Relative twists γ (the design's relative_twist_deg) to check, "
+        "deg (default: the design's).",
     )
     centre_tolerance_mm: float = Field(
         gt=0, description="Largest allowed offset of the load centroid from the mid face, mm."
@@ -114,14 +119,15 @@ class ContactPatternCheck(_Check):
         default=50.0,
         gt=0,
         le=100,
-        description="Largest allowed line load in the outermost face cells, % of the peak line load.",
+        description="Largest allowed line load in the outermost face "
+        "cells, % of the peak line load.",
     )
     min_contact_percent: float = Field(
         default=0.0,
         ge=0,
         lt=100,
-        description="The share of the nominal contact line length in contact must stay above this at "
-        "every position, % (0: only total contact loss fails).",
+        description="The share of the nominal contact line length in contact must stay above this "
+        "at every position, % (0: only total contact loss fails).",
     )
 
 
@@ -136,7 +142,8 @@ class TwistMomentCheck(_Check):
     limit_percent_of_torque: float = Field(
         gt=0,
         le=1000,
-        description="Largest allowed peak-to-peak twist moment (pinion or gear), % of the pinion torque.",
+        description="Largest allowed peak-to-peak twist moment (pinion or "
+        "gear), % of the pinion torque.",
     )
 
 
@@ -204,7 +211,8 @@ class PhasingCheck(_Check):
         default=1e-6,
         gt=0,
         lt=1,
-        description="Largest allowed numerically summed level, relative to all planets' loads adding up.",
+        description="Largest allowed numerically summed level, relative to "
+        "all planets' loads adding up.",
     )
 
 
@@ -265,13 +273,15 @@ class CompareSettings(Schema):
         default=5.0,
         gt=0,
         le=1000,
-        description="A check whose margin to its limit shrinks by more than this (% of the limit) regressed.",
+        description="A check whose margin to its limit shrinks by more than this "
+        "(% of the limit) regressed.",
     )
     increase_percent: float = Field(
         default=5.0,
         gt=0,
         le=1000,
-        description="Transmission error, twist moment or dynamic response up by more than this (%) regressed.",
+        description="Transmission error, twist moment or dynamic response up by "
+        "more than this (%) regressed.",
     )
 
 

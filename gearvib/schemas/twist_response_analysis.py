@@ -1,4 +1,5 @@
-"""Options and result of `twist-response`: the nonlinear two-DOF twist oscillator (Section 7.2.2)."""
+"""Options and result of `twist-response`: the
+nonlinear two-DOF twist oscillator (Section 7.2.2)."""
 
 from typing import Literal, Self
 
@@ -31,8 +32,8 @@ class TwistResponseOptions(Schema):
     )
     stiffness: Literal["secant", "tangent"] = Field(
         default="secant",
-        description="'secant': the mean Eq. (2.9) matrix times the motion (the dissertation's Eq. 7.2); "
-        "'tangent': the mean ∂g/∂θ integrated along the motion (what small vibrations see).",
+        description="'secant': the mean Eq. (2.9) matrix times the motion (the dissertation's Eq. "
+        "7.2); 'tangent': the mean ∂g/∂θ integrated along the motion (what small vibrations see).",
     )
     excitation: Literal["twist-moments", "static-twist"] = Field(
         default="twist-moments",
@@ -151,7 +152,8 @@ class TwistResponseResult(ResultSchema):
         description="Twist mode of the fitted 2-DOF model at γ_s."
     )
     eq_3_20_twist_frequency_Hz: float = Field(
-        description="Eq. (3.20) with the 12-DOF mean mesh matrix of the chosen stiffness kind (reference)."
+        description="Eq. (3.20) with the 12-DOF mean mesh matrix of the "
+        "chosen stiffness kind (reference)."
     )
     modal_mass_kg_m2: float
     nonlinear_coefficients: list[float] = Field(

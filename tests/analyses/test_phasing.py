@@ -9,7 +9,8 @@ from gearvib.jobs.inline import run_job_inline
 
 
 def test_phasing_contract_table_5_1() -> None:
-    """Z_s = 30, N = 4: k = mod(30p, 4) = 2, 0, 2, 0, …: counter-phase at odd p, in-phase at even."""
+    """Z_s = 30, N = 4: k = mod(30p, 4) = 2, 0, 2, 0,
+    …: counter-phase at odd p, in-phase at even."""
     result = run_job_inline(load_example("phasing--table5.1-p4"))
     harmonics = result["harmonics"]
     assert [h["harmonic"] for h in harmonics] == list(range(1, 11))

@@ -19,7 +19,8 @@ from gearvib.schemas.pair_dynamics_analysis import MAX_POINTS
 from gearvib.schemas.phasing_analysis import MAX_HARMONICS
 
 BAD = "__BAD__"
-"""Placeholder replaced in the request text by a token JSON libraries accept but the API must not."""
+"""Placeholder replaced in the request text by a
+token JSON libraries accept but the API must not."""
 
 Spec = dict[str, Any]
 Mutation = Callable[[Spec], Any]

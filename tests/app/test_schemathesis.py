@@ -57,7 +57,8 @@ STATUSES: Counter[int] = Counter()
 
 
 def error_shape(ctx: Any, response: Any, case: Any) -> bool | None:
-    """A 4xx body is exactly ``{"detail": [{"loc": [str|int...], "msg": str, "type": str}, ...]}``."""
+    """A 4xx body is exactly ``{"detail": [{"loc":
+    [str|int...], "msg": str, "type": str}, ...]}``."""
     RESPONSES[f"{case.method} {case.path}"] += 1
     STATUSES[response.status_code] += 1
     if not 400 <= response.status_code < 500:
@@ -93,7 +94,8 @@ def open_service(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Service]:
     running.stop()
     print(
         f"\nschemathesis cases: {dict(CASES)}; responses checked: {sum(RESPONSES.values())} over "
-        f"{len(RESPONSES)} method-path pairs: {dict(sorted(RESPONSES.items()))}; statuses: {dict(sorted(STATUSES.items()))}"
+        f"{len(RESPONSES)} method-path pairs: {dict(sorted(RESPONSES.items()))}; statuses: "
+        f"{dict(sorted(STATUSES.items()))}"
     )
 
 

@@ -76,13 +76,23 @@ def plot(page: Any, plot_id: str, root: str = "#result-view") -> dict[str, Any]:
         selector,
         """gd => ({
             id: gd.dataset.plotId,
-            traces: gd.data.map(t => ({type: t.type || 'scatter', name: t.name, x: t.x ? Array.from(t.x) : null,
-                                       y: t.y ? Array.from(t.y) : null, z: t.z ? Array.from(t.z) : null,
-                                       dash: t.line ? t.line.dash : null, color: t.line ? t.line.color : null})),
+            traces: gd.data.map(t => ({
+                type: t.type || 'scatter', name: t.name,
+                x: t.x ? Array.from(t.x) : null,
+                y: t.y ? Array.from(t.y) : null,
+                z: t.z ? Array.from(t.z) : null,
+                dash: t.line ? t.line.dash : null,
+                color: t.line ? t.line.color : null,
+            })),
             xtitle: gd.layout.xaxis && gd.layout.xaxis.title ? gd.layout.xaxis.title.text : null,
             ytitle: gd.layout.yaxis && gd.layout.yaxis.title ? gd.layout.yaxis.title.text : null,
-            scene: gd.layout.scene ? {x: gd.layout.scene.xaxis.title.text, y: gd.layout.scene.yaxis.title.text, z: gd.layout.scene.zaxis.title.text} : null,
-            frames: gd._transitionData && gd._transitionData._frames ? gd._transitionData._frames.length : 0,
+            scene: gd.layout.scene ? {
+                x: gd.layout.scene.xaxis.title.text,
+                y: gd.layout.scene.yaxis.title.text,
+                z: gd.layout.scene.zaxis.title.text,
+            } : null,
+            frames: gd._transitionData && gd._transitionData._frames
+                ? gd._transitionData._frames.length : 0,
         })""",
     )
 
@@ -115,7 +125,9 @@ def canvas_not_blank(page: Any, plot_id: str) -> int:
             ctx.drawImage(image, 0, 0);
             const pixels = ctx.getImageData(0, 0, copy.width, copy.height).data;
             const colours = new Set();
-            for (let i = 0; i < pixels.length; i += 4 * 7) colours.add(pixels[i] + ',' + pixels[i + 1] + ',' + pixels[i + 2]);
+            for (let i = 0; i < pixels.length; i += 4 * 7) {
+                colours.add(pixels[i] + ',' + pixels[i + 1] + ',' + pixels[i + 2]);
+            }
             return colours.size;
         }""",
         png,

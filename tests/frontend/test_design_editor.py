@@ -41,11 +41,13 @@ def test_form_groups_and_json_view_stay_in_sync(dashboard) -> None:
     assert page.input_value(".field[data-path='torque_Nm'] input") == "321.5"
 
     page.select_option(
-        "fieldset.group[data-group=modifications] select[aria-label='new pinion modifications type']",
+        "fieldset.group[data-group=modifications] select[aria-label='new "
+        "pinion modifications type']",
         "helix-slope",
     )
     page.click(
-        "fieldset.group[data-group=modifications] [data-path='pinion.modifications'] > .controls button"
+        "fieldset.group[data-group=modifications] "
+        "[data-path='pinion.modifications'] > .controls button"
     )
     assert json_view(page)["pinion"]["modifications"] == [{"type": "helix-slope"}]
     page.fill(".field[data-path='pinion.modifications.0.amount_um'] input", "4")

@@ -59,7 +59,8 @@ def test_live_progress_and_cancel(dashboard) -> None:
         f"#jobs-table tr[data-job-id='{job_id}'][data-status=running]", timeout=60_000
     )
     page.wait_for_function(
-        f"() => document.querySelector(\"#jobs-table tr[data-job-id='{job_id}'] progress\").value > 0",
+        '() => document.querySelector("#jobs-table '
+        f"tr[data-job-id='{job_id}'] progress\").value > 0",
         timeout=60_000,
     )
     assert row.locator(".elapsed").inner_text().endswith("s")

@@ -52,7 +52,8 @@ def check_mesh(page, result) -> None:
         if index:
             page.eval_on_selector(
                 "#result-view .panel[data-panel=pattern-instantaneous] input.position-slider",
-                "(slider, index) => { slider.value = String(index); slider.dispatchEvent(new Event('input')); }",
+                "(slider, index) => { slider.value = String(index); "
+                "slider.dispatchEvent(new Event('input')); }",
                 index,
             )
         page.wait_for_selector(
@@ -90,7 +91,8 @@ def check_mesh_sweep(page, result) -> None:
 def _shape_traces(page) -> list[dict]:
     return page.eval_on_selector(
         "#result-view .plot[data-plot-id='mode-shape']",
-        "gd => gd.data.map(t => ({name: t.name, x: Array.from(t.x), y: Array.from(t.y), z: Array.from(t.z)}))",
+        "gd => gd.data.map(t => ({name: t.name, x: Array.from(t.x), y: "
+        "Array.from(t.y), z: Array.from(t.z)}))",
     )
 
 
@@ -147,10 +149,12 @@ def check_pair_response(page, result) -> None:
         (p for p in result["points"] if p["sweep"] == detail["sweep"]),
         key=lambda p: abs(p["mesh_frequency_Hz"] - detail["mesh_frequency_Hz"]),
     )
-    selector = f"#result-view .plot[data-plot-id='detail-{detail['sweep']}-{round(detail['mesh_frequency_Hz'])}-spectrum'][data-rendered=true]"
+    plot_id = f"detail-{detail['sweep']}-{round(detail['mesh_frequency_Hz'])}-spectrum"
+    selector = f"#result-view .plot[data-plot-id='{plot_id}'][data-rendered=true]"
     spectrum = page.eval_on_selector(
         selector,
-        """gd => ({traces: gd.data.map(t => ({y: Array.from(t.y), xaxis: t.xaxis || 'x', yaxis: t.yaxis || 'y'})),
+        """gd => ({traces: gd.data.map(t => ({
+                      y: Array.from(t.y), xaxis: t.xaxis || 'x', yaxis: t.yaxis || 'y'})),
                   top: gd._fullLayout.yaxis.domain, bottom: gd._fullLayout.yaxis2.domain,
                   titles: [gd._fullLayout.yaxis.title.text, gd._fullLayout.yaxis2.title.text]})""",
     )

@@ -117,7 +117,8 @@ def test_mesh_surrogate_view(dashboard) -> None:
     js = page.evaluate(
         """async ([result, points]) => {
             const { evaluateSurrogate } = await import('/js/views/mesh_surrogate.js');
-            return result.quantities.map(q => points.map(([d, g, t]) => evaluateSurrogate(result.basis, q.coefficients, d, g, t)));
+            return result.quantities.map(q => points.map(
+                ([d, g, t]) => evaluateSurrogate(result.basis, q.coefficients, d, g, t)));
         }""",
         [result, points],
     )

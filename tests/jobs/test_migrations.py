@@ -174,7 +174,8 @@ def test_released_store_is_upgraded_in_place_with_its_data(url: str) -> None:
 def test_store_created_with_attempts_but_no_version_is_stamped_head(
     url: str, statements: list[str]
 ) -> None:
-    """The development snapshot between 0.1.0 and migrations created today's tables with create_all."""
+    """The development snapshot between 0.1.0 and
+    migrations created today's tables with create_all."""
     engine = make_engine(url)
     metadata.create_all(engine)
     statements.clear()
@@ -192,12 +193,14 @@ OPENER = """
 import sys, time
 from sqlalchemy import Engine, event
 ddl = []
-event.listen(Engine, "before_cursor_execute", lambda c, cur, statement, *a: ddl.append(statement.split()[:2]))
+event.listen(
+    Engine, "before_cursor_execute", lambda c, cur, statement, *a: ddl.append(statement.split()[:2])
+)
 from gearvib.jobs.store import JobStore
 while time.time() < float(sys.argv[2]):
     time.sleep(0.001)
 JobStore(sys.argv[1])
-print(sum(words == ["CREATE", "TABLE"] for words in ddl), sum(words == ["ALTER", "TABLE"] for words in ddl))
+print(sum(w == ["CREATE", "TABLE"] for w in ddl), sum(w == ["ALTER", "TABLE"] for w in ddl))
 """
 
 

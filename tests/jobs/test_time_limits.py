@@ -97,7 +97,8 @@ def test_celery_time_limits(cluster: Cluster) -> None:
         for name, (limits, spec, words) in (("soft", SOFT_CASE), ("hard", HARD_CASE)):
             node = cluster.worker(name, **limits)
             print(
-                f"celery: failed {assert_fails_at_limit(client, spec, words):.2f} s after it started: {words}"
+                f"celery: failed {assert_fails_at_limit(client, spec, words):.2f} "
+                f"s after it started: {words}"
             )
             node.stop()
 

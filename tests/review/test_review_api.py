@@ -1,4 +1,5 @@
-"""The review through the API: JUnit endpoint, reuse across forced reviews, 422s naming the field."""
+"""The review through the API: JUnit endpoint, reuse
+across forced reviews, 422s naming the field."""
 
 from pathlib import Path
 from typing import Any

@@ -20,7 +20,8 @@ BUILTIN = {
 
 
 class SchemaSubset:
-    """An XSD read into its global elements and named types; ``errors(document)`` lists violations."""
+    """An XSD read into its global elements and named
+    types; ``errors(document)`` lists violations."""
 
     def __init__(self, path: Path) -> None:
         root = ET.parse(path).getroot()

@@ -179,7 +179,8 @@ def test_celery_node_killed_mid_chunk_its_chunk_completes_on_the_other(cluster: 
         killed = time.monotonic()
         wait_for(lambda: 2 in attempts(cluster.store, job["id"]), VISIBILITY_S + 40, cluster.log)
         print(
-            f"node killed: its chunk restarted on the other node after {time.monotonic() - killed:.2f} s"
+            "node killed: its chunk restarted on the other node after "
+            f"{time.monotonic() - killed:.2f} s"
         )
         final = wait_for_job(client, job["id"])
         assert final["status"] == "succeeded", final
@@ -201,7 +202,8 @@ def test_broker_stopped_and_restarted_under_queued_and_running_jobs(cluster: Clu
         start = time.monotonic()
         health = client.get("/health")
         print(
-            f"broker down: /health answered {health.status_code} in {time.monotonic() - start:.2f} s"
+            f"broker down: /health answered {health.status_code} in "
+            f"{time.monotonic() - start:.2f} s"
         )
         assert health.status_code == 503
         assert health.json()["status"] == "degraded" and health.json()["broker"]["ok"] is False
@@ -210,7 +212,8 @@ def test_broker_stopped_and_restarted_under_queued_and_running_jobs(cluster: Clu
             "/api/v1/jobs", json=load_example("geometry--table2.1-unmodified-spur")
         )
         print(
-            f"broker down: POST /jobs answered {refused.status_code} in {time.monotonic() - start:.2f} s"
+            f"broker down: POST /jobs answered {refused.status_code} in "
+            f"{time.monotonic() - start:.2f} s"
         )
         assert refused.status_code == 503
         (entry,) = refused.json()["detail"]

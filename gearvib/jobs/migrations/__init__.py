@@ -55,7 +55,8 @@ def current_revision(connection: Connection) -> str | None:
 
 
 def _legacy_revision(connection: Connection) -> str | None:
-    """The revision a store built by ``create_all`` (no ``alembic_version``) matches; None if empty."""
+    """The revision a store built by ``create_all`` (no
+    ``alembic_version``) matches; None if empty."""
     inspector = inspect(connection)
     if not inspector.has_table("jobs"):
         return None
@@ -70,7 +71,8 @@ def _lock(connection: Connection) -> None:
 
 
 def _locking_engine(engine: Engine) -> Engine:
-    """``engine`` itself on PostgreSQL; on SQLite one whose transactions start ``BEGIN IMMEDIATE``."""
+    """``engine`` itself on PostgreSQL; on SQLite one
+    whose transactions start ``BEGIN IMMEDIATE``."""
     if engine.dialect.name != "sqlite":
         return engine
     # pysqlite only opens transactions before DML; take over so DDL is transactional and locked.

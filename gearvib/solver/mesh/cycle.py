@@ -174,7 +174,8 @@ def run_mesh_cycle(
     progress: Callable[[float, str], None] | None = None,
     mesh: PairMesh | None = None,
 ) -> MeshCycle:
-    """Solve ``positions`` equally spaced positions over ``mesh_periods`` (no pattern if cells None)."""
+    """Solve ``positions`` equally spaced positions over
+    ``mesh_periods`` (no pattern if cells None)."""
     mesh = mesh or prepare_mesh(design, segments_per_line, network, twist_mode)
     bearings = bearing_matrix(design)
     torque = design.torque_Nm if torque_Nm is None else torque_Nm

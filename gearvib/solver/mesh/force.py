@@ -301,7 +301,8 @@ class PairMesh:
         return (stiffness > 0).astype(float)
 
     def secant_stiffness(self, q: np.ndarray, position: float) -> np.ndarray:
-        """Eq. (2.9) at the contact state of q: K = Σ k_i w_i w_iᵀ (or Wᵀ S W for the series network)."""
+        """Eq. (2.9) at the contact state of q: K = Σ k_i
+        w_i w_iᵀ (or Wᵀ S W for the series network)."""
         system = self.position_system(position)
         s = self.segment_matrix(system, self.contact_weights(system, np.asarray(q, float)))
         return system.rows.T @ s @ system.rows
@@ -413,7 +414,8 @@ class PairMesh:
 
 
 def reference_generalized_force(mesh: PairMesh, q: np.ndarray, position: float) -> np.ndarray:
-    """g(q, position) in plain numpy with the exact h and a bisection contact solve (test oracle)."""
+    """g(q, position) in plain numpy with the exact h
+    and a bisection contact solve (test oracle)."""
     lines = contact_lines(mesh.field, mesh.geometry, position)
     h = separation_m(mesh.design, mesh.geometry, lines.b_m, lines.c_m, mesh.misalignment_rad)
     rows = deflection_rows(mesh.frame, lines.b_m, lines.c_m)

@@ -174,14 +174,20 @@ def meshing_violations(geometry: PairGeometry) -> list[tuple[tuple[str, ...], st
         problems.append(
             (
                 ("gear", "tip_diameter_mm"),
-                "gear tip circle reaches beyond the pinion's base-circle tangency point (interference)",
+                (
+                    "gear tip circle reaches beyond the pinion's base-circle "
+                    "tangency point (interference)"
+                ),
             )
         )
     if g.contact_end_m > g.line_of_action_length_m:
         problems.append(
             (
                 ("pinion", "tip_diameter_mm"),
-                "pinion tip circle reaches beyond the gear's base-circle tangency point (interference)",
+                (
+                    "pinion tip circle reaches beyond the gear's base-circle "
+                    "tangency point (interference)"
+                ),
             )
         )
     if not problems:
@@ -192,7 +198,11 @@ def meshing_violations(geometry: PairGeometry) -> list[tuple[tuple[str, ...], st
         problems.append(
             (
                 ("pinion", "tip_diameter_mm"),
-                f"total contact ratio {g.contact_ratio_transverse + g.contact_ratio_overlap:.3f} is below 1: the gears do not mesh continuously",
+                (
+                    "total contact ratio "
+                    f"{g.contact_ratio_transverse + g.contact_ratio_overlap:.3f} is below 1: "
+                    "the gears do not mesh continuously"
+                ),
             )
         )
     return problems
@@ -210,7 +220,10 @@ def _root_clearance_violations(g: PairGeometry) -> list[tuple[tuple[str, ...], s
             problems.append(
                 (
                     (name, "tip_diameter_mm"),
-                    f"tip circle cuts the mating root circle (tip-to-root clearance {clearance_mm:.3f} mm < 0)",
+                    (
+                        "tip circle cuts the mating root circle (tip-to-root clearance "
+                        f"{clearance_mm:.3f} mm < 0)"
+                    ),
                 )
             )
     return problems

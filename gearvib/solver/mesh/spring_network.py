@@ -124,6 +124,7 @@ def weighted_stiffness(
 
 
 def series_matrix(length: np.ndarray, weights: np.ndarray, k_c: float, k_b: float) -> np.ndarray:
-    """Segment stiffness matrix S (f = S δ for fixed contact weights η) of the exact series network."""
+    """Segment stiffness matrix S (f = S δ for fixed
+    contact weights η) of the exact series network."""
     local = k_c * length * weights
     return np.diag(local) - np.outer(local, local) / (k_b + local.sum())

@@ -7,8 +7,8 @@
   numbers z_n and the profile shifts x, C_M = 0.8, C_R = C_B = 1), scaled by E / 206 GPa, and the
   mesh stiffness c_γα = c′ (0.75 ε_α + 0.25). The split into the two springs of Eq. (2.31) asks
   that one tooth pair (contact length b / cos ψ) have c′ b and the mean contact length
-  ε_α b / cos ψ have c_γα b:  1/(c′b) = 1/k_b + cos ψ/(k_c b),  1/(c_γα b) = 1/k_b + cos ψ/(k_c ε_α b).
-  For ε_α < 1.05 the split uses ε_α = 1.05 (the equations become singular at ε_α = 1). The
+  ε_α b / cos ψ have c_γα b:  1/(c′b) = 1/k_b + cos ψ/(k_c b),  1/(c_γα b) = 1/k_b + cos ψ/(k_c ε_α
+  b). For ε_α < 1.05 the split uses ε_α = 1.05 (the equations become singular at ε_α = 1). The
   estimate is ISO's level (c_γ ≈ 16–20 N/(mm·µm)), about ten times softer than the fitted
   dissertation values.
 - ``calibrated``: Eq. (2.31), STE = F [1/k_b + 1/(k_c L)], fitted through the averages of the

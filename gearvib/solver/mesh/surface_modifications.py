@@ -169,7 +169,8 @@ def misalignment_separation_m(
     c_m: np.ndarray,
     twist_rad: float,
 ) -> np.ndarray:
-    """Separation of a rigid pinion pre-twist γ about E2: A_p γ / cos ψ, so that −h cos ψ = −A_p γ."""
+    """Separation of a rigid pinion pre-twist γ about
+    E2: A_p γ / cos ψ, so that −h cos ψ = −A_p γ."""
     psi = geometry.base_helix_angle_rad
     e_p = (design.pinion.center_of_mass_mm + design.pinion.face_offset_mm) * MM
     arm = (c_m - e_p) * cos(psi) + b_m * sin(psi)

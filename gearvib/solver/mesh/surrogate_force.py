@@ -232,7 +232,8 @@ class SurrogateMesh:
 
 @dataclass(frozen=True)
 class SurrogateValidation:
-    """Relative errors of the surrogate at random off-grid states (see :func:`validate_surrogate`)."""
+    """Relative errors of the surrogate at random
+    off-grid states (see :func:`validate_surrogate`)."""
 
     states: int
     contact_states: int

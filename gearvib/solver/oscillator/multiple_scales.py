@@ -1,14 +1,14 @@
 """Frequency-amplitude curves of the contact oscillator by the method of multiple scales.
 
 First order: Eq. (4.29) (slow flow (4.27)); second order: Eq. (4.33) with the ERRATA terms (see
-:mod:`gearvib.solver.oscillator.slow_flow`). All branches connected to the ends of the frequency range are
-traced by continuation (:mod:`gearvib.solver.oscillator.continuation`), each point with its
-stability from the slow-flow Jacobian (Section 4.3.2), its separation quantities (4.38)–(4.39)
-and its region 1–4 of Fig. 4.4. The onset of total contact loss is where the curve switches
-between the contact-kept and contact-lost systems; for the second order this is Eq. (4.40)
-substituted into Eq. (4.33), for the first order Eq. (4.41) as corrected in the ERRATA:
-σ = (3/8)α₃,₀ ± √(F² − μ²), a = 1. The response u(T) of Eq. (4.30) is reconstructed by
-:func:`response`. Non-dimensional throughout (amplitude in units of d, Ω = ω/ω_n).
+:mod:`gearvib.solver.oscillator.slow_flow`). All branches connected to the ends of the frequency
+range are traced by continuation (:mod:`gearvib.solver.oscillator.continuation`), each point with
+its stability from the slow-flow Jacobian (Section 4.3.2), its separation quantities (4.38)–(4.39)
+and its region 1–4 of Fig. 4.4. The onset of total contact loss is where the curve switches between
+the contact-kept and contact-lost systems; for the second order this is Eq. (4.40) substituted into
+Eq. (4.33), for the first order Eq. (4.41) as corrected in the ERRATA: σ = (3/8)α₃,₀ ± √(F² − μ²), a
+= 1. The response u(T) of Eq. (4.30) is reconstructed by :func:`response`. Non-dimensional
+throughout (amplitude in units of d, Ω = ω/ω_n).
 """
 
 import math

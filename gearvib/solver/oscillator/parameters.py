@@ -31,7 +31,8 @@ class OscillatorParameters:
         return np.array([getattr(self, f.name) for f in fields(self)], dtype=np.float64)
 
     def linear_amplitude(self, omega: np.ndarray | float) -> np.ndarray:
-        """First-harmonic amplitude of the linear time-invariant oscillator u'' + 2μu' + u = forcing."""
+        """First-harmonic amplitude of the linear
+        time-invariant oscillator u'' + 2μu' + u = forcing."""
         forcing = abs(-self.alpha_0_1 + self.q_1 * np.exp(-1j * self.rho_1))
         omega = np.asarray(omega, dtype=float)
         return forcing / np.abs(1.0 - omega**2 + 2j * self.mu * omega)

@@ -103,7 +103,8 @@ def prepare_response(
 
 @dataclass(frozen=True)
 class PointData:
-    """One response point, field names as :class:`~gearvib.schemas.pair_dynamics_analysis.ResponsePoint`."""
+    """One response point, field names as
+    :class:`~gearvib.schemas.pair_dynamics_analysis.ResponsePoint`."""
 
     mesh_frequency_Hz: float
     pinion_speed_rpm: float

@@ -21,17 +21,17 @@ Reduction. φ, the twist mode of (B + K_e(0), M) (largest |φp − φg| per norm
     η̈ + 2ζω₀ η̇ + ω₀² η + Σ_{n≥2} α_n η^n = (φᵀM₁ / m) e^{iΩt} + c.c./2,   α_{j+1} = φᵀ K_e,j φ / m.
 
 The quadratic term K₁ s u also drives the other mode ψ (ω_c, m_c, Δψ = ψp − ψg) with
-c η², c = ψᵀK₁φ / m_c, which feeds back as b η ξ, b = (φᵀK₁ψ + Δψ φᵀK₁φ) / m. With η = a cos(Ωt − β),
-first order averaging (Krylov–Bogoliubov) plus these second-order effects of the quadratic
-terms (Nayfeh & Mook, Sec. 4.1: mean and 2nd harmonic of α₂η² and of ξ) give
+c η², c = ψᵀK₁φ / m_c, which feeds back as b η ξ, b = (φᵀK₁ψ + Δψ φᵀK₁φ) / m. With η = a cos(Ωt −
+β), first order averaging (Krylov–Bogoliubov) plus these second-order effects of the quadratic terms
+(Nayfeh & Mook, Sec. 4.1: mean and 2nd harmonic of α₂η² and of ξ) give
 
     ν(a) = ω₀² + Σ_{odd n≥3} α_n a^{n−1} C(n, (n−1)/2) / 2^{n−1} − (5/6) α₂² a² / ω₀²
            − (b c / 2) a² [1/ω_c² + 1/(2(ω_c² − 4ω₀²))]
          = ω₀² + (3/4) α₃ a² − ... + (5/8) α₅ a⁴          (degree ≤ 4),
 
 exact to O(a²) for a weak quadratic coupling (b = 2α₂, c = α₂, ω_c = ω₀ gives the −5/6 term;
-the α₄ and α₂·α₃ terms of O(a⁴) and the other mode's own nonlinearity are dropped). The backbone is ω(a) = √ν(a). The
-averaged equations with F = |φᵀM₁| / m, μ = ζω₀,
+the α₄ and α₂·α₃ terms of O(a⁴) and the other mode's own nonlinearity are dropped). The backbone is
+ω(a) = √ν(a). The averaged equations with F = |φᵀM₁| / m, μ = ζω₀,
 
     a′ = −μ a + F sin β / (2Ω),     a β′ = [F cos β − (ν(a) − Ω²) a] / (2Ω),
 
@@ -208,7 +208,8 @@ def twist_oscillator(
 
 @dataclass(frozen=True)
 class TwistMode:
-    """The reduced twist oscillator: φ with φp − φg = 1, modal m, ω₀, α_n (n = 2..), the other mode."""
+    """The reduced twist oscillator: φ with φp − φg =
+    1, modal m, ω₀, α_n (n = 2..), the other mode."""
 
     shape: np.ndarray
     modal_mass: float
@@ -289,7 +290,8 @@ class ResponseBranchPoint:
 def primary_resonance(
     mode: TwistMode, moments: np.ndarray, mesh_frequency_Hz: float
 ) -> list[ResponseBranchPoint]:
-    """All fixed points at one mesh frequency for first-harmonic moments ``moments`` (2,) complex."""
+    """All fixed points at one mesh frequency for
+    first-harmonic moments ``moments`` (2,) complex."""
     force = complex(mode.shape @ moments)
     f_mod = abs(force) / mode.modal_mass
     omega = 2 * np.pi * mesh_frequency_Hz

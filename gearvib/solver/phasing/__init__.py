@@ -1,1 +1,2 @@
-"""Chapter 6: planet mesh-phasing rules, their numerical verification and the search for suppressing designs."""
+"""Chapter 6: planet mesh-phasing rules, their numerical
+verification and the search for suppressing designs."""

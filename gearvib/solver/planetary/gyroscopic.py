@@ -8,8 +8,8 @@ dissertation, which sets Ω_c = 0 (Section 5.3.1).
 
 Solved in first-order form; modes are the eigenvalues s with Im s > 0, frequency Im s / 2π, shape
 the complex displacement part scaled to q^H M q = 1 with its largest component real. Types are
-the properties of :mod:`gearvib.solver.planetary.mode_classification` tested on each complex shape: the
-rotational-axial, planet and first-harmonic translational-tilting conditions stay linear, while
+the properties of :mod:`gearvib.solver.planetary.mode_classification` tested on each complex shape:
+the rotational-axial, planet and first-harmonic translational-tilting conditions stay linear, while
 the degenerate translational-tilting pairs split into forward and backward whirl.
 """
 
@@ -36,7 +36,8 @@ FixedMember = Literal["ring", "sun"]
 @dataclass(frozen=True)
 class GyroscopicModes:
     """Frequencies (Hz, ascending), complex mass-normalised shapes (columns), types,
-    multiplicities, the largest Re s (1/s) and whether the set is stable (no Re s above 1e-7 |s|)."""
+    multiplicities, the largest Re s (1/s) and whether the set is stable (no Re s above 1e-7
+    |s|)."""
 
     frequencies_Hz: np.ndarray
     shapes: np.ndarray

@@ -6,12 +6,13 @@
 * planet, Eq. (5.105) (6×6): K_1 v_1 = λ M_1 v_1, each of multiplicity p − 3.
 
 Only the blocks of one planet are needed. K_{h,1} and K_1 come from the energy of a single planet
-at α = 0 (so no printed sub-matrix is used; ground bearings kept apart). The sums over planets in the central blocks follow
-from rotating that single-planet contribution C(0): a planet at α contributes Q(α)ᵀ C(0) Q(α), Q
-turning the in-plane components of the central coordinates by α, and for p ≥ 3 equally spaced
-planets Σ_i Q(α_i)ᵀ C Q(α_i) = (p/4) Σ over α = 0, π/2, π, 3π/2 (Eqs. 5.70, 5.92). Planet
-coordinates are scaled by √p (R-A) and √(p/2) (T-T) so the problems are symmetric; the full shapes
-rebuilt through Eq. (5.57) with the Y of Eqs. (5.66), (5.80), (5.98) are then mass-normalised.
+at α = 0 (so no printed sub-matrix is used; ground bearings kept apart). The sums over planets in
+the central blocks follow from rotating that single-planet contribution C(0): a planet at α
+contributes Q(α)ᵀ C(0) Q(α), Q turning the in-plane components of the central coordinates by α, and
+for p ≥ 3 equally spaced planets Σ_i Q(α_i)ᵀ C Q(α_i) = (p/4) Σ over α = 0, π/2, π, 3π/2 (Eqs. 5.70,
+5.92). Planet coordinates are scaled by √p (R-A) and √(p/2) (T-T) so the problems are symmetric; the
+full shapes rebuilt through Eq. (5.57) with the Y of Eqs. (5.66), (5.80), (5.98) are then
+mass-normalised.
 """
 
 from dataclasses import replace

@@ -259,7 +259,8 @@ def relative_levels(loads: CArray, planet_scale: Array) -> Array:
 
 
 def member_levels(loads: list[MemberLoads], row: int) -> Array:
-    """Relative load levels of every member at harmonic ``row``: (frequencies, members, sources, 4)."""
+    """Relative load levels of every member at harmonic
+    ``row``: (frequencies, members, sources, 4)."""
     return np.stack(
         [
             np.stack(

@@ -1,1 +1,2 @@
-"""Linear-vibration tools shared by the pair and the planetary set: modal damping, frequency-domain response, mode tracking."""
+"""Linear-vibration tools shared by the pair and the planetary
+set: modal damping, frequency-domain response, mode tracking."""

@@ -16,7 +16,8 @@ def _design(name: str, **changes: object) -> GearPairDesign:
 
 
 def test_aligned_unmodified_spur_is_centred_and_twist_free() -> None:
-    """Section 2.3.4: aligned spur gears generate no twist moments (Ā_p = Ā_g = 0), c̄ at mid face."""
+    """Section 2.3.4: aligned spur gears generate no
+    twist moments (Ā_p = Ā_g = 0), c̄ at mid face."""
     cycle = run_mesh_cycle(_design("table2.1-unmodified-spur"), positions=32)
     assert cycle.converged.all()
     assert np.abs(cycle.values["c_bar_m"]).max() < 1e-12

@@ -38,7 +38,8 @@ def test_equilibrium_residual_and_transmitted_force(name: str) -> None:
 
 
 def test_only_pinion_rotation_free_gives_eq_2_31() -> None:
-    """Unmodified pair, only β_p free (Section 2.3.2): STE = F (1/k_b + 1/(k_c L)) at every position."""
+    """Unmodified pair, only β_p free (Section 2.3.2):
+    STE = F (1/k_b + 1/(k_c L)) at every position."""
     _, mesh, bearings = _setup("table2.1-unmodified-helical")
     for position in (0.0, 0.31, 0.77):
         solution = solve_static(mesh, bearings, 200.0, position, free_dofs=[2])

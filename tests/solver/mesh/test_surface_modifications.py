@@ -33,9 +33,11 @@ def test_table_2_2_profile_crowns_on_the_gear() -> None:
     design = _modified()
     g = pair_geometry(design)
     _, gear_flank = flank_ranges(design, g)
-    at = lambda roll_deg: float(
-        separation_m(design, g, np.array([_b_at_gear_roll(design, roll_deg)]), np.array([0.0]))[0]
-    )
+
+    def at(roll_deg: float) -> float:
+        b_m = np.array([_b_at_gear_roll(design, roll_deg)])
+        return float(separation_m(design, g, b_m, np.array([0.0]))[0])
+
     assert at(26.0) == pytest.approx(0.0, abs=1e-15)
     assert at(17.0) == pytest.approx(10e-6, rel=1e-12)
     assert at(gear_flank.tip_roll_rad / DEG) == pytest.approx(10e-6, rel=1e-12)

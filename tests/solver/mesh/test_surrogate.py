@@ -1,4 +1,5 @@
-"""Surrogate of the equivalent stiffness model (Section 7.2.1): sampling, fit error, fast mesh force."""
+"""Surrogate of the equivalent stiffness model (Section
+7.2.1): sampling, fit error, fast mesh force."""
 
 import numpy as np
 import pytest

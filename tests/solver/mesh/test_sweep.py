@@ -13,7 +13,8 @@ def _design(name: str) -> GearPairDesign:
 
 
 def test_unmodified_helical_flat_then_dropping_with_twist() -> None:
-    """Fig. 2.9: k_m, k_t constant until |γ| ≈ 0.005°, then a sharp drop; c̄ moves to the loaded side."""
+    """Fig. 2.9: k_m, k_t constant until |γ| ≈ 0.005°,
+    then a sharp drop; c̄ moves to the loaded side."""
     design = _design("table2.1-unmodified-helical")
     settings = SweepSettings(positions=16)
     points = {
@@ -36,7 +37,8 @@ def test_unmodified_helical_flat_then_dropping_with_twist() -> None:
 
 
 def test_modified_helical_stiffness_rises_smoothly_with_mesh_deflection() -> None:
-    """Fig. 2.7: k_m and k_t grow smoothly from 1 to 20 µm; c̄ stays at mid face (symmetric crown)."""
+    """Fig. 2.7: k_m and k_t grow smoothly from 1 to
+    20 µm; c̄ stays at mid face (symmetric crown)."""
     design = _design("table2.1-modified-helical")
     settings = SweepSettings(positions=16, support="rotation")
     points = [

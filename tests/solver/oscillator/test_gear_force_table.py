@@ -75,8 +75,9 @@ def test_table_4_2_figure_4_7(gear: GearOscillator) -> None:
     # Our Chapter 2 table (k_c = 256 N/(mm·µm), k_b = 4494 N/µm, ERRATA) vs the dissertation's own
     # contact algorithm. Agreeing: α₀,₀ within 1 %, ψ₁ within 0.05 rad, φ₂,₁ within 0.1 rad,
     # α₂,₀ within 15 %, e₁ within 20 %. d is 24 % larger: our β₁,₀ = 1.45×10⁹ N/m is the
-    # rotation-only (transverse) stiffness k_m cos²ψ; with the normal mesh stiffness k_m = β₁,₀/cos²ψ
-    # (the ≈1.8×10⁹ N/m ERRATA infers from Table 4.2), F/(α₀,₀ k_m) is within 5 % of 4.35 µm.
+    # rotation-only (transverse) stiffness k_m cos²ψ; with the normal mesh stiffness k_m =
+    # β₁,₀/cos²ψ (the ≈1.8×10⁹ N/m ERRATA infers from Table 4.2), F/(α₀,₀ k_m) is within 5 % of 4.35
+    # µm.
     p, e = gear.expansion.parameters, gear.expansion
     ref = TABLE_4_2_FIG_4_7
     assert p.alpha_0_0 == pytest.approx(ref["alpha_0_0"], rel=0.01)

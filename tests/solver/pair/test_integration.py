@@ -78,7 +78,8 @@ def test_steady_state_matches_the_frequency_domain_solution(mesh_frequency_Hz: f
 def _free_decay_frequency(
     system, shape: np.ndarray, frequency_Hz: float, highest_Hz: float
 ) -> float:  # type: ignore[no-untyped-def]
-    """Undamped free vibration from the static solution plus one mode shape; frequency by FFT peak."""
+    """Undamped free vibration from the static solution
+    plus one mode shape; frequency by FFT peak."""
     samples, cycles = 64, 40
     base = frequency_Hz / 4
     steps = IntegrationSettings(highest_Hz).steps_per_cycle(base)
@@ -116,7 +117,8 @@ def test_free_decay_gives_the_modal_frequencies() -> None:
 
 
 def test_step_refinement_converges() -> None:
-    """RMS DTE near the mesh-deflection resonance: 16 and 64 steps per stiffest period agree to 1e-5."""
+    """RMS DTE near the mesh-deflection resonance: 16
+    and 64 steps per stiffest period agree to 1e-5."""
     system = standin_system(table_2_1_design(), separation_m=5e-7)
     stiffness = system.cycle.secant + system.bearings
     damping = modal_damping_matrix(system.mass, stiffness, 0.05)

@@ -1,4 +1,5 @@
-"""Eq. (7.2) twist oscillator: closed form vs the linear Eq. (3.20) solve and vs time integration."""
+"""Eq. (7.2) twist oscillator: closed form vs the
+linear Eq. (3.20) solve and vs time integration."""
 
 import numpy as np
 import pytest
