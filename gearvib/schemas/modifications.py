@@ -147,6 +147,11 @@ class Topography(Schema):
         description="Removal, µm: one row per profile node, one value per face node.",
     )
 
+    @property
+    def amount_um(self) -> float:
+        """Largest |removal| on the grid, µm (what the depth rules report)."""
+        return max(abs(value) for row in self.amounts_um for value in row)
+
     @model_validator(mode="after")
     def _grid(self) -> Self:
         if (self.roll_angles_deg is None) == (self.diameters_mm is None):
