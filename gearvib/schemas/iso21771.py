@@ -162,7 +162,9 @@ class IsoGearGeometry(ResultSchema):
     tip_form_diameter_mm: float = Field(description="d_Fa: the tip circle (no tip chamfer).")
     start_of_active_profile_mm: float = Field(description="SAP diameter d_Nf (mate's tip).")
     end_of_active_profile_mm: float = Field(description="EAP diameter d_Na (own tip).")
-    min_profile_shift: float = Field(description="x_min against undercut for this z and rack.")
+    min_profile_shift: float | None = Field(
+        description="x_min against undercut by the basic rack (external gears; None if internal)."
+    )
     normal_tooth_thickness_mm: float = Field(description="s_n at the reference circle.")
     transverse_tooth_thickness_mm: float = Field(description="s_t at the reference circle.")
     tip_normal_thickness_mm: float = Field(description="s_an at the tip circle.")
