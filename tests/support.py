@@ -13,6 +13,8 @@ import httpx
 
 REPO = Path(__file__).resolve().parent.parent
 EXAMPLES = REPO / "examples"
+SHARED_REFERENCE = REPO.parent / "shared" / "reference"
+"""Reference data shared by the sessions (not tracked); tests skip when it is absent."""
 POSTGRES_ADMIN_URL = "postgresql+psycopg://postgres@127.0.0.1:5432/postgres"
 REDIS_URL = "redis://127.0.0.1:6379"
 
