@@ -8,42 +8,33 @@ An analysis is run in three steps, wherever it runs (in-process, local pool, Cel
 
 Chunks run independently, in any order, possibly on different machines. ``progress`` reports the
 chunk's fraction done and raises :class:`JobCancelled` when the job has been cancelled.
+
+The contract's errors and progress type live below every layer (:mod:`gearvib.errors`,
+:mod:`gearvib.progress`); this module names them with the rest of the contract.
 """
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Any, Protocol
+from typing import Any
 
 from pydantic import BaseModel
 
+from gearvib.errors import InputRuleError
+from gearvib.progress import JobCancelled, Progress, no_progress
+
+__all__ = [
+    "Analysis",
+    "InputRuleError",
+    "JSONDict",
+    "JobCancelled",
+    "Progress",
+    "no_progress",
+    "no_rules",
+    "single_chunk",
+    "whole_analysis",
+]
+
 JSONDict = dict[str, Any]
-
-
-class JobCancelled(Exception):
-    """Raised by a progress callback when the job it reports on was cancelled."""
-
-
-class InputRuleError(ValueError):
-    """Input that is well-formed but breaks a physical or geometric rule.
-
-    ``loc`` names the offending field relative to the job spec, e.g. ``("design", "pinion",
-    "tip_diameter_mm")``; the API turns it into a 422 entry, the CLI into a one-line message.
-    """
-
-    def __init__(self, loc: Sequence[str | int], msg: str) -> None:
-        super().__init__(f"{'.'.join(str(part) for part in loc)}: {msg}")
-        self.loc = tuple(loc)
-        self.msg = msg
-
-
-class Progress(Protocol):
-    """Progress of one chunk: ``fraction`` in [0, 1]; may raise :class:`JobCancelled`."""
-
-    def __call__(self, fraction: float, message: str = "") -> None: ...
-
-
-def no_progress(fraction: float, message: str = "") -> None:
-    """A progress callback that ignores reports (for direct library calls)."""
 
 
 def single_chunk(design: Any, options: Any) -> list[JSONDict]:

@@ -1,50 +1,41 @@
-"""Where an analysis that builds on other analyses (``review``) gets their results.
+"""Which result source the analyses that build on other analyses (``review``) read through.
 
-Inside a stored job the chunk's executor installs a source backed by the job store, so a result
-computed before under the same idempotency hash is reused instead of recomputed; in a plain
-library or ``gearvib run`` call, the default source computes in-process.
+The job layers install one around a run: the chunk executor a source backed by the job store
+(results computed before under the same idempotency hash are reused), ``gearvib run`` and
+:func:`gearvib.jobs.inline.run_spec_inline` one that computes in-process. Outside any of them
+there is nothing to read from.
 """
 
 from collections.abc import Iterator
 from contextlib import contextmanager
 from contextvars import ContextVar
-from dataclasses import dataclass
-from typing import Any, Protocol
+from typing import Any
 
 from gearvib.analyses.base import Progress, no_progress
+from gearvib.review.reading import ResultSource, SourcedResult
+
+__all__ = [
+    "NoResultSource",
+    "ResultSource",
+    "SourcedResult",
+    "current_result_source",
+    "result_source_installed",
+    "use_result_source",
+]
 
 
-@dataclass(frozen=True)
-class SourcedResult:
-    """One analysis result and where it came from (``job_id`` None when not stored)."""
-
-    result: dict[str, Any]
-    job_id: str | None
-    reused: bool
-
-
-class ResultSource(Protocol):
-    """Results of job specs (``{"analysis", "design", "options"}``) and of stored jobs."""
-
-    def result(self, spec: dict[str, Any], progress: Progress = no_progress) -> SourcedResult:
-        """The result of ``spec``, reused when possible."""
-
-    def job_result(self, job_id: str) -> SourcedResult:
-        """The result of the stored job ``job_id``; LookupError when it has none."""
-
-
-class InlineResultSource:
-    """Computes every spec in this process; knows no stored jobs."""
+class NoResultSource:
+    """The source outside every runner: it can neither compute nor read a job."""
 
     def result(self, spec: dict[str, Any], progress: Progress = no_progress) -> SourcedResult:
-        """Validate and run ``spec`` in-process."""
-        from gearvib.jobs.inline import run_spec_inline
-        from gearvib.jobs.spec import parse_spec
-
-        return SourcedResult(run_spec_inline(parse_spec(spec), progress), None, False)
+        """LookupError: nothing can compute ``spec`` here."""
+        raise LookupError(
+            f"{spec.get('analysis')}: no result source is installed (run the job through "
+            "gearvib.jobs, or install one with use_result_source)"
+        )
 
     def job_result(self, job_id: str) -> SourcedResult:
-        """There is no store: every job id is unknown."""
+        """LookupError: there is no job store."""
         raise LookupError(f"job {job_id!r}: no job store is available to this run")
 
 
@@ -52,8 +43,13 @@ _current: ContextVar[ResultSource | None] = ContextVar("gearvib_result_source", 
 
 
 def current_result_source() -> ResultSource:
-    """The source installed by the caller, in-process computation by default."""
-    return _current.get() or InlineResultSource()
+    """The source installed by the caller; :class:`NoResultSource` when there is none."""
+    return _current.get() or NoResultSource()
+
+
+def result_source_installed() -> bool:
+    """Whether a caller installed a source for the running code."""
+    return _current.get() is not None
 
 
 @contextmanager

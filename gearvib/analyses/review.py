@@ -8,6 +8,7 @@ they are reused from the store by idempotency hash, or computed and stored as jo
 from typing import Any
 
 from gearvib.analyses.base import Analysis, InputRuleError, JSONDict, Progress
+from gearvib.analyses.registry import analysis_inputs
 from gearvib.analyses.result_source import current_result_source
 from gearvib.review.checks import check_applies, evaluate_check
 from gearvib.review.report import build_report, verdict
@@ -21,10 +22,16 @@ from gearvib.schemas.review_analysis import (
 )
 
 
+def check_sub_analysis(spec: JSONDict) -> None:
+    """Validate a job spec a check derives and apply its analysis's input rules."""
+    analysis, design, options = analysis_inputs(spec)
+    analysis.check(design, options)
+
+
 def check_review(design: Any, options: ReviewOptions) -> None:
     """Checks that apply to the design kind; a baseline design of the same kind; the sub-analyses'
     input rules on both designs."""
-    check_applies(design, options.checks, ("design",))
+    check_applies(design, options.checks, ("design",), check_sub_analysis)
     baseline = options.baseline_design
     if baseline is not None:
         if baseline.kind != design.kind:
@@ -32,7 +39,7 @@ def check_review(design: Any, options: ReviewOptions) -> None:
                 ("options", "baseline_design", "kind"),
                 f"the baseline must be a {design.kind} design like the reviewed one",
             )
-        check_applies(baseline, options.checks, ("options", "baseline_design"))
+        check_applies(baseline, options.checks, ("options", "baseline_design"), check_sub_analysis)
 
 
 def plan_review(design: Any, options: ReviewOptions) -> list[JSONDict]:
@@ -66,7 +73,7 @@ def run_review_chunk(
     index = int(chunk["index"])
     reviewed = design if chunk["role"] == "design" else options.baseline_design
     name = check_names(options.checks)[index]
-    entry = evaluate_check(name, reviewed, options.checks[index], progress)
+    entry = evaluate_check(name, reviewed, options.checks[index], current_result_source(), progress)
     return {"role": chunk["role"], "index": index, "entry": entry.model_dump(mode="json")}
 
 

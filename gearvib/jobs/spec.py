@@ -8,15 +8,26 @@ its own design type and options model.
 import hashlib
 import json
 import re
-from functools import cache
 from typing import Annotated, Any, Literal, Self, Union
 
-from pydantic import BaseModel, Field, RootModel, TypeAdapter, create_model, model_validator
+from pydantic import BaseModel, Field, RootModel, create_model, model_validator
 
 from gearvib import SOLVER_VERSION
 from gearvib.analyses import REGISTRY
 from gearvib.analyses.base import Analysis
+from gearvib.analyses.registry import design_adapter
 from gearvib.schemas.common import Schema
+
+__all__ = [
+    "SPEC_MODELS",
+    "JobSpec",
+    "JobSpecBase",
+    "canonical_document",
+    "design_adapter",
+    "parse_spec",
+    "spec_hash",
+    "with_design",
+]
 
 
 class JobSpecBase(Schema):
@@ -72,12 +83,6 @@ class JobSpec(RootModel[_SpecUnion]):  # type: ignore[valid-type]
 def parse_spec(document: Any) -> JobSpecBase:
     """Validate a JSON document (dict) into the spec model of its analysis."""
     return JobSpec.model_validate(document).spec
-
-
-@cache
-def design_adapter(analysis_name: str) -> TypeAdapter[Any]:
-    """Validator of the design type ``analysis_name`` accepts (for stored designs)."""
-    return TypeAdapter(REGISTRY[analysis_name].design_type)
 
 
 def with_design(spec: JobSpecBase, design: Any) -> JobSpecBase:

@@ -19,8 +19,10 @@ from typing import Any, Literal
 
 from pydantic import ValidationError
 
+from gearvib.errors import InputRuleError
+from gearvib.progress import JobCancelled
 from gearvib.review import mesh_checks, modal_checks, planetary_checks
-from gearvib.review.reading import JSON, Reader, Verdict
+from gearvib.review.reading import JSON, Reader, ResultSource, Verdict
 from gearvib.schemas.review_analysis import CheckEntry
 
 
@@ -103,14 +105,19 @@ CHECKS: dict[str, CheckKind] = {
 }
 
 
-def check_applies(design: Any, checks: list[Any], design_location: tuple[str | int, ...]) -> None:
+def check_applies(
+    design: Any,
+    checks: list[Any],
+    design_location: tuple[str | int, ...],
+    check_spec: Callable[[JSON], None],
+) -> None:
     """InputRuleError naming ``options.checks[i].check`` when a check does not apply to the design
     kind; the sub-analyses' own input rules on the specs each check derives up front (their design
-    errors located in the design at ``design_location``, the others at the check)."""
-    from gearvib.analyses import REGISTRY
-    from gearvib.analyses.base import InputRuleError
-    from gearvib.jobs.spec import parse_spec
+    errors located in the design at ``design_location``, the others at the check).
 
+    ``check_spec(spec)`` validates a derived job spec and applies its analysis's input rules
+    (pydantic ValidationError, InputRuleError located in that spec).
+    """
     for index, check in enumerate(checks):
         kind = CHECKS[check.check]
         if design.kind not in kind.kinds:
@@ -121,7 +128,7 @@ def check_applies(design: Any, checks: list[Any], design_location: tuple[str | i
             )
         for spec in kind.specs(design, check):
             try:
-                parsed = parse_spec(spec)
+                check_spec(spec)
             except ValidationError as error:
                 first = error.errors(include_url=False)[0]
                 raise InputRuleError(
@@ -129,25 +136,26 @@ def check_applies(design: Any, checks: list[Any], design_location: tuple[str | i
                     f"{spec['analysis']} cannot run with the options this "
                     f"check derives: {first['msg']}",
                 ) from error
-            try:
-                REGISTRY[parsed.analysis].check(parsed.design, parsed.options)
             except InputRuleError as error:
                 if error.loc[:1] == ("design",):
                     raise InputRuleError((*design_location, *error.loc[1:]), error.msg) from error
                 raise InputRuleError(
-                    ("options", "checks", index), f"{parsed.analysis}: {error}"
+                    ("options", "checks", index), f"{spec['analysis']}: {error}"
                 ) from error
 
 
 def evaluate_check(
-    name: str, design: Any, check: Any, progress: Callable[[float, str], None]
+    name: str,
+    design: Any,
+    check: Any,
+    source: ResultSource,
+    progress: Callable[[float, str], None],
 ) -> CheckEntry:
-    """Run one check on ``design``: its verdict with every result it read. A sub-analysis that
-    fails makes the check fail with ``details.error`` (measured null) instead of the review."""
-    from gearvib.analyses.base import JobCancelled
-
+    """Run one check on ``design``, reading sub-analyses from ``source``: its verdict with every
+    result it read. A sub-analysis that fails makes the check fail with ``details.error``
+    (measured null) instead of the review."""
     kind = CHECKS[check.check]
-    reader = Reader(progress)
+    reader = Reader(source, progress)
     try:
         verdict = kind.evaluate(design, check, reader)
     except JobCancelled:

@@ -1,19 +1,40 @@
 """How a check reads the sub-analysis results it needs, and the verdict it returns.
 
-Results come from :func:`gearvib.analyses.result_source.current_result_source`: reused from the job
-store by idempotency hash inside a stored job, computed in-process otherwise. This package does
-not import :mod:`gearvib.analyses` at module level: the analysis registry imports it.
+A check names the analysis it needs in a job spec and reads it through a :class:`ResultSource`
+its caller provides: the job layers provide one that reuses results from the job store by
+idempotency hash inside a stored job and computes in-process otherwise. The review imports no
+analysis and no job code.
 """
 
 from collections.abc import Callable
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Protocol
 
 from pydantic import BaseModel
 
+from gearvib.progress import Progress, no_progress
 from gearvib.schemas.review_analysis import ResultOrigin
 
 JSON = dict[str, Any]
+
+
+@dataclass(frozen=True)
+class SourcedResult:
+    """One analysis result and where it came from (``job_id`` None when not stored)."""
+
+    result: dict[str, Any]
+    job_id: str | None
+    reused: bool
+
+
+class ResultSource(Protocol):
+    """Results of job specs (``{"analysis", "design", "options"}``) and of stored jobs."""
+
+    def result(self, spec: dict[str, Any], progress: Progress = no_progress) -> SourcedResult:
+        """The result of ``spec``, reused when possible."""
+
+    def job_result(self, job_id: str) -> SourcedResult:
+        """The result of the stored job ``job_id``; LookupError when it has none."""
 
 
 def job_spec(analysis: str, design: BaseModel | JSON, options: JSON, **design_changes: Any) -> JSON:
@@ -26,6 +47,7 @@ def job_spec(analysis: str, design: BaseModel | JSON, options: JSON, **design_ch
 class Reader:
     """Fetches job specs' results for one check and records where each came from."""
 
+    source: ResultSource
     progress: Callable[[float, str], None]
     expected: int = 1
     origins: list[ResultOrigin] = field(default_factory=list)
@@ -34,8 +56,6 @@ class Reader:
 
     def read(self, spec: JSON) -> tuple[JSON, ResultOrigin]:
         """The result of ``spec`` and its origin."""
-        from gearvib.analyses.result_source import current_result_source
-
         done = len(self.origins)
 
         def sub_progress(fraction: float, message: str = "") -> None:
@@ -45,7 +65,7 @@ class Reader:
             )
 
         self.reading = spec["analysis"]
-        sourced = current_result_source().result(spec, sub_progress)
+        sourced = self.source.result(spec, sub_progress)
         self.reading = None
         origin = ResultOrigin(
             analysis=spec["analysis"], job_id=sourced.job_id, reused=sourced.reused

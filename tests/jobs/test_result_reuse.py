@@ -5,11 +5,8 @@ from pathlib import Path
 import pytest
 from support import load_example
 
-from gearvib.analyses.result_source import (
-    InlineResultSource,
-    current_result_source,
-    use_result_source,
-)
+from gearvib.analyses.result_source import current_result_source, use_result_source
+from gearvib.jobs.inline import InlineResultSource
 from gearvib.jobs.result_reuse import StoreResultSource
 from gearvib.jobs.store import JobStore
 
