@@ -35,8 +35,16 @@ def hash_key(key: str) -> str:
 
 
 def new_key() -> str:
-    """A fresh random key (256 bits, URL-safe)."""
-    return secrets.token_urlsafe(KEY_BYTES)
+    """A fresh random key: URL-safe base64 of 256 random bits, never starting with ``-``.
+
+    A key starting with ``-`` (one in 64) is drawn again, so that no command line reads a key
+    as an option. The keys kept are uniform over the other 63/64 of the 256-bit values:
+    256 + log2(63/64) = 255.98 bits of entropy.
+    """
+    key = secrets.token_urlsafe(KEY_BYTES)
+    while key.startswith("-"):
+        key = secrets.token_urlsafe(KEY_BYTES)
+    return key
 
 
 def key_digests(setting: str) -> tuple[bytes, ...]:

@@ -17,10 +17,15 @@ def cmd_keys_new(args: argparse.Namespace) -> None:
 
 
 def cmd_keys_hash(args: argparse.Namespace) -> None:
-    """Print the ``sha256:`` entry of an existing key (from stdin without KEY)."""
+    """Print the ``sha256:`` entry of an existing key (from stdin without KEY or with ``-``).
+
+    Standard input keeps the key out of the shell history and the process list, and reads keys
+    of any form, those starting with ``-`` included (older ``keys new`` made some).
+    """
     from app.auth import hash_key
 
-    key = args.key if args.key is not None else sys.stdin.readline().strip()
+    from_stdin = args.key in (None, "-")
+    key = sys.stdin.readline().strip() if from_stdin else args.key
     if not key:
         fail(EXIT_INVALID, "keys hash: the key is empty")
     print(hash_key(key))
@@ -34,6 +39,6 @@ def register(commands: Any) -> None:
     new.set_defaults(handler=cmd_keys_new)
     hashing = actions.add_parser("hash", help="print the sha256: entry of KEY")
     hashing.add_argument(
-        "key", metavar="KEY", nargs="?", help="the key (default: one line of stdin)"
+        "key", metavar="KEY", nargs="?", help="the key (default or '-': one line of stdin)"
     )
     hashing.set_defaults(handler=cmd_keys_hash)
