@@ -172,7 +172,7 @@ def standin_system(
 
 
 def table_2_1_design(helix_deg: float = 28.08, **changes: object) -> GearPairDesign:
-    """The Table 2.1/2.2 pair (given stiffness of ERRATA.md), optionally changed."""
+    """The Table 2.1/2.2 pair (given stiffness of docs/readings.md#r2-11), optionally changed."""
     bearings = [
         {"position_mm": -10.0, "k_radial_N_per_m": 1e8, "k_axial_N_per_m": 1e7},
         {"position_mm": 10.0, "k_radial_N_per_m": 1e8, "k_axial_N_per_m": 1e7},

@@ -10,7 +10,8 @@ EXAMPLE = Path(__file__).resolve().parents[1] / "examples" / "planetary-modes--t
 
 
 def table51_document(planet_count: int = 4) -> dict[str, Any]:
-    """Table 5.1 (ERRATA readings: ring mass 2.51 kg, bearings at ±20 mm, same-sign helix)."""
+    """Table 5.1 (docs/readings.md#r5-1 to r5-3: ring mass 2.51 kg, bearings at ±20 mm, same-sign
+    helix)."""
     document = json.loads(EXAMPLE.read_text())["design"]
     document["planet_count"] = planet_count
     return document

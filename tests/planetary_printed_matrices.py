@@ -1,10 +1,11 @@
 """Test oracle: K of a tuned set assembled from the printed sub-matrices, Eqs. (5.28)-(5.50).
 
-Transcribed with the ERRATA readings: Θ_s^(2,2) = k r_s² sin²ψ (5.33), Υ_s^(5,6) = −k sinψ cosψ
-added (5.32), Υ_r^(3,2) for the printed "Υ_r^(2,3) = Υ_r^(3,1)" (5.38), mesh terms of Ψ_h and the
-planet-bearing terms of Ψ_c^(3,3), Ψ_c^(6,6) summed over planets (5.35, 5.41, 5.47), e_c in
-D_11, D_15. Bearing distances are written through positions a: −L^A − e = a_A − e, L^B − e = a_B −
-e. Indices below are the printed 1-based (row, column) pairs over (φ, θ, β, x, y, z).
+Transcribed with the readings of docs/readings.md#r5-7: Θ_s^(2,2) = k r_s² sin²ψ (5.33),
+Υ_s^(5,6) = −k sinψ cosψ added (5.32), Υ_r^(3,2) for the printed "Υ_r^(2,3) = Υ_r^(3,1)" (5.38),
+mesh terms of Ψ_h and the planet-bearing terms of Ψ_c^(3,3), Ψ_c^(6,6) summed over planets (5.35,
+5.41, 5.47), e_c in D_11, D_15. Bearing distances are written through positions a:
+−L^A − e = a_A − e, L^B − e = a_B − e. Indices below are the printed 1-based (row, column) pairs
+over (φ, θ, β, x, y, z).
 """
 
 from math import cos, sin, tan

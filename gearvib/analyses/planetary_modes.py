@@ -1,6 +1,6 @@
 """Analysis ``planetary-modes``: natural frequencies, mode types and shapes of a planetary set.
 
-Chapter 5 model (K from the energy of Eq. 5.1 with the ERRATA corrections); each sweep value is a
+Chapter 5 model (K from the energy of Eq. 5.1, docs/readings.md#r5-5); each sweep value is a
 chunk; ``assemble`` tracks the modes across the sweep by shape correlation.
 """
 

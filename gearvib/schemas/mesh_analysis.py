@@ -88,7 +88,9 @@ class MeshCycleArrays(ResultSchema):
     pinion_twist_moment_Nm: list[float] = Field(description="M_p·E2 = Σ f_i A_p,i, Eq. (2.6).")
     gear_twist_moment_Nm: list[float] = Field(description="M_g·E2 = Σ f_i A_g,i, Eq. (2.6).")
     spread_twist_moment_Nm: list[float] = Field(description="Spread-twist moment k_t γ.")
-    modification_moment_Nm: list[float] = Field(description="Modification moment M_h (ERRATA).")
+    modification_moment_Nm: list[float] = Field(
+        description="Modification moment M_h (docs/readings.md#r2-5)."
+    )
     twist_deg: list[float] = Field(description="Relative twist γ = θp − θg, deg.")
     contact_length_mm: list[float] = Field(description="Contact line length in contact, mm.")
     contact_fraction: list[float] = Field(
@@ -100,7 +102,8 @@ class MeshCycleArrays(ResultSchema):
     )
     iterations: list[int] = Field(description="Contact-state iterations used.")
     fractional_segments: list[int] = Field(
-        description="Segments resolved with a fractional contact weight (ERRATA, toggling contact)."
+        description="Segments resolved with a fractional contact weight (toggling contact, "
+        "docs/readings.md#r2-8)."
     )
 
 

@@ -143,7 +143,7 @@ class CurvePoint(ResultSchema):
         description="Unstable with complex eigenvalues just past the onset of total contact loss "
         "(contact lost for at most `onset_band` of the period): an artefact of ∂Δ/∂γ of the "
         "closed-form separation growing without bound as τ → π, not seen by numerical "
-        "integration (ERRATA). `stable` keeps the Jacobian's verdict."
+        "integration (docs/readings.md#r4-6). `stable` keeps the Jacobian's verdict."
     )
     valid: bool = Field(description="Perturbation assumptions hold here (see `warnings`).")
     amplitude_um: float | None = Field(description="a·d, µm, where d is known.")
@@ -280,7 +280,7 @@ class MultipleScalesResult(ResultSchema):
         description="Onset of total contact loss on `curve` (Eq. 4.40 into 4.33 / Eq. 4.41)."
     )
     onset_total_contact_loss_first_order: list[AmplitudePoint] = Field(
-        description="Eq. (4.41) as corrected in the ERRATA: a = 1."
+        description="Eq. (4.41) as read in docs/readings.md#r4-4: a = 1."
     )
     linear: list[AmplitudePoint] = Field(description="Linear time-invariant solution.")
     regions: list[RegionSpan] = Field(description="Regions 1–4 of Fig. 4.4 along the curve.")

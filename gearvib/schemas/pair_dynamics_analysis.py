@@ -148,7 +148,8 @@ class PairResponseOptions(_MeshModelOptions):
         default=0.02,
         gt=0,
         lt=1,
-        description="Modal damping ratio in every mode (default 2 %, ERRATA; the text gives none).",
+        description="Modal damping ratio in every mode (default 2 %; the text gives none: "
+        "docs/readings.md#r3-3).",
     )
     include_speed_terms: bool = Field(
         default=False,

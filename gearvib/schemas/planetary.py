@@ -2,7 +2,7 @@
 Table 5.1 plus tooth counts and planet positions.
 
 Helix angles are signed base helix angles; enter the same sign on both meshes for a set whose
-axial planet mesh forces cancel (see ERRATA.md on Table 5.1).
+axial planet mesh forces cancel (docs/readings.md#r5-3).
 """
 
 from typing import Literal, Self

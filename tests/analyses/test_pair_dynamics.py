@@ -1,4 +1,5 @@
-"""Analyses pair-modes and pair-response on the Table 2.1/2.2 pair (k_c, k_b of ERRATA.md)."""
+"""Analyses pair-modes and pair-response on the Table 2.1/2.2 pair (k_c, k_b of
+docs/readings.md#r2-11)."""
 
 from itertools import pairwise
 from typing import Any
@@ -19,7 +20,8 @@ RESPONSE = next(a for a in ANALYSES if a.name == "pair-response")
 
 
 def test_pair_modes_example_reproduces_the_chapter_3_modes() -> None:
-    """ERRATA: twist mode 425 Hz, mode 8 ≈ 888 Hz, mesh-deflection mode 6750 Hz (2 %)."""
+    """docs/readings.md#r2-11: twist mode 425 Hz, mode 8 ≈ 888 Hz, mesh-deflection mode
+    6750 Hz (2 %)."""
     result = run_job_inline(load_example("pair-modes--table2.1-modified-helical"))
     modes = result["modes"]
     roles = {m["role"]: m for m in modes if m["role"]}
@@ -35,7 +37,7 @@ def test_pair_modes_example_reproduces_the_chapter_3_modes() -> None:
     tangent = run_job_inline({**example, "options": {**example["options"], "stiffness": "tangent"}})
     tangent_twist = next(m for m in tangent["modes"] if m["role"] == "mesh-twist")
     assert abs(tangent_twist["frequency_Hz"] - 520) / 520 < 0.05, (
-        "ERRATA: tangent twist mode near 520 Hz"
+        "tangent twist mode near 520 Hz, docs/readings.md#r3-2"
     )
 
 

@@ -15,7 +15,8 @@ def result() -> dict:  # type: ignore[type-arg]
 
 def test_linear_twist_frequency_is_eq_3_20_and_the_dissertations_425_Hz(result: dict) -> None:  # type: ignore[type-arg]
     """Fitted 2-DOF model at γ_s vs Eq. (3.20) with the 12-DOF mean secant matrix (1 %), and the
-    dissertation's twist mode, 425 Hz (Section 3.3.4, ERRATA stiffness), within 1.5 %."""
+    dissertation's twist mode, 425 Hz (Section 3.3.4, stiffness of docs/readings.md#r2-11), within
+    1.5 %."""
     assert result["linear_twist_frequency_Hz"] == pytest.approx(
         result["eq_3_20_twist_frequency_Hz"], rel=0.01
     )

@@ -174,15 +174,16 @@ def check_multiple_scales(page, result) -> None:
     up = next(t for t in curve["traces"] if t["name"] == "numerical, speed-up")
     assert len(up["x"]) == sum(p["sweep"] == "up" for p in result["numerical"])
     assert "onset of total contact loss" in names
-    # Points unstable only by the Jacobian artefact (ERRATA) are drawn apart from unstable ones.
+    # Points unstable only by the Jacobian artefact (docs/readings.md#r4-6) are drawn apart from
+    # unstable ones.
     artefact = [p for p in result["curve"] if p["stability_artefact"]]
     unstable = [p for p in result["curve"] if not p["stable"] and not p["stability_artefact"]]
     assert artefact and any(w["kind"] == "stability-artefact" for w in result["warnings"])
     drawn = {t["name"]: [x for x in t["x"] if not math.isnan(x)] for t in curve["traces"]}
-    assert drawn["Jacobian artefact (ERRATA)"] == [p["Omega"] for p in artefact]
+    assert drawn["Jacobian artefact"] == [p["Omega"] for p in artefact]
     assert drawn["unstable"] == [p["Omega"] for p in unstable]
     colours = {t["name"]: t["color"] for t in curve["traces"]}
-    assert len({colours["stable"], colours["unstable"], colours["Jacobian artefact (ERRATA)"]}) == 3
+    assert len({colours["stable"], colours["unstable"], colours["Jacobian artefact"]}) == 3
 
 
 def check_planetary_modes(page, result) -> None:

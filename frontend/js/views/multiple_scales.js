@@ -5,9 +5,9 @@ import { COLORS, axis, missing, need } from "../plot_helpers.js";
 
 const REGION_COLORS = ["rgba(31,119,180,0.07)", "rgba(44,160,44,0.09)", "rgba(255,127,14,0.10)", "rgba(214,39,40,0.08)"];
 
-/** Points by their stability verdict: stable, genuinely unstable, or the ERRATA Jacobian artefact
+/** Points by their stability verdict: stable, genuinely unstable, or the Jacobian artefact
  * (unstable by the slow-flow Jacobian just past the onset of total contact loss, not seen by
- * numerical integration). */
+ * numerical integration; docs/readings.md#r4-6). */
 const STABILITY = {
   stable: (p) => p.stable,
   unstable: (p) => !p.stable && !p.stability_artefact,
@@ -53,9 +53,9 @@ export function panels(result) {
   ];
   if (curve.some(STABILITY.artefact)) {
     data.push({
-      type: "scatter", mode: "lines+markers", name: "Jacobian artefact (ERRATA)", ...branchTrace(curve, STABILITY.artefact, yKey),
+      type: "scatter", mode: "lines+markers", name: "Jacobian artefact", ...branchTrace(curve, STABILITY.artefact, yKey),
       line: { color: COLORS.artefact, width: 2 }, marker: { symbol: "circle-open", size: 6, color: COLORS.artefact },
-      hovertemplate: "Ω %{x:.4f}, %{y:.4g}<br>unstable by the slow-flow Jacobian only: artefact past the onset of total contact loss (ERRATA)<extra></extra>",
+      hovertemplate: "Ω %{x:.4f}, %{y:.4g}<br>unstable by the slow-flow Jacobian only: artefact past the onset of total contact loss (docs/readings.md#r4-6)<extra></extra>",
     });
   }
   if (Array.isArray(result.linear) && result.linear.length) {

@@ -4,9 +4,10 @@ The plane of action is spanned by b (along the line of action E1, from the pinio
 tangency point, m) and c (along the axes E3, from the mesh mid plane, m). The field of action is
 the rectangle b_start ≤ b ≤ b_end (set by the tip circles, or the form circles when they cut the
 path shorter) by c_lo ≤ c ≤ c_hi (the overlap of the two faces). Contact lines run along
-b = b₀ + c tan ψ (the hand that goes with the normal (cos ψ, 0, sin ψ) of Eq. (2.3), ERRATA) and
-are spaced by the transverse base pitch; they advance by one base pitch per mesh period. Each line
-is clipped to the field and divided into ``n`` segments of equal length l = Δc / (n cos ψ).
+b = b₀ + c tan ψ (the hand that goes with the normal (cos ψ, 0, sin ψ) of Eq. (2.3),
+docs/readings.md#r2-7) and are spaced by the transverse base pitch; they advance by one base pitch
+per mesh period. Each line is clipped to the field and divided into ``n`` segments of equal
+length l = Δc / (n cos ψ).
 
 ``position`` is the mesh phase in mesh periods (pinion rotation over 2π/z_p); at position 0 the
 first line's mid-face point sits at b_start − (face span of b)/2.

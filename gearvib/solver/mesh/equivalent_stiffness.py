@@ -5,10 +5,11 @@ The compressive deflection of Eq. (2.1) at a contact point (b, c) is δ = w(b, c
 
     w = (−r_p s, −A_p, r_p c, −c, 0, −s,  −r_g s, −A_g, r_g c, c, 0, s),   s = sin ψ, c = cos ψ,
 
-moment arms A_p, A_g of Eq. (2.2), and h > 0 for removal (ERRATA: −h cos ψ; the second-order
-h θ_p sin ψ term is dropped as in Eq. 2.9). For segment stiffnesses k_i the load-distribution
-matrix is K = Σ k_i w_i w_iᵀ (Eq. 2.9, with the ERRATA entry (β_p, x_p) = −r_p c² Σk), and the
-modification force c Σ k_i h_i w_i completes f_ext (Eq. 2.10 as corrected in the ERRATA).
+moment arms A_p, A_g of Eq. (2.2), and h > 0 for removal (docs/readings.md#r2-1: −h cos ψ; the
+second-order h θ_p sin ψ term is dropped as in Eq. 2.9). For segment stiffnesses k_i the
+load-distribution matrix is K = Σ k_i w_i w_iᵀ (Eq. 2.9, with the entry (β_p, x_p) = −r_p c² Σk of
+docs/readings.md#r2-2), and the modification force c Σ k_i h_i w_i completes f_ext (Eq. 2.10 as read
+in docs/readings.md#r2-4).
 
 Because A_p + A_g is the same at every contact point, w_i = w̄ − (A_p,i − Ā_p) v with
 v = e_θp − e_θg, so K = k_m w̄ w̄ᵀ + k_t v vᵀ: the equivalent model of Eq. (2.18) with k_m
@@ -137,7 +138,7 @@ def equivalent_parameters(
 
 
 def equivalent_matrix(frame: MeshFrame, eq: EquivalentStiffness) -> np.ndarray:
-    """Eq. (2.18) (with the ERRATA corrections): K̄ = k_m w̄ w̄ᵀ + k_t v vᵀ, w̄ = w(b̄, c̄)."""
+    """Eq. (2.18) (docs/readings.md#r2-2, r2-3): K̄ = k_m w̄ w̄ᵀ + k_t v vᵀ, w̄ = w(b̄, c̄)."""
     w_bar = deflection_rows(frame, np.array([eq.b_bar]), np.array([eq.c_bar]))[0]
     v = np.zeros(12)
     v[THETA_P], v[THETA_G] = 1.0, -1.0

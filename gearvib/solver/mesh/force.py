@@ -135,9 +135,9 @@ class MeshState:
 
     Twist stiffnesses k_pt, k_gt, k_po, k_go, k_ct in N·m/rad. Twist moments are the E2
     components of Eq. (2.6), Σ f_i A_p,i and Σ f_i A_g,i; with Eq. (2.30) they equal
-    F Ā_p − k_t γ + M_h and F Ā_g + k_t γ − M_h (ERRATA, M_h = modification moment).
-    ``approach_m`` is the normal approach w̄·q at the centre of stiffness (the dissertation's STE
-    for unmodified teeth, Eq. 2.31); ``mesh_deflection_m`` is δ̄ = F / k_m.
+    F Ā_p − k_t γ + M_h and F Ā_g + k_t γ − M_h (M_h the modification moment,
+    docs/readings.md#r2-5). ``approach_m`` is the normal approach w̄·q at the centre of stiffness
+    (the dissertation's STE for unmodified teeth, Eq. 2.31); ``mesh_deflection_m`` is δ̄ = F / k_m.
     """
 
     position: float
@@ -316,7 +316,8 @@ class PairMesh:
         tends to Eq. (2.9) of the current contact set, and at steps of about 0.1 µm it resolves
         single-segment jumps. The default 1 µm spans several segment events and estimates the
         tangent of the continuous contact model: for the Table 2.1/2.2 pair the tangent twist
-        mode is 530, 523 and 531 Hz at 0.3, 1 and 2 µm (ERRATA: about 520 Hz), 601 Hz at 0.1 µm.
+        mode is 530, 523 and 531 Hz at 0.3, 1 and 2 µm (docs/readings.md#r3-2: about 520 Hz), 601 Hz
+        at 0.1 µm.
         """
         q = np.asarray(q, float)
         half_face = 0.5 * (self.field.c_hi_m - self.field.c_lo_m)

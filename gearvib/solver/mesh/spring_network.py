@@ -10,8 +10,8 @@ state is H_i = [δ_i > δ_b]. Two force laws share that state and the total forc
 
 - ``EQ_2_30`` (default, the dissertation's): parallel springs
   k_i = k_b k_c l_i H_i / (k_b + k_c Σ l_j H_j) with f_i = k_i δ_i (Eq. 2.30);
-- ``SERIES``: the exact network, f_i = k_c l_i (δ_i − δ_b) H_i (ERRATA: same F, different
-  moments; twist stiffness larger by (k_b + k_c L)/k_b).
+- ``SERIES``: the exact network, f_i = k_c l_i (δ_i − δ_b) H_i (docs/readings.md#r2-9: same F,
+  different moments; twist stiffness larger by (k_b + k_c L)/k_b).
 
 Units: δ in m, l in m, k_c in N/m², k_b in N/m, forces in N. The numba kernels are checked
 against :func:`bulk_deflection_reference` (bisection, plain numpy) in the tests.
@@ -118,7 +118,7 @@ def weighted_stiffness(
     """Eq. (2.30) with a contact weight η_i ∈ [0, 1] in place of H_i (N/m).
 
     η_i strictly between 0 and 1 is the set-valued Heaviside at ε_i = 0, used to resolve contact
-    states that the Section 2.3.1 iteration toggles forever (ERRATA).
+    states that the Section 2.3.1 iteration toggles forever (docs/readings.md#r2-8).
     """
     return k_b * k_c * length * weights / (k_b + k_c * np.sum(length * weights))
 

@@ -7,8 +7,8 @@ per contact set, starting from full contact (q* = 0, H = 1), and re-evaluates th
 state at the new q. It stops at a fixed point (the residual is then round-off).
 
 With Eq. (2.30) the segment forces jump when a segment leaves contact, and the iteration can
-cycle (ERRATA). A detected cycle is resolved as a complementarity problem: the segments that
-toggle get a contact weight η ∈ [0, 1] (the set-valued Heaviside at ε = 0) meeting the
+cycle (docs/readings.md#r2-8). A detected cycle is resolved as a complementarity problem: the
+segments that toggle get a contact weight η ∈ [0, 1] (the set-valued Heaviside at ε = 0) meeting the
 complementarity conditions, solved by projected Gauss–Seidel with an exact 1-D solve per
 segment (ε_i falls as η_i grows); the others keep their exact state.
 Such a solution is reported with ``fractional_segments > 0``. ``converged`` is true only when the

@@ -1,7 +1,8 @@
 """Local and bulk mesh stiffness k_c, k_b: given, estimated from ISO 6336-1, or calibrated.
 
 - ``given``: the user's k_c (N/(mm·µm)) and k_b (N/µm). For the dissertation examples the
-  ERRATA gives k_c = 256 N/(mm·µm), k_b = 4494 N/µm (they reproduce the Chapter 3 modes).
+  readings give k_c = 256 N/(mm·µm), k_b = 4494 N/µm (they reproduce the Chapter 3 modes,
+  docs/readings.md#r2-11).
 - ``iso6336`` (default for new designs): ISO 6336-1 Method B. Single-tooth stiffness
   c′ = c′_th C_M C_R C_B cos β (1/c′_th = q′ of the standard polynomial in the virtual tooth
   numbers z_n and the profile shifts x, C_M = 0.8, C_R = C_B = 1), scaled by E / 206 GPa, and the

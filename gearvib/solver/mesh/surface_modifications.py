@@ -1,6 +1,6 @@
 """Initial separation h(b, c) from tooth surface modifications on both gears (Section 2.2.1).
 
-h > 0 is material removal; the mesh deflection takes −h cos ψ (ERRATA, sign of h). Profile
+h > 0 is material removal; the mesh deflection takes −h cos ψ (docs/readings.md#r2-1). Profile
 modifications are functions of the modified gear's roll angle (pinion ε_p = b / r_bp, gear
 ε_g = (B − b) / r_bg), lead modifications of the axial position on that gear's face. Every
 modification in the schema but the topography is either a profile or a lead modification, so the

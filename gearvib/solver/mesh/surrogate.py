@@ -2,7 +2,7 @@
 
 k_m, k_t, b̄, c̄ — and the two quantities the equivalent model needs besides them to reproduce
 the modification forces, the stiffness-weighted mean separation h̄ and the modification moment
-M_h (ERRATA) — are fitted as
+M_h (docs/readings.md#r2-5) — are fitted as
 
     Σ_{a ≤ D_δ, d ≤ D_γ, f < 2H+1} c_adf P_a(x_δ) P_d(x_γ) F_f(τ),
     F = (1, cos 2πτ, sin 2πτ, …, cos 2πHτ, sin 2πHτ),

@@ -1,14 +1,15 @@
 """Frequency-amplitude curves of the contact oscillator by the method of multiple scales.
 
-First order: Eq. (4.29) (slow flow (4.27)); second order: Eq. (4.33) with the ERRATA terms (see
-:mod:`gearvib.solver.oscillator.slow_flow`). All branches connected to the ends of the frequency
-range are traced by continuation (:mod:`gearvib.solver.oscillator.continuation`), each point with
-its stability from the slow-flow Jacobian (Section 4.3.2), its separation quantities (4.38)–(4.39)
-and its region 1–4 of Fig. 4.4. The onset of total contact loss is where the curve switches between
-the contact-kept and contact-lost systems; for the second order this is Eq. (4.40) substituted into
-Eq. (4.33), for the first order Eq. (4.41) as corrected in the ERRATA: σ = (3/8)α₃,₀ ± √(F² − μ²), a
-= 1. The response u(T) of Eq. (4.30) is reconstructed by :func:`response`. Non-dimensional
-throughout (amplitude in units of d, Ω = ω/ω_n).
+First order: Eq. (4.29) (slow flow (4.27)); second order: Eq. (4.33) with the terms of
+docs/readings.md#r4-1 (see :mod:`gearvib.solver.oscillator.slow_flow`). All branches connected to
+the ends of the frequency range are traced by continuation
+(:mod:`gearvib.solver.oscillator.continuation`), each point with its stability from the slow-flow
+Jacobian (Section 4.3.2), its separation quantities (4.38)–(4.39) and its region 1–4 of Fig. 4.4.
+The onset of total contact loss is where the curve switches between the contact-kept and
+contact-lost systems; for the second order this is Eq. (4.40) substituted into Eq. (4.33), for the
+first order Eq. (4.41) as read in docs/readings.md#r4-4: σ = (3/8)α₃,₀ ± √(F² − μ²), a = 1. The
+response u(T) of Eq. (4.30) is reconstructed by :func:`response`. Non-dimensional throughout
+(amplitude in units of d, Ω = ω/ω_n).
 """
 
 import math
@@ -42,8 +43,8 @@ class FrequencyResponse:
     ``stability_artefact`` marks unstable points with complex Jacobian eigenvalues that lose
     contact during at most ``onset_band`` of the period: next to the onset, where ∂Δ/∂(a, γ) of
     the closed form (4.38)–(4.39) grows without bound as τ → π. Numerical integration does not
-    show this oscillatory instability (ERRATA, Section 4.3.2); real-eigenvalue (saddle)
-    instabilities are not marked.
+    show this oscillatory instability (Section 4.3.2, docs/readings.md#r4-6); real-eigenvalue
+    (saddle) instabilities are not marked.
     """
 
     order: int
@@ -184,7 +185,8 @@ def _assemble(
 
 
 def first_order_onset(parameters: OscillatorParameters) -> list[tuple[float, float]]:
-    """(Ω, a) at the onset of total contact loss, first order: ERRATA form of Eq. (4.41), a = 1."""
+    """(Ω, a) at the onset of total contact loss, first order: Eq. (4.41) as in
+    docs/readings.md#r4-4, a = 1."""
     f2 = (parameters.alpha_0_1**2 + parameters.q_1**2) / 4.0 - (
         parameters.alpha_0_1 * parameters.q_1 * math.cos(parameters.rho_1) / 2.0
     )

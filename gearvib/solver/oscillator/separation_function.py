@@ -1,18 +1,19 @@
 """The separation function H = C − 1 of the contact oscillator and its Fourier coefficients.
 
-Eq. (4.18): H = ½ sgn[u + 1 − e₁ cos(θ − ψ₁)] − ½ with θ = ΩT (ERRATA: T₀ read as ΩT), so H = −1
-while contact is lost. Eq. (4.19): H ≈ Δ₀ + Δ₁ cos(θ − ν₁) + Δ₂ cos(2θ − ν₂).
+Eq. (4.18): H = ½ sgn[u + 1 − e₁ cos(θ − ψ₁)] − ½ with θ = ΩT (T₀ read as ΩT,
+docs/readings.md#r4-5), so H = −1 while contact is lost.
+Eq. (4.19): H ≈ Δ₀ + Δ₁ cos(θ − ν₁) + Δ₂ cos(2θ − ν₂).
 
 Two ways to get Δ₀, Δ₁, Δ₂, ν₁, ν₂ from a steady state (a, γ):
 
-* closed form, Eqs. (4.38)–(4.39), valid for one contact loss per period, with the ERRATA sign of
-  ν_r = r·atan2(a sin γ − e₁ sin ψ₁, a cos γ − e₁ cos ψ₁);
+* closed form, Eqs. (4.38)–(4.39), valid for one contact loss per period, with the sign of
+  docs/readings.md#r4-2, ν_r = r·atan2(a sin γ − e₁ sin ψ₁, a cos γ − e₁ cos ψ₁);
 * numerical, Eqs. (4.34)–(4.37), from the separation instants of u of Eq. (4.30) sampled over one
   period, which also counts the contact losses per period.
 
 Eq. (4.39) prints the numerator −1 + α₂,₀a/2; the mean shift of u in Eq. (4.30) is −α₂,₀a²/2, which
-gives −1 + α₂,₀a²/2. Both are offered (ERRATA: either is defensible); ``printed_threshold`` picks
-the printed one, from which Eq. (4.40) follows.
+gives −1 + α₂,₀a²/2. Both are offered (either is defensible, docs/readings.md#r4-3);
+``printed_threshold`` picks the printed one, from which Eq. (4.40) follows.
 
 Everything here is non-dimensional (deflections in units of d, angles in radians).
 """

@@ -5,13 +5,14 @@ Reconstituted amplitude/phase equations (method of multiple scales, Section 4.3.
     a γ' = G₁(a, γ; σ),   a' = G₂(a, γ; σ),   Ω = 1 + σ,
 
 first order Eqs. (4.27)/(4.28) (steady state gives Eq. (4.29)); second order adds the brackets of
-Eq. (4.33) with the ERRATA corrections (the terms −⅛Δ₀q₁cos(γ − ρ₁) and −⅛Δ₀q₁sin(γ − ρ₁) from
+Eq. (4.33) read as in docs/readings.md#r4-1 (the terms −⅛Δ₀q₁cos(γ − ρ₁) and −⅛Δ₀q₁sin(γ − ρ₁) from
 D₁²A; Φ₂,₁ read as φ₂,₁). The separation quantities Δ₀, Δ₁, Δ₂, ν₁, ν₂ come from the closed form
 (4.38)–(4.39) at (a, γ); the first order uses α₂,₀ = e₁ = 0 there, as Section 4.3.1 does for
 Eq. (4.41), so contact is lost for a > 1.
 
 Stability (Section 4.3.2): eigenvalues of the Jacobian of (a', γ') with respect to (a, γ) at a
-stationary point, including the derivatives of the Δ (ERRATA), by central differences.
+stationary point, including the derivatives of the Δ (docs/readings.md#r4-6), by central
+differences.
 
 The parameter vector ``p`` is :meth:`OscillatorParameters.as_array`; ``printed`` selects the
 printed numerator of Eq. (4.39). Functions are plain scalar code, compiled with numba.

@@ -3,8 +3,8 @@
 Built from the bearing strain energy: a bearing at axial position L (mesh frame) of a body with
 mass centre e deflects by d = [θ(L − e) + x] E1 + [φ(e − L) + y] E2 + z E3 and Γ = (φ, θ, β)
 (Eqs. 2.11–2.12), with translational stiffness diag(k, k, k^z) and rotational diag(κ, κ, κ^z).
-This gives Eq. (2.14) with the ERRATA correction B₆,₆ = B₁₂,₁₂ = k^Az + k^Bz. Any number of
-bearings per body is summed. SI: N/m, N·m/rad, N/rad.
+This gives Eq. (2.14) with the correction B₆,₆ = B₁₂,₁₂ = k^Az + k^Bz (docs/readings.md#r2-6). Any
+number of bearings per body is summed. SI: N/m, N·m/rad, N/rad.
 """
 
 import numpy as np

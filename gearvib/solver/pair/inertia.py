@@ -30,8 +30,8 @@ def speed_ratio(design: GearPairDesign) -> float:
 def gyroscopic_matrix(design: GearPairDesign) -> np.ndarray:
     """G of Eq. (3.9), (12, 12), kg·m², to be multiplied by Ω_p.
 
-    The gear block uses the gear's inertias, R (J_g^z − 2 J_g^x) (ERRATA: printed with the
-    pinion's). It vanishes for bodies with J^z = 2 J^x (thin discs, Table 2.1).
+    The gear block uses the gear's inertias, R (J_g^z − 2 J_g^x) (docs/readings.md#r3-1: printed
+    with the pinion's). It vanishes for bodies with J^z = 2 J^x (thin discs, Table 2.1).
     """
     ratio = speed_ratio(design)
     g = np.zeros((12, 12))

@@ -3,7 +3,7 @@
 The eigenproblem is (K_m + B) φ = ω² M φ with K_m the mesh-cycle mean of the mesh stiffness at
 the operating torque: the secant matrix of Eq. (2.9) (the dissertation's choice) or the tangent
 ∂g/∂q of the Eq. (2.30) mesh force, which is what small vibrations about the static solution
-see (ERRATA: the secant matrix underestimates the twist stiffness).
+see (docs/readings.md#r3-2: the secant matrix underestimates the twist stiffness).
 
 Strain energy of a mass-normalised mode (total ½ω²) is split into every bearing component
 (signed by the direction of the bearing deflection, so that translation and twisting of a

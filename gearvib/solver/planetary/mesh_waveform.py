@@ -15,8 +15,8 @@ Planet frame (the planet's basis Bⁱ): E1 from the central axis to the planet c
 the gear axis, origin at the central axis in the gear plane. The loads returned are those on
 the central member (sun or ring) from the mesh, the moment taken about the origin. The sun
 drives with a positive torque about E3; the ring is reacted. Both meshes use the same signed
-base helix angle convention as ERRATA.md for Table 5.1: with equal angles the axial forces on
-the planet cancel. The sun-planet and ring-planet meshes of one planet start their cycles
+base helix angle convention as docs/readings.md#r5-3 for Table 5.1: with equal angles the axial
+forces on the planet cancel. The sun-planet and ring-planet meshes of one planet start their cycles
 together (relative phase zero), which changes no phasing rule. SI units throughout.
 """
 

@@ -5,12 +5,12 @@ spring's energy is ½ k (r·q)² and K = Σ k rᵀr. Deflections:
 
 * bearings, Eqs. (5.5)–(5.10): relative displacement of the bearing point on the body and on
   ground (sun, ring, carrier) or on the carrier (planets, as Eqs. 5.7–5.8 say; e_c for the
-  carrier mass centre, per ERRATA). Bearings are given by their axial position a from the datum,
-  which avoids the L^A sign ambiguity of Eqs. (5.5)–(5.6) noted in ERRATA;
+  carrier mass centre, docs/readings.md#r5-6). Bearings are given by their axial position a from the
+  datum, which avoids the L^A sign ambiguity of Eqs. (5.5)–(5.6) (docs/readings.md#r5-2);
 * sun-planet mesh, Eqs. (5.11) and (5.13);
-* ring-planet mesh, Eqs. (5.12) and (5.14), with the ERRATA corrections to Eq. (5.12): the outer
-  cos ψ multiplies only the translation/offset brackets, the sign of the cos α_i offset bracket is
-  reversed, and the term + r_r β_r cos ψ is added.
+* ring-planet mesh, Eqs. (5.12) and (5.14), with the corrections to Eq. (5.12) of
+  docs/readings.md#r5-5: the outer cos ψ multiplies only the translation/offset brackets, the sign
+  of the cos α_i offset bracket is reversed, and the term + r_r β_r cos ψ is added.
 """
 
 from dataclasses import dataclass
@@ -157,7 +157,8 @@ def _sun_mesh(model: PlanetaryModel, i: int) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _ring_mesh(model: PlanetaryModel, i: int) -> tuple[np.ndarray, np.ndarray]:
-    """δ_j of Eq. (5.12) as corrected in ERRATA and γ_j of Eq. (5.14), ring-planet mesh i."""
+    """δ_j of Eq. (5.12) as read in docs/readings.md#r5-5 and γ_j of Eq. (5.14), ring-planet
+    mesh i."""
     n = model.dof_count
     mesh = model.ring_meshes[i]
     a = float(model.planet_angles_rad[i])

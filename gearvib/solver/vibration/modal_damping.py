@@ -11,7 +11,8 @@ DEFAULT_DAMPING_RATIO = 0.02
 """The default modal damping ratio ζ = 2 %.
 
 The dissertation gives no value ("less than 10 %", Section 3.3.2); 2 % is the value with which an
-independent sweep of the Table 2.1/2.2 pair reproduces its reported peaks (ERRATA.md)."""
+independent sweep of the Table 2.1/2.2 pair reproduces its reported peaks
+(docs/readings.md#r3-3)."""
 
 
 def modal_damping_matrix(

@@ -19,7 +19,7 @@ from gearvib.solver.mesh.force import PairMesh
 
 
 def printed_eq_2_18(frame: MeshFrame, eq: EquivalentStiffness) -> np.ndarray:
-    """Eq. (2.18) transcribed entry by entry, with the ERRATA corrections
+    """Eq. (2.18) transcribed entry by entry, with the corrections of
     ((β_p, x_p) = −k_m r_p c², coupling (β_p, φ_g) = −k_m r_p r_g s c)."""
     s, c = sin(frame.base_helix_angle_rad), cos(frame.base_helix_angle_rad)
     rp, rg, km, kt, ap, ag = (
@@ -130,7 +130,7 @@ def test_eq_2_9_equals_eq_2_18_with_partial_contact_loss(name: str) -> None:
 
 def test_printed_eq_2_9_entries() -> None:
     """Spot entries of Eq. (2.9): K₁₂ = r_p s Σk A_p
-    (2.20), K₃₄ = −r_p c² Σk (ERRATA), K₂₂ = Σk A_p²."""
+    (2.20), K₃₄ = −r_p c² Σk (docs/readings.md#r2-2), K₂₂ = Σk A_p²."""
     frame = MeshFrame(0.0352, 0.0456, 0.037, 0.0, 0.0, 0.49)
     rng = np.random.default_rng(6)
     b, c, k = rng.uniform(0.011, 0.023, 50), rng.uniform(-0.01, 0.01, 50), rng.uniform(0, 1e8, 50)

@@ -62,7 +62,7 @@ def test_kernel_is_callable_from_numba_code() -> None:
 
 
 def test_generalized_force_is_eq_2_9_times_q_minus_eq_2_10_modification_force() -> None:
-    """g = K q − c Σ k h w (ERRATA form of Eq. 2.10: e.g. entry 3 is + r_p c² Σ kh)."""
+    """g = K q − c Σ k h w (Eq. 2.10 as in docs/readings.md#r2-4: e.g. entry 3 is + r_p c² Σ kh)."""
     mesh = _mesh("table2.1-modified-helical")
     rng = np.random.default_rng(8)
     c = cos(mesh.frame.base_helix_angle_rad)

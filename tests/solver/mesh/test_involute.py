@@ -1,4 +1,4 @@
-"""Involute pair geometry against ERRATA.md's reading of Table 2.1."""
+"""Involute pair geometry against the reading of Table 2.1 in docs/readings.md#r2-10."""
 
 import pytest
 from support import load_example

@@ -13,7 +13,7 @@ from gearvib.solver.mesh.spring_network import (
     series_matrix,
 )
 
-K_C, K_B = 256e9, 4494e6  # ERRATA values, SI
+K_C, K_B = 256e9, 4494e6  # docs/readings.md#r2-11, SI
 
 
 def _random_case(rng: np.random.Generator, n: int = 120) -> tuple[np.ndarray, np.ndarray]:
@@ -46,7 +46,7 @@ def test_segment_forces_match_oracle(law: int) -> None:
         assert d_b == pytest.approx(ref_db, rel=1e-12)
         np.testing.assert_allclose(force, ref_force, rtol=1e-9, atol=1e-9 * np.abs(ref_force).max())
         np.testing.assert_allclose(stiffness, ref_stiffness, rtol=1e-9)
-        # Both laws carry the bulk force F = k_b δ_b (ERRATA: same total force).
+        # Both laws carry the bulk force F = k_b δ_b (docs/readings.md#r2-9: same total force).
         assert force.sum() == pytest.approx(K_B * d_b, rel=1e-10)
 
 

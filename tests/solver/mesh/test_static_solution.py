@@ -62,8 +62,8 @@ def test_specified_twist_is_met() -> None:
 
 
 def test_toggling_contact_sets_are_resolved_as_complementarity() -> None:
-    """Eq. (2.30) jumps make the Section 2.3.1 iteration cycle (ERRATA); the resolved state must
-    satisfy equilibrium and ε = 0 on the fractional segments."""
+    """Eq. (2.30) jumps make the Section 2.3.1 iteration cycle (docs/readings.md#r2-8); the resolved
+    state must satisfy equilibrium and ε = 0 on the fractional segments."""
     _, mesh, bearings = _setup("table2.1-modified-helical")
     resolved = 0
     for position in np.linspace(0, 1, 32, endpoint=False):

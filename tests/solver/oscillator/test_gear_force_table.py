@@ -72,12 +72,11 @@ def test_grid_covers_contact_onset_and_window(design: GearPairDesign, gear: Gear
 
 
 def test_table_4_2_figure_4_7(gear: GearOscillator) -> None:
-    # Our Chapter 2 table (k_c = 256 N/(mm·µm), k_b = 4494 N/µm, ERRATA) vs the dissertation's own
-    # contact algorithm. Agreeing: α₀,₀ within 1 %, ψ₁ within 0.05 rad, φ₂,₁ within 0.1 rad,
-    # α₂,₀ within 15 %, e₁ within 20 %. d is 24 % larger: our β₁,₀ = 1.45×10⁹ N/m is the
-    # rotation-only (transverse) stiffness k_m cos²ψ; with the normal mesh stiffness k_m =
-    # β₁,₀/cos²ψ (the ≈1.8×10⁹ N/m ERRATA infers from Table 4.2), F/(α₀,₀ k_m) is within 5 % of 4.35
-    # µm.
+    # Our Chapter 2 table (k_c = 256 N/(mm·µm), k_b = 4494 N/µm, docs/readings.md#r2-11) vs the
+    # dissertation's own contact algorithm. Agreeing: α₀,₀ within 1 %, ψ₁ within 0.05 rad, φ₂,₁
+    # within 0.1 rad, α₂,₀ within 15 %, e₁ within 20 %. d is 24 % larger: our β₁,₀ = 1.45×10⁹ N/m is
+    # the rotation-only (transverse) stiffness k_m cos²ψ; with the normal mesh stiffness k_m =
+    # β₁,₀/cos²ψ (the ≈1.8×10⁹ N/m Table 4.2 implies), F/(α₀,₀ k_m) is within 5 % of 4.35 µm.
     p, e = gear.expansion.parameters, gear.expansion
     ref = TABLE_4_2_FIG_4_7
     assert p.alpha_0_0 == pytest.approx(ref["alpha_0_0"], rel=0.01)

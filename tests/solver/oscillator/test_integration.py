@@ -68,7 +68,8 @@ def test_linear_oscillator_steady_state() -> None:
 
 
 def test_sweeps_jump_with_hysteresis() -> None:
-    # Fig. 4.4 set: speed-up jumps up near 0.965, speed-down jumps down near 0.83 (ERRATA).
+    # Fig. 4.4 set: speed-up jumps up near 0.965, speed-down jumps down near 0.83
+    # (docs/validation.md#fig-4-4).
     omegas = np.arange(0.80, 1.0, 0.01)
     up = sweep(FIG_4_4, omegas)
     down = sweep(FIG_4_4, omegas[::-1])

@@ -1,4 +1,4 @@
-"""Multiple-scales frequency-amplitude curves (Eqs. 4.29, 4.33 with the ERRATA corrections)."""
+"""Multiple-scales frequency-amplitude curves (Eqs. 4.29, 4.33 read as in docs/readings.md#r4-1)."""
 
 import math
 
@@ -55,8 +55,8 @@ def fig44() -> dict:
 
 
 def test_backbone_second_and_first_order() -> None:
-    # ERRATA: α₂,₀ = 1/4, α₃,₀ = −1/24: Ω ≈ 1 − a²/24 (second order), 1 − a²/64 (first order).
-    # With very light damping and forcing, the peak sits on the backbone at a ≈ 0.3.
+    # docs/validation.md#backbone: α₂,₀ = 1/4, α₃,₀ = −1/24: Ω ≈ 1 − a²/24 (second order), 1 − a²/64
+    # (first order). With very light damping and forcing, the peak sits on the backbone at a ≈ 0.3.
     weak = OscillatorParameters(2 / 3, 6e-5, 0.25, -1 / 24, 0.0, 0.0, 0.0, 0.0, 1e-4, 0.0, 0.0)
     for order, coefficient in ((2, 1 / 24), (1, 1 / 64)):
         curve = frequency_response(weak, 0.99, 1.01, order=order, points=4000)
@@ -91,7 +91,8 @@ def test_cubic_only_is_the_forced_duffing_oscillator() -> None:
 
 
 def test_fig44_closed_form_follows_numerical_integration(fig44: dict) -> None:
-    # ERRATA: within about 3 % where contact is kept and 2–5 % after total contact loss.
+    # docs/validation.md#fig-4-4: within about 3 % where contact is kept and 2–5 % after total
+    # contact loss.
     curve, omegas = fig44["curve"], fig44["omegas"]
     for result, grid in ((fig44["up"], omegas), (fig44["down"], omegas[::-1])):
         predicted, positions, _ = predicted_sweep(curve, grid)
@@ -116,16 +117,17 @@ def test_fig44_kink_unstable_branch_and_jumps(fig44: dict) -> None:
     numerical_up = omegas[np.argmax(np.diff(fig44["up"].amplitude)) + 1]
     numerical_down = omegas[::-1][np.argmin(np.diff(fig44["down"].amplitude)) + 1]
     assert abs(up_jumps[0]["Omega"] - numerical_up) <= 0.006
-    # ERRATA: the jump-down frequency is the least accurate (numerical about 0.83).
+    # docs/validation.md#fig-4-4: the jump-down frequency is the least accurate (numerical about
+    # 0.83).
     assert abs(down_jumps[0]["Omega"] - numerical_down) <= 0.015
 
 
 def test_fig44_stability_artefact_is_labelled_and_integration_stays(fig44: dict) -> None:
-    # ERRATA (Section 4.3.2): just past the onset of total contact loss the full Jacobian shows a
-    # narrow oscillatory instability that numerical integration does not. It is labelled on the
-    # points (complex eigenvalues, contact lost for ≤ onset_band of the period), near Ω = 0.97 only,
-    # saddle points of the middle branch are not; started on the labelled branch, 300 periods of
-    # Eqs. (4.11)–(4.12) stay within 5 % of the closed-form amplitude.
+    # docs/readings.md#r4-6 (Section 4.3.2): just past the onset of total contact loss the full
+    # Jacobian shows a narrow oscillatory instability that numerical integration does not. It is
+    # labelled on the points (complex eigenvalues, contact lost for ≤ onset_band of the period),
+    # near Ω = 0.97 only, saddle points of the middle branch are not; started on the labelled
+    # branch, 300 periods of Eqs. (4.11)–(4.12) stay within 5 % of the closed-form amplitude.
     curve = fig44["curve"]
     marked = np.nonzero(curve.stability_artefact)[0]
     assert marked.size > 0 and np.all(~curve.stable[marked] & curve.oscillatory[marked])
@@ -145,8 +147,8 @@ def test_fig44_stability_artefact_is_labelled_and_integration_stays(fig44: dict)
 
 
 def test_sphere_second_order_close_first_order_not() -> None:
-    # Section 4.4.2 / ERRATA: second order within ~3 % (contact kept) and ~5 % (contact lost,
-    # away from the peak); first order off by tens of per cent.
+    # Section 4.4.2, docs/readings.md#r4-1: second order within ~3 % (contact kept) and ~5 %
+    # (contact lost, away from the peak); first order off by tens of per cent.
     omegas = np.arange(0.80, 1.04, 0.01)
     down = sweep(SPHERE, omegas[::-1])
     second = frequency_response(SPHERE, 0.7, 1.1, points=1000)
@@ -160,8 +162,8 @@ def test_sphere_second_order_close_first_order_not() -> None:
 
 
 def test_onset_formulas() -> None:
-    # First order, ERRATA Eq. (4.41): σ = (3/8)α₃,₀ ± √(F² − μ²) at a = 1, and the traced curve
-    # switches exactly there.
+    # First order, Eq. (4.41) as in docs/readings.md#r4-4: σ = (3/8)α₃,₀ ± √(F² − μ²) at a = 1, and
+    # the traced curve switches exactly there.
     onsets = first_order_onset(FIG_4_4)
     f = FIG_4_4.alpha_0_1 / 2
     assert math.isclose(onsets[0][0], 1 - 1 / 64 - math.sqrt(f**2 - FIG_4_4.mu**2))

@@ -30,7 +30,7 @@ def test_closed_form_matches_numerical_for_pure_harmonic_motion() -> None:
 
 
 def test_errata_sign_of_nu() -> None:
-    # ERRATA Eq. (4.38): ν₁ = atan2(a sin γ − e₁ sin ψ₁, a cos γ − e₁ cos ψ₁).
+    # Eq. (4.38) as in docs/readings.md#r4-2: ν₁ = atan2(a sin γ − e₁ sin ψ₁, a cos γ − e₁ cos ψ₁).
     nu1 = separation_closed_form(1.2, 0.5, 0.1, 0.2, 0.0, False)[3]
     assert math.isclose(
         nu1,

@@ -1,4 +1,4 @@
-"""Bearing matrix, Eq. (2.14) with the ERRATA correction B₆,₆ = B₁₂,₁₂ = k^Az + k^Bz."""
+"""Bearing matrix, Eq. (2.14) with B₆,₆ = B₁₂,₁₂ = k^Az + k^Bz (docs/readings.md#r2-6)."""
 
 import numpy as np
 import pytest
@@ -21,7 +21,7 @@ def test_eq_2_14_entries_for_table_2_1() -> None:
     assert b[0, 4] == pytest.approx(k * (e - la) + k * (e - lb))
     assert b[1, 3] == pytest.approx(-b[0, 4])
     assert b[3, 3] == b[4, 4] == pytest.approx(2 * k)
-    assert b[5, 5] == pytest.approx(2 * kz)  # ERRATA: axial translation, not κ
+    assert b[5, 5] == pytest.approx(2 * kz)  # docs/readings.md#r2-6: axial, not κ
     assert b[8, 8] == pytest.approx(7.0)
     assert b[6, 10] == pytest.approx(0.0, abs=1e-9)  # gear bearings symmetric about its mass centre
     np.testing.assert_allclose(b, b.T)

@@ -1,4 +1,4 @@
-"""M, G, C of Eqs. (3.8)–(3.10) with the ERRATA reading of G₇,₈."""
+"""M, G, C of Eqs. (3.8)–(3.10) with the reading of G₇,₈ in docs/readings.md#r3-1."""
 
 import numpy as np
 from pair_standin import table_2_1_design

@@ -85,7 +85,7 @@ def test_rigid_motion_deflects_no_mesh_or_planet_bearing(case: str) -> None:
 
 @pytest.mark.parametrize("case", CASES)
 def test_energy_matrix_equals_printed_submatrices(case: str) -> None:
-    """Eqs. (5.28)-(5.50) with the ERRATA readings reproduce K to round-off."""
+    """Eqs. (5.28)-(5.50) read as in docs/readings.md#r5-7 reproduce K to round-off."""
     model = planetary_model(CASES[case]())
     k = stiffness_matrix(model)
     scale = np.sqrt(np.outer(np.diag(k), np.diag(k)))
