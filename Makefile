@@ -1,4 +1,5 @@
-# gearvib: `make serve` starts the service on the embedded default; `make test` runs every test.
+# gearvib: `make serve` starts the service on the embedded default; `make test` lints (ruff, mypy)
+# and then runs every test.
 VENV ?= .venv
 PYTHON ?= python3
 HOST ?= 127.0.0.1
@@ -16,7 +17,7 @@ $(STAMP): pyproject.toml
 serve: $(STAMP)
 	$(VENV)/bin/gearvib serve --host $(HOST) --port $(PORT)
 
-test: $(STAMP)
+test: $(STAMP) lint
 	bash scripts/ensure-test-services.sh
 	$(VENV)/bin/pytest -q -ra
 
@@ -25,4 +26,5 @@ bench: $(STAMP)
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check gearvib app worker tests bench
+	$(VENV)/bin/ruff format --check gearvib app worker tests bench
 	$(VENV)/bin/mypy gearvib app worker

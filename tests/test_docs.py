@@ -16,7 +16,7 @@ OUTSIDE_NOTES = "ERR" + "ATA"  # the notes outside the repository the code once 
 DOC_REFERENCE = re.compile(r"docs/([\w-]+\.md)(?:#([\w-]+))?")
 MARKDOWN_LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
 EXPLICIT_ANCHOR = re.compile(r"<a id=\"([\w-]+)\"")
-FENCED_BLOCK = re.compile(r"^```.*?^```", re.M | re.S)
+FENCED_BLOCK = re.compile(r"^```.*?^```", re.MULTILINE | re.DOTALL)
 
 
 @cache
@@ -54,7 +54,7 @@ def heading_slug(heading: str) -> str:
 @cache
 def anchors(path: str) -> frozenset[str]:
     text = FENCED_BLOCK.sub("", (ROOT / path).read_text(encoding="utf-8"))
-    headings = re.findall(r"^#{1,6} (.+)$", text, re.M)
+    headings = re.findall(r"^#{1,6} (.+)$", text, re.MULTILINE)
     return frozenset(EXPLICIT_ANCHOR.findall(text)) | {heading_slug(h) for h in headings}
 
 
@@ -106,7 +106,7 @@ def test_relative_links_in_the_docs_resolve_to_tracked_files() -> None:
 def test_every_reading_has_its_anchor() -> None:
     """Each entry of docs/readings.md carries the explicit id that code cites (R2.3 → r2-3)."""
     text = (ROOT / "docs" / "readings.md").read_text(encoding="utf-8")
-    entries = re.split(r"^<a id=", text, flags=re.M)[1:]
+    entries = re.split(r"^<a id=", text, flags=re.MULTILINE)[1:]
     assert len(entries) >= 20
     for entry in entries:
         ident = re.match(r"\"(r\d-\d+)\"></a>\n### R(\d)\.(\d+) — ", entry)

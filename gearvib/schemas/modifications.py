@@ -5,6 +5,7 @@ roll angle (deg) or diameter (mm) on the modified gear; lead modifications by ax
 along the face (mm from mid face). All modifications on a gear are summed.
 """
 
+from itertools import pairwise
 from typing import Annotated, Literal, Self
 
 from pydantic import Field, model_validator
@@ -161,7 +162,7 @@ class Topography(Schema):
             ("profile nodes", profile),
             ("face_positions_mm", self.face_positions_mm),
         ):
-            if any(b <= a for a, b in zip(nodes, nodes[1:], strict=False)):
+            if any(b <= a for a, b in pairwise(nodes)):
                 raise ValueError(f"{name} must increase strictly")
         if len(self.amounts_um) != len(profile):
             raise ValueError("amounts_um needs one row per profile node")
