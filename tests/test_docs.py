@@ -123,3 +123,16 @@ def test_tests_named_in_the_docs_exist() -> None:
             if not source.is_file() or f"def {name}(" not in source.read_text(encoding="utf-8"):
                 problems.append(f"{page}: {module}::{name}")
     assert problems == []
+
+
+def test_every_reading_is_cited_outside_the_docs() -> None:
+    """A reading nothing relies on does not belong in docs/readings.md."""
+    ids = set(EXPLICIT_ANCHOR.findall((ROOT / "docs" / "readings.md").read_text(encoding="utf-8")))
+    cited = {
+        match[2]
+        for path, text in text_files()
+        if not path.startswith("docs/") and path != SELF
+        for match in DOC_REFERENCE.finditer(text)
+        if match[1] == "readings.md"
+    }
+    assert sorted(ids - cited) == []

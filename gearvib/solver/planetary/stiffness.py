@@ -4,9 +4,10 @@ Every spring deflection is a row vector r over the generalized coordinates q (Eq
 spring's energy is ½ k (r·q)² and K = Σ k rᵀr. Deflections:
 
 * bearings, Eqs. (5.5)–(5.10): relative displacement of the bearing point on the body and on
-  ground (sun, ring, carrier) or on the carrier (planets, as Eqs. 5.7–5.8 say; e_c for the
-  carrier mass centre, docs/readings.md#r5-6). Bearings are given by their axial position a from the
-  datum, which avoids the L^A sign ambiguity of Eqs. (5.5)–(5.6) (docs/readings.md#r5-2);
+  ground (sun, ring, carrier) or on the carrier (planets, as Eqs. 5.7–5.8 say,
+  docs/readings.md#r5-4; e_c for the carrier mass centre, docs/readings.md#r5-6). Bearings are
+  given by their axial position a from the datum, which avoids the L^A sign ambiguity of
+  Eqs. (5.5)–(5.6) (docs/readings.md#r5-2);
 * sun-planet mesh, Eqs. (5.11) and (5.13);
 * ring-planet mesh, Eqs. (5.12) and (5.14), with the corrections to Eq. (5.12) of
   docs/readings.md#r5-5: the outer cos ψ multiplies only the translation/offset brackets, the sign

@@ -19,8 +19,9 @@ from gearvib.solver.mesh.force import PairMesh
 
 
 def printed_eq_2_18(frame: MeshFrame, eq: EquivalentStiffness) -> np.ndarray:
-    """Eq. (2.18) transcribed entry by entry, with the corrections of
-    ((β_p, x_p) = −k_m r_p c², coupling (β_p, φ_g) = −k_m r_p r_g s c)."""
+    """Eq. (2.18) transcribed entry by entry, with the corrections of docs/readings.md#r2-2
+    ((β_p, x_p) = −k_m r_p c²) and docs/readings.md#r2-3 (coupling (β_p, φ_g) =
+    −k_m r_p r_g s c)."""
     s, c = sin(frame.base_helix_angle_rad), cos(frame.base_helix_angle_rad)
     rp, rg, km, kt, ap, ag = (
         frame.base_radius_pinion_m,
