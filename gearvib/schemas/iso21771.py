@@ -197,7 +197,9 @@ class IsoDerivedGeometry(ResultSchema):
 
 
 class IsoConversion(ResultSchema):
-    """An ISO 21771 design converted: the solver's gear-pair design and the derived table."""
+    """An ISO 21771 input converted: the derived table and, for a design, the gear-pair design."""
 
-    design: GearPairDesign
+    design: GearPairDesign | None = Field(
+        default=None, description="The solver's design (None for a geometry-only input)."
+    )
     geometry: IsoDerivedGeometry

@@ -371,26 +371,28 @@ def _mesh_violations(pair: IsoPairGeometry, table: IsoDerivedGeometry) -> list[V
     pinion_tip = ("pinion", _tip_field(pair.pinion))
     gear_tip = ("gear", _tip_field(pair.gear))
     problems: list[Violation] = []
-    pinion_sap = table.pinion.start_of_active_profile_mm
-    pinion_form = table.pinion.root_form_diameter_mm
-    if start < 0 or pinion_sap < pinion_form - 1e-9:
-        problems.append(
-            (
-                gear_tip,
-                f"the gear tip meets the pinion at d = {pinion_sap:.4f} mm, below its base circle "
-                f"or root form diameter {pinion_form:.4f} mm (involute interference)",
+    for tip, mate, roll, row in (
+        (gear_tip, "pinion", start, table.pinion),
+        (pinion_tip, "gear", gear_roll, table.gear),
+    ):
+        beyond = row.start_of_active_profile_mm - row.root_form_diameter_mm
+        if roll < 0:
+            problems.append(
+                (
+                    tip,
+                    f"this tip circle reaches beyond the {mate}'s base-circle tangency point: the "
+                    f"{mate}'s SAP would lie below its base circle (involute interference)",
+                )
             )
-        )
-    gear_sap, gear_form = table.gear.start_of_active_profile_mm, table.gear.root_form_diameter_mm
-    below_form = gear_sap > gear_form + 1e-9 if table.internal else gear_sap < gear_form - 1e-9
-    if gear_roll < 0 or below_form:
-        problems.append(
-            (
-                pinion_tip,
-                f"the pinion tip meets the gear at d = {gear_sap:.4f} mm, beyond its base circle "
-                f"or root form diameter {gear_form:.4f} mm (involute interference)",
+        elif (beyond > 1e-9) if row.internal else (beyond < -1e-9):
+            problems.append(
+                (
+                    tip,
+                    f"this tip meets the {mate} at d_Nf = {row.start_of_active_profile_mm:.4f} mm,"
+                    f" beyond its root form diameter d_Ff = {row.root_form_diameter_mm:.4f} mm "
+                    "(involute interference)",
+                )
             )
-        )
     c_min = pair.min_tip_clearance_coefficient * pair.normal_module_mm
     for tip, row, mate in ((pinion_tip, table.pinion, "gear"), (gear_tip, table.gear, "pinion")):
         if row.tip_clearance_mm < c_min:
