@@ -16,7 +16,9 @@ EXAMPLES = REPO / "examples"
 SHARED_REFERENCE = REPO.parent / "shared" / "reference"
 """Reference data shared by the sessions (not tracked); tests skip when it is absent."""
 POSTGRES_ADMIN_URL = "postgresql+psycopg://postgres@127.0.0.1:5432/postgres"
-REDIS_URL = "redis://127.0.0.1:6379"
+START_S = 180
+"""Deadline for a service subprocess to answer /health: imports and a pool of spawned worker
+processes take seconds on a free machine and minutes when every core is busy."""
 
 
 def load_example(name: str) -> dict[str, Any]:
@@ -59,7 +61,9 @@ class Service:
             cwd=REPO,
         )
         wait_for(
-            lambda: httpx.get(f"{self.url}/health", timeout=1).status_code == 200, 60, self.log
+            lambda: httpx.get(f"{self.url}/health", timeout=1).status_code == 200,
+            START_S,
+            self.log,
         )
         return self
 

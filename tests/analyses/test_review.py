@@ -8,6 +8,7 @@ from typing import Any
 import numpy as np
 import pytest
 from pydantic import ValidationError
+from review_oracle import expected_measure, ste_figures
 from support import load_example
 
 from gearvib.analyses.result_source import use_result_source
@@ -23,6 +24,9 @@ MODIFIED = load_example("pair-modes--table2.1-modified-helical")["design"]
 UNMODIFIED = load_example("mesh--table2.1-unmodified-helical")["design"]
 P4 = load_example("planetary-modes--table5.1-p4")["design"]
 P5 = load_example("planetary-modes--table5.1-p5")["design"]
+CAMPBELL_ABS = 0.001
+"""Percentage points between the review's Campbell margin and the brute-force one (the grid's
+resolution, far below it)."""
 
 
 def changed(design: dict[str, Any], **changes: Any) -> dict[str, Any]:
@@ -57,15 +61,20 @@ def test_resonance_margin_of_the_pair_modes() -> None:
         "margin_percent": 10,
     }
     good = entry(MODIFIED, check)
-    # mode 10 (1299.5 Hz) against the first mesh harmonic at 3400 rpm: 27·3400/60 = 1530 Hz
+    # expected: the Campbell margin of pair-modes' frequencies, brute force (review_oracle);
+    # measured 15.07 %: mode 10 (1299.5 Hz) against 27·3400/60 = 1530 Hz at 3400 rpm
     assert good["passed"] and good["measured"] == pytest.approx(
-        100 * (1530 - 1299.49) / 1530, abs=0.01
+        expected_measure(MODIFIED, check), abs=CAMPBELL_ABS
     )
     assert good["details"]["speed_rpm"] == 3400 and good["details"]["harmonic"] == 1
+    assert good["details"]["excitation_Hz"] == pytest.approx(27 * 3400 / 60)
     assert good["analysis"] == "pair-modes" and good["unit"] == "%"
-    soft = entry(changed(MODIFIED, mesh_stiffness__k_c_N_per_mm_per_um=100.0), check)
-    # a softer mesh pulls the mesh-deflection mode down to 5804 Hz, 7.5 % from 1·f_mesh at 12000 rpm
-    assert not soft["passed"] and soft["measured"] == pytest.approx(7.48, abs=0.01)
+    softer = changed(MODIFIED, mesh_stiffness__k_c_N_per_mm_per_um=100.0)
+    soft = entry(softer, check)
+    # a softer mesh pulls the mesh-deflection mode down (5804 Hz), 7.5 % from 1·f_mesh at 12000 rpm
+    assert not soft["passed"] and soft["measured"] == pytest.approx(
+        expected_measure(softer, check), abs=CAMPBELL_ABS
+    )
     assert "mesh-deflection" in soft["explanation"] and "12000 rpm" in soft["explanation"]
 
 
@@ -77,12 +86,17 @@ def test_resonance_margin_of_the_planetary_modes() -> None:
         "margin_percent": 10,
     }
     good, bad = entry(P4, check), entry(P5, check)
-    # f_mesh = Z_s Z_r n / (60 (Z_s + Z_r)) = 2800 Hz at 8000 rpm; first translational-tilting mode
+    # f_mesh = Z_s Z_r n / (60 (Z_s + Z_r)) = 2800 Hz at 8000 rpm; first translational-tilting
+    # mode 3121.9 Hz (Table 5.2: 3120 Hz) is 11.5 % above it; five planets: 3068 Hz, 9.6 %
     assert good["passed"] and good["measured"] == pytest.approx(
-        100 * (3121.9 - 2800) / 2800, abs=0.01
+        expected_measure(P4, check), abs=CAMPBELL_ABS
     )
+    assert good["measured"] == pytest.approx(100 * (3120 - 2800) / 2800, abs=0.1), "Table 5.2"
     assert good["analysis"] == "planetary-modes"
-    assert not bad["passed"] and bad["measured"] == pytest.approx(9.59, abs=0.01)
+    assert not bad["passed"] and bad["measured"] == pytest.approx(
+        expected_measure(P5, check), abs=CAMPBELL_ABS
+    )
+    assert bad["measured"] == pytest.approx(100 * (3068 - 2800) / 2800, abs=0.1), "Table 5.2"
     assert "translational-tilting" in bad["explanation"]
 
 
@@ -92,17 +106,24 @@ def test_transmission_error_peak_to_peak_and_harmonics() -> None:
         "peak_to_peak_limit_um": 1.5,
         "harmonic_limits_um": [0.3],
     }
+    # expected: peak to peak and a direct Fourier sum of the mesh analysis' STE (review_oracle)
     good = entry(UNMODIFIED, check)
-    assert good["passed"] and good["measured"] == pytest.approx(0.125, abs=0.005)
-    harmonic = entry(MODIFIED, check)
-    # the modifications raise the first STE harmonic to 0.52 µm while peak to peak stays 0.96 µm
-    assert not harmonic["passed"] and harmonic["measured"] == pytest.approx(0.96, abs=0.01)
-    assert harmonic["details"]["harmonic_1_um"] == pytest.approx(0.52, abs=0.01)
-    assert "harmonic 1" in harmonic["explanation"] and "within" in harmonic["explanation"]
-    misaligned = entry(
-        changed(MODIFIED, relative_twist_deg=0.05), {**check, "harmonic_limits_um": []}
+    assert good["passed"] and good["measured"] == pytest.approx(
+        ste_figures(UNMODIFIED, check)[0], rel=1e-9
     )
-    assert not misaligned["passed"] and misaligned["measured"] == pytest.approx(1.92, abs=0.01)
+    harmonic = entry(MODIFIED, check)
+    # the modifications raise the first STE harmonic (0.52 µm) while peak to peak stays 0.96 µm
+    ptp, (first,) = ste_figures(MODIFIED, check)
+    assert first > 0.3 and ptp <= 1.5, "the first harmonic alone fails the check"
+    assert not harmonic["passed"] and harmonic["measured"] == pytest.approx(ptp, rel=1e-9)
+    assert harmonic["details"]["harmonic_1_um"] == pytest.approx(first, rel=1e-9)
+    assert "harmonic 1" in harmonic["explanation"] and "within" in harmonic["explanation"]
+    twisted = changed(MODIFIED, relative_twist_deg=0.05)
+    misaligned = entry(twisted, {**check, "harmonic_limits_um": []})
+    assert not misaligned["passed"] and misaligned["measured"] == pytest.approx(
+        ste_figures(twisted, check)[0], rel=1e-9
+    )
+    assert misaligned["measured"] > 1.5, "0.05° of twist: 1.92 µm peak to peak"
     assert "exceeds" in misaligned["explanation"]
 
 
@@ -121,10 +142,16 @@ def test_contact_pattern_centre_and_edge_loading() -> None:
     }
     good = entry(MODIFIED, check)
     # the lead crown keeps the edges unloaded; 0.02° twist moves the load 1.74 mm off mid face
-    assert good["passed"] and good["measured"] == pytest.approx(1.74, abs=0.02)
+    # (expected: the centroid of the mesh analysis' mean line load, review_oracle)
+    assert good["passed"] and good["measured"] == pytest.approx(
+        expected_measure(MODIFIED, check), rel=1e-9
+    )
     assert good["details"]["edge_load_percent"] == 0.0
     bad = entry(UNMODIFIED, check)
-    assert not bad["passed"] and bad["measured"] == pytest.approx(5.61, abs=0.02)
+    assert not bad["passed"] and bad["measured"] == pytest.approx(
+        expected_measure(UNMODIFIED, check), rel=1e-9
+    )
+    assert bad["measured"] > check["centre_tolerance_mm"], "5.61 mm off mid face"
     assert "edge loading 100 %" in bad["explanation"] and "γ = 0.02°" in bad["explanation"]
     assert len(bad["sources"]) == 2 and {s["analysis"] for s in bad["sources"]} == {"mesh"}
     partial = entry(MODIFIED, {**check, "min_contact_percent": 40.0})
@@ -134,9 +161,14 @@ def test_contact_pattern_centre_and_edge_loading() -> None:
 def test_twist_moment_fluctuation() -> None:
     check = {"check": "twist-moment", "limit_percent_of_torque": 5.0}
     good, bad = entry(UNMODIFIED, check), entry(MODIFIED, check)
-    assert good["passed"] and good["measured"] == pytest.approx(100 * 4.616 / 200, abs=0.01)
+    # expected: peak to peak of the mesh analysis' twist moments (review_oracle)
+    assert good["passed"] and good["measured"] == pytest.approx(
+        expected_measure(UNMODIFIED, check), rel=1e-9
+    )
     # the lead crown and relief make the twist moments fluctuate by 13.7 N·m at 200 N·m
-    assert not bad["passed"] and bad["measured"] == pytest.approx(100 * 13.69 / 200, abs=0.01)
+    assert not bad["passed"] and bad["measured"] == pytest.approx(
+        expected_measure(MODIFIED, check), rel=1e-9
+    )
     assert "% of the torque" in bad["explanation"]
 
 
@@ -149,9 +181,11 @@ def test_twist_mode_not_excited() -> None:
     }
     good, bad = entry(MODIFIED, check), entry(UNMODIFIED, check)
     # twist mode 426.4 Hz against 27·1200/60 = 540 Hz; the unmodified pair's 763.9 Hz is crossed
+    # (expected: Campbell brute force over pair-modes' mesh-twist modes, review_oracle)
     assert good["passed"] and good["measured"] == pytest.approx(
-        100 * (540 - 426.37) / 540, abs=0.01
+        expected_measure(MODIFIED, check), abs=CAMPBELL_ABS
     )
+    assert 425 * 1.02 > 540 * (1 - good["measured"] / 100) > 425 * 0.98, "425 Hz, r2-11"
     assert not bad["passed"] and bad["measured"] == pytest.approx(0.0, abs=1e-9)
     assert "mesh-twist" in bad["explanation"] and bad["details"]["speed_rpm"] == pytest.approx(
         763.9 * 60 / 27, abs=1
@@ -161,16 +195,20 @@ def test_twist_mode_not_excited() -> None:
 def test_dynamic_response_closed_form() -> None:
     check = {"check": "dynamic-response", "speed_range_rpm": [1000, 4000], "limit_um": 2.0}
     good = entry(MODIFIED, check)
-    assert good["passed"] and good["measured"] == pytest.approx(1.004, abs=0.005)
-    assert good["analysis"] == "multiple-scales" and not good["details"]["total_contact_loss"]
-    heavy = entry(
-        changed(
-            MODIFIED, pinion__rotational_inertia_kg_m2=0.048, gear__rotational_inertia_kg_m2=0.048
-        ),
-        check,
+    # expected: the largest a·d of the multiple-scales curve over the range (review_oracle)
+    assert good["passed"] and good["measured"] == pytest.approx(
+        expected_measure(MODIFIED, check), rel=1e-9
     )
+    assert good["analysis"] == "multiple-scales" and not good["details"]["total_contact_loss"]
+    inert = changed(
+        MODIFIED, pinion__rotational_inertia_kg_m2=0.048, gear__rotational_inertia_kg_m2=0.048
+    )
+    heavy = entry(inert, check)
     # three times the inertia: ω_n 2757 → 1592 Hz, inside the 450–1800 Hz mesh range; contact lost
-    assert not heavy["passed"] and heavy["measured"] == pytest.approx(5.89, abs=0.01)
+    assert not heavy["passed"] and heavy["measured"] == pytest.approx(
+        expected_measure(inert, check), rel=1e-9
+    )
+    assert heavy["measured"] > check["limit_um"], "5.89 µm"
     assert heavy["details"]["total_contact_loss"] and "total contact loss" in heavy["explanation"]
     allowed = entry(
         changed(
