@@ -14,13 +14,15 @@ from starlette.types import Scope
 from app.auth import cors_origins, key_dependency, key_digests
 from app.body_limit import BodySizeLimit
 from app.errors import install_error_handlers
+from app.metrics import install_metrics
 from app.openapi import install_openapi
 from app.routes import analyses, designs, health, jobs
 from gearvib import __version__
-from gearvib.config import Settings, get_settings
+from gearvib.config import Settings, check_settings, get_settings
 from gearvib.jobs.local_runner import LocalRunner
 from gearvib.jobs.store import JobStore
 from gearvib.jobs.submission import Runner
+from gearvib.logs import configure_logging
 
 FRONTEND_DIR = Path(__file__).resolve().parent.parent / "frontend"
 API_PREFIX = "/api/v1"
@@ -30,7 +32,7 @@ def _runner(settings: Settings, store: JobStore) -> Runner:
     if settings.distributed:
         from worker.runner import CeleryRunner
 
-        return CeleryRunner()
+        return CeleryRunner(store)
     local = LocalRunner(store, settings.local_workers)
     local.resume()
     return local
@@ -42,6 +44,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     Raises ValueError for a malformed ``GEARVIB_API_KEYS`` entry.
     """
     settings = settings or get_settings()
+    check_settings(settings)
+    configure_logging(settings)
     digests = key_digests(settings.api_keys)
 
     @asynccontextmanager
@@ -66,6 +70,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     for router in (analyses.router, health.router):
         app.include_router(router, prefix=API_PREFIX)
     app.include_router(health.router)
+    install_metrics(app, protected)
     _mount_frontend(app)
     install_openapi(app)
     app.add_middleware(BodySizeLimit, max_bytes=settings.max_body_bytes)

@@ -3,6 +3,7 @@
 import os
 from functools import lru_cache
 from pathlib import Path
+from typing import Literal
 
 from pydantic import Field
 from pydantic_settings import BaseSettings, SettingsConfigDict
@@ -42,6 +43,19 @@ class Settings(BaseSettings):
     cors_origins: str = Field(
         default="", description="Comma-separated origins CORS allows (empty: no CORS headers)."
     )
+    chunk_lease_s: float = Field(
+        default=60.0,
+        gt=0,
+        description="Seconds a running chunk's lease lasts without renewal; a chunk whose lease "
+        "ran out (its worker node died) is dispatched again.",
+    )
+    chunk_heartbeat_s: float | None = Field(
+        default=None, gt=0, description="Seconds between lease renewals (default: lease / 4)."
+    )
+    log_level: Literal["DEBUG", "INFO", "WARNING", "ERROR"] = "INFO"
+    log_format: Literal["json", "text"] = Field(
+        default="json", description="`json`: one JSON object per line; `text`: for a terminal."
+    )
 
     @property
     def job_store_url(self) -> str:
@@ -57,9 +71,37 @@ class Settings(BaseSettings):
         return self.broker_visibility_timeout_s or self.task_hard_time_limit_s + 600
 
     @property
+    def heartbeat_s(self) -> float:
+        """Seconds between two renewals of a node's leases (default: a quarter of the lease)."""
+        return self.chunk_heartbeat_s or self.chunk_lease_s / 4
+
+    @property
     def distributed(self) -> bool:
         """True when jobs go to Celery workers."""
         return bool(self.broker_url)
+
+
+def check_settings(settings: Settings) -> None:
+    """Refuse settings that contradict each other: ValueError, one line naming both."""
+    soft, hard = settings.task_soft_time_limit_s, settings.task_hard_time_limit_s
+    visibility, lease = settings.visibility_timeout_s, settings.chunk_lease_s
+    if settings.heartbeat_s >= lease:
+        raise ValueError(
+            f"GEARVIB_CHUNK_HEARTBEAT_S ({settings.heartbeat_s:g}) must be below "
+            f"GEARVIB_CHUNK_LEASE_S ({lease:g}): leases would run out between renewals"
+        )
+    if soft >= hard:
+        # Celery's prefork pool arms the hard limit only once the soft one has passed.
+        raise ValueError(
+            f"GEARVIB_TASK_SOFT_TIME_LIMIT_S ({soft}) must be below "
+            f"GEARVIB_TASK_HARD_TIME_LIMIT_S ({hard})"
+        )
+    if visibility <= hard:
+        raise ValueError(
+            f"GEARVIB_BROKER_VISIBILITY_TIMEOUT_S ({visibility}) must exceed "
+            f"GEARVIB_TASK_HARD_TIME_LIMIT_S ({hard}): a chunk still running would be handed "
+            "to a second worker"
+        )
 
 
 @lru_cache(maxsize=1)

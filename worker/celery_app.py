@@ -1,41 +1,23 @@
 """The Celery application, configured for crash-safe, long-running solver chunks.
 
 Late acks with reject-on-worker-loss redeliver at once a chunk whose pool process died. A chunk
-whose whole worker node died stays unacknowledged in Redis until a live worker's periodic sweep
-finds it older than the visibility timeout and hands it out again; the sweep runs every
-``visibility / 4`` seconds (at most 10), and at a worker's start. The visibility timeout must
-exceed the hard time limit, or a chunk still running would be handed to a second worker.
-Prefetch 1 keeps long chunks from queueing behind each other on one worker. Publishing retries
-briefly and then fails, so that a request never hangs on a broker that is down.
+whose whole worker node died is dispatched again once its lease runs out
+(``GEARVIB_CHUNK_LEASE_S``, :mod:`gearvib.jobs.leases`), by the heartbeat of any live node or by
+the API; its message, still unacknowledged in Redis, comes back after the visibility timeout
+(a live worker's sweep every ``visibility / 4`` seconds, at most 10, and at a worker's start)
+and finds the chunk done. The visibility timeout must exceed the hard time limit, so that a
+chunk still running is not handed out again meanwhile. Prefetch 1 keeps long chunks from
+queueing behind each other on one worker. Publishing retries briefly and then fails, so that a
+request never hangs on a broker that is down. Settings that contradict each other refuse to
+start (:func:`gearvib.config.check_settings`).
 """
 
 from celery import Celery
 
-from gearvib.config import Settings, get_settings
+from gearvib.config import Settings, check_settings, get_settings
 
 TASK_RUN_CHUNK = "gearvib.run_chunk"
 BROKER_CONNECT_TIMEOUT_S = 2.0
-
-
-def check_limits(settings: Settings) -> None:
-    """Refuse time limits Celery would not apply as configured (ValueError naming the settings)."""
-    soft, hard, visibility = (
-        settings.task_soft_time_limit_s,
-        settings.task_hard_time_limit_s,
-        settings.visibility_timeout_s,
-    )
-    if soft >= hard:
-        # Celery's prefork pool arms the hard limit only once the soft one has passed.
-        raise ValueError(
-            f"GEARVIB_TASK_SOFT_TIME_LIMIT_S ({soft}) must be below "
-            f"GEARVIB_TASK_HARD_TIME_LIMIT_S ({hard})"
-        )
-    if visibility <= hard:
-        raise ValueError(
-            f"GEARVIB_BROKER_VISIBILITY_TIMEOUT_S ({visibility}) must exceed "
-            f"GEARVIB_TASK_HARD_TIME_LIMIT_S ({hard}): a chunk still running would "
-            "be handed to a second worker"
-        )
 
 
 def transport_options(settings: Settings) -> dict[str, float | int]:
@@ -54,8 +36,8 @@ def transport_options(settings: Settings) -> dict[str, float | int]:
 def make_celery() -> Celery:
     """A Celery app for the configured broker (``GEARVIB_BROKER_URL``)."""
     settings = get_settings()
-    check_limits(settings)
-    app = Celery("gearvib", broker=settings.broker_url, include=["worker.tasks"])
+    check_settings(settings)
+    app = Celery("gearvib", broker=settings.broker_url, include=["worker.tasks", "worker.node"])
     app.conf.update(
         task_acks_late=True,
         task_reject_on_worker_lost=True,

@@ -5,13 +5,26 @@ from typing import Any
 from kombu.exceptions import OperationalError
 
 from gearvib.jobs.execution import RunnerUnavailable
+from gearvib.jobs.leases import Sweeper
+from gearvib.jobs.store import JobStore
 from worker.celery_app import BROKER_CONNECT_TIMEOUT_S, TASK_RUN_CHUNK, celery_app
 
 
 class CeleryRunner:
-    """Sends each chunk as a ``gearvib.run_chunk`` task; workers may be on any machine."""
+    """Sends each chunk as a ``gearvib.run_chunk`` task; workers may be on any machine.
+
+    The API also sweeps the store for chunks whose lease expired and sends them again, so that
+    a lost node's chunks come back even while no other worker node runs a heartbeat.
+    """
 
     name = "celery"
+
+    def __init__(self, store: JobStore) -> None:
+        self._sweeper = Sweeper(store, self.submit).start()
+
+    def shutdown(self) -> None:
+        """Stop sweeping."""
+        self._sweeper.stop()
 
     def submit(self, job_id: str, chunk_indices: list[int]) -> None:
         """Queue one task per chunk; :class:`RunnerUnavailable`

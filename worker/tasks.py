@@ -1,5 +1,6 @@
 """Celery tasks: one task runs one chunk of a stored job."""
 
+import os
 from functools import cache
 from typing import Any
 
@@ -13,8 +14,13 @@ from worker.celery_app import TASK_RUN_CHUNK, celery_app
 
 
 @cache
-def _store() -> JobStore:
+def _process_store(pid: int) -> JobStore:
     return JobStore(get_settings().job_store_url)
+
+
+def _store() -> JobStore:
+    """This process's store: a pool process forked from the node never shares its connections."""
+    return _process_store(os.getpid())
 
 
 @celery_app.task(name=TASK_RUN_CHUNK)

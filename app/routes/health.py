@@ -7,6 +7,7 @@ from fastapi.responses import JSONResponse
 from sqlalchemy.engine import make_url
 
 from app.deps import RunnerDep, StoreDep
+from app.metrics import live_worker_count, queue_figures
 from gearvib import SOLVER_VERSION
 
 router = APIRouter(tags=["health"])
@@ -14,9 +15,12 @@ router = APIRouter(tags=["health"])
 
 @router.get("/health")
 def health(store: StoreDep, runner: RunnerDep) -> JSONResponse:
-    """200 when the store and the runner are reachable, 503 otherwise."""
+    """200 when the store and the runner are reachable, 503 otherwise; with the worker nodes
+    heard from within one lease and the queue's depth."""
+    figures: dict[str, Any] = {}
     try:
         store_ok, store_error = store.ping(), None
+        figures = {"live_workers": live_worker_count(store), "queue": queue_figures(store)}
     except Exception as error:  # noqa: BLE001 - report, do not raise
         store_ok, store_error = False, str(error)
     job_store: dict[str, Any] = {
@@ -31,5 +35,6 @@ def health(store: StoreDep, runner: RunnerDep) -> JSONResponse:
         "version": SOLVER_VERSION,
         "job_store": job_store,
         "broker": broker,
+        **figures,
     }
     return JSONResponse(body, status_code=200 if ok else 503)

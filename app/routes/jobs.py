@@ -1,5 +1,6 @@
 """Jobs: submit, list, status, result, cancel."""
 
+import logging
 from typing import Annotated, Any
 
 from fastapi import APIRouter, HTTPException, Query, Response
@@ -10,8 +11,10 @@ from gearvib.jobs.execution import RunnerUnavailable
 from gearvib.jobs.spec import JobSpec
 from gearvib.jobs.status import JobStatus
 from gearvib.jobs.submission import UnknownDesign, submit_job
+from gearvib.logs import log_event
 
 router = APIRouter(prefix="/jobs", tags=["jobs"])
+log = logging.getLogger(__name__)
 
 
 @router.post(
@@ -39,6 +42,10 @@ def create_job(
         refused = error_response(503, ["runner"], message, "runner_unavailable")
         refused.headers["Retry-After"] = "10"
         return refused
+    if created:
+        log_event(
+            log, "job.submitted", job_id=job.id, analysis=job.analysis, chunks=job.chunk_count
+        )
     response.status_code = 202 if created else 200
     response.headers["Location"] = f"/api/v1/jobs/{job.id}"
     return job.to_status()

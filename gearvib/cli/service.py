@@ -12,9 +12,10 @@ def cmd_serve(args: argparse.Namespace) -> None:
 
     from app.auth import is_loopback, key_digests
     from app.main import create_app
-    from gearvib.config import get_settings
+    from gearvib.config import check_settings, get_settings
 
     try:
+        check_settings(get_settings())
         keyed = bool(key_digests(get_settings().api_keys))
     except ValueError as error:
         fail(EXIT_INVALID, str(error))
@@ -29,7 +30,12 @@ def cmd_serve(args: argparse.Namespace) -> None:
 
 def cmd_worker(args: argparse.Namespace) -> None:
     """Run a Celery worker for the configured broker."""
-    from gearvib.config import get_settings
+    from gearvib.config import check_settings, get_settings
+
+    try:
+        check_settings(get_settings())
+    except ValueError as error:
+        fail(EXIT_INVALID, str(error))
 
     if not get_settings().broker_url:
         fail(

@@ -7,20 +7,26 @@ The limits every runner applies, and the messages a job fails with when one is r
 - a chunk past ``GEARVIB_TASK_SOFT_TIME_LIMIT_S`` is interrupted inside its process (the runner
   raises one of ``time_limit_errors`` in it) and fails its job;
 - a chunk past ``GEARVIB_TASK_HARD_TIME_LIMIT_S`` has its process killed by the runner.
+
+A chunk runs under a lease (:mod:`gearvib.jobs.leases`): a start of a chunk another live process
+holds is refused, so that a chunk dispatched twice runs once at a time. Each step is logged as an
+event (:mod:`gearvib.logs`).
 """
 
 import logging
 import time
-import traceback
+from typing import Any
 
 from gearvib.analyses import REGISTRY
 from gearvib.analyses.base import JobCancelled
 from gearvib.analyses.result_source import use_result_source
 from gearvib.config import get_settings
+from gearvib.jobs.leases import owner_is_dead_here, process_owner
 from gearvib.jobs.result_reuse import StoreResultSource
 from gearvib.jobs.spec import parse_spec
 from gearvib.jobs.status import TERMINAL
 from gearvib.jobs.store import JobStore
+from gearvib.logs import log_event
 
 log = logging.getLogger(__name__)
 
@@ -101,35 +107,67 @@ def execute_chunk(
     analysis = REGISTRY[spec.analysis]
     design, options = spec.design, spec.options
     settings = get_settings()
-    if not orphaned and (attempt := store.start_chunk(job_id, idx)) > settings.max_chunk_attempts:
-        store.fail_job(job_id, lost_chunk_error(idx, attempt - 1))
-        return
+    owner = process_owner()
+    event: dict[str, Any] = {"job_id": job_id, "chunk": idx, "worker": owner}
+    if not orphaned:
+        attempt = _claim(store, job_id, idx, owner)
+        if attempt is None:
+            log_event(log, "chunk.skipped", reason="held under a live lease", **event)
+            return
+        event["attempt"] = attempt
+        if attempt > settings.max_chunk_attempts:
+            store.fail_job(job_id, lost_chunk_error(idx, attempt - 1))
+            log_event(
+                log, "job.failed", logging.ERROR, error=lost_chunk_error(idx, attempt - 1), **event
+            )
+            return
+        log_event(log, "chunk.retried" if attempt > 1 else "chunk.started", **event)
     progress = StoreProgress(store, job_id, idx, settings.progress_interval_s)
+    started = time.monotonic()
     try:
         with use_result_source(StoreResultSource(store)):
             if orphaned:
-                log.warning(
-                    "job %s was left assembling by a process that died: assembling again", job_id
-                )
+                log_event(log, "job.assembling_again", logging.WARNING, **event)
             else:
                 output = analysis.run_chunk(
                     design, options, store.chunk_descriptor(job_id, idx), progress
                 )
-                if not (store.complete_chunk(job_id, idx, output) and store.claim_assembly(job_id)):
+                last = store.complete_chunk(job_id, idx, output)
+                log_event(log, "chunk.finished", duration_s=time.monotonic() - started, **event)
+                if not (last and store.claim_assembly(job_id)):
                     return
             result = analysis.assemble(design, options, store.chunk_results(job_id))
             store.finish_job(job_id, result.model_dump(mode="json"))
+            log_event(log, "job.finished", status="succeeded", analysis=spec.analysis, **event)
     except JobCancelled:
-        log.info("job %s chunk %d stopped: cancelled", job_id, idx)
+        log_event(log, "chunk.cancelled", **event)
     except Exception as error:  # any solver failure is the job's failure
         if _raised_by(error, (SystemExit,)):
             raise  # the process is being stopped (inside numba code): the chunk resumes later
-        if _raised_by(error, time_limit_errors):
-            log.error("job %s chunk %d stopped: soft time limit", job_id, idx)
-            store.fail_job(job_id, soft_limit_error(idx))
-        else:
-            log.error("job %s chunk %d failed\n%s", job_id, idx, traceback.format_exc())
-            store.fail_job(job_id, f"{type(error).__name__}: {error}")
+        message = (
+            soft_limit_error(idx)
+            if _raised_by(error, time_limit_errors)
+            else f"{type(error).__name__}: {error}"
+        )
+        duration = time.monotonic() - started
+        log.error(
+            "chunk.failed",
+            exc_info=not _raised_by(error, time_limit_errors),
+            extra={"fields": {**event, "duration_s": duration, "error": message}},
+        )
+        store.fail_job(job_id, message)
+        log_event(log, "job.finished", logging.ERROR, status="failed", error=message, **event)
+
+
+def _claim(store: JobStore, job_id: str, idx: int, owner: str) -> int | None:
+    """Start chunk ``idx`` under a lease for ``owner``; None when a live process holds it.
+
+    A holder that is a dead process of this machine (a pool process killed mid-chunk, whose
+    chunk the runner redelivers at once) is taken over without waiting for its lease to end.
+    """
+    holder = store.lease_owner(job_id, idx)
+    takeover = [holder] if holder is not None and owner_is_dead_here(holder) else []
+    return store.start_chunk(job_id, idx, owner, get_settings().chunk_lease_s, takeover)
 
 
 def _raised_by(error: BaseException | None, kinds: tuple[type[BaseException], ...]) -> bool:

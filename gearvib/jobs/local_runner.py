@@ -7,6 +7,11 @@ been used); at the soft time limit billiard raises ``SoftTimeLimitExceeded`` ins
 at the hard limit it kills the process and reports ``TimeLimitExceeded``. (A
 ``ProcessPoolExecutor`` would instead break every pending future, of every job, when one process
 dies.)
+
+The service process is the pool's node: its heartbeat thread renews the leases of the chunks its
+processes run and dispatches again, onto the pool, chunks whose lease expired. On shutdown it
+hands the running chunks back (queued in the store) before the pool stops; they resume on the
+next start.
 """
 
 import logging
@@ -19,7 +24,9 @@ from billiard.pool import Pool
 
 from gearvib.config import get_settings
 from gearvib.jobs.execution import RunnerUnavailable, execute_chunk, hard_limit_error
+from gearvib.jobs.leases import Heartbeat
 from gearvib.jobs.store import JobStore
+from gearvib.logs import configure_logging
 
 log = logging.getLogger(__name__)
 LOST_WORKER_TIMEOUT_S = 1.0
@@ -31,6 +38,7 @@ _process_store: JobStore | None = None
 def _start_process(store_url: str) -> None:
     global _process_store
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C stops the service, which stops us
+    configure_logging()
     _process_store = JobStore(store_url)
 
 
@@ -59,6 +67,7 @@ class LocalRunner:
             lost_worker_timeout=LOST_WORKER_TIMEOUT_S,
             context=billiard.get_context("spawn"),
         )
+        self._heartbeat = Heartbeat(store, self.name, workers, self.submit).start()
 
     def submit(self, job_id: str, chunk_indices: list[int]) -> None:
         """Queue the chunks on the pool."""
@@ -79,9 +88,11 @@ class LocalRunner:
         return {"mode": self.name, "ok": not self._stopping, "workers": self.workers}
 
     def shutdown(self) -> None:
-        """Stop the pool and its processes; unfinished chunks resume on the next start."""
+        """Stop the pool and its processes, and hand back their running chunks (queued in the
+        store): unfinished chunks resume on the next start."""
         self._stopping = True
         self._pool.terminate()
+        self._heartbeat.stop()
 
     def _chunk_error(self, job_id: str, idx: int) -> Any:
         def callback(info: Any) -> None:

@@ -1,15 +1,18 @@
 """The job store: designs, jobs and their chunks in SQLite (embedded) or PostgreSQL (distributed).
 
 Job state lives here, not in a broker's expiring result backend. Every writer may be a different
-process or machine; the only cross-process decision — who assembles a finished job — is taken by
-one conditional UPDATE (:meth:`JobStore.claim_assembly`).
+process or machine; the cross-process decisions — who runs a chunk (:meth:`JobStore.start_chunk`,
+under a lease: :mod:`gearvib.jobs.leases`), who dispatches a chunk whose lease expired
+(:meth:`JobStore.requeue_expired`) and who assembles a finished job
+(:meth:`JobStore.claim_assembly`) — are each taken by one conditional UPDATE.
 """
 
 import json
 import math
 import uuid
+from collections.abc import Sequence
 from dataclasses import dataclass
-from datetime import UTC, datetime
+from datetime import UTC, datetime, timedelta
 from pathlib import Path
 from typing import Any
 
@@ -19,15 +22,18 @@ from sqlalchemy import (
     Column,
     DateTime,
     Float,
+    Index,
     Integer,
     MetaData,
     String,
     Table,
     Text,
     TypeDecorator,
+    and_,
     create_engine,
     event,
     func,
+    or_,
     select,
     update,
 )
@@ -94,7 +100,27 @@ chunks = Table(
     Column("message", Text, nullable=False, default=""),
     Column("result", Text),
     Column("attempts", Integer, nullable=False, default=0, server_default="0"),
+    Column("lease_owner", String(200)),
+    Column("lease_expires_at", UTCDateTime()),
+    Column("queued_at", UTCDateTime()),
+    Column("started_at", UTCDateTime()),
+    Column("duration_s", Float),
+    Column("lost", Integer, nullable=False, default=0, server_default="0"),
+    Index("ix_chunks_status", "status"),
 )
+
+workers = Table(
+    "workers",
+    metadata,
+    Column("id", String(200), primary_key=True),
+    Column("kind", String(20), nullable=False),
+    Column("processes", Integer, nullable=False),
+    Column("started_at", UTCDateTime(), nullable=False),
+    Column("heartbeat_at", UTCDateTime(), nullable=False),
+)
+
+ChunkRef = tuple[str, int]
+"""A chunk by job id and chunk index."""
 
 
 def finite_json(value: Any) -> Any:
@@ -212,7 +238,7 @@ class JobStore:
         self, analysis: str, spec: dict[str, Any], digest: str, descriptors: list[dict[str, Any]]
     ) -> JobRecord:
         """Store a queued job and its chunk descriptors."""
-        job_id = _new_id()
+        job_id, now = _new_id(), _now()
         with self.engine.begin() as connection:
             connection.execute(
                 jobs.insert().values(
@@ -224,7 +250,7 @@ class JobStore:
                     message="queued",
                     chunk_count=len(descriptors),
                     cancel_requested=False,
-                    created_at=_now(),
+                    created_at=now,
                 )
             )
             connection.execute(
@@ -237,6 +263,7 @@ class JobStore:
                         "status": "queued",
                         "progress": 0.0,
                         "message": "",
+                        "queued_at": now,
                     }
                     for i, d in enumerate(descriptors)
                 ],
@@ -332,22 +359,160 @@ class JobStore:
             return [row.id for row in rows]
 
     # chunk life cycle ----------------------------------------------------------------------
-    def start_chunk(self, job_id: str, idx: int) -> int:
-        """Mark a chunk running (and its job, the first
-        time); returns its attempt number (1, 2, ...)."""
+    def start_chunk(
+        self,
+        job_id: str,
+        idx: int,
+        owner: str | None = None,
+        lease_s: float | None = None,
+        takeover: Sequence[str] = (),
+    ) -> int | None:
+        """Claim a chunk for ``owner`` under a lease of ``lease_s`` seconds and mark it running
+        (and its job, the first time); returns its attempt number (1, 2, ...).
+
+        None when the chunk is not claimable: finished, or running under a lease that has not
+        expired and whose owner is not one of ``takeover`` (owners known to be dead).
+        """
+        now = _now()
         where = (chunks.c.job_id == job_id, chunks.c.idx == idx)
+        free = or_(
+            chunks.c.status != "running",
+            chunks.c.lease_expires_at.is_(None),
+            chunks.c.lease_expires_at < now,
+            chunks.c.lease_owner.in_(list(takeover)),
+        )
+        expires = now + timedelta(seconds=lease_s) if lease_s is not None else None
         with self.engine.begin() as connection:
-            connection.execute(
+            claimed = connection.execute(
                 update(chunks)
-                .where(*where, chunks.c.status != "done")
-                .values(status="running", attempts=chunks.c.attempts + 1)
-            )
+                .where(*where, chunks.c.status != "done", free)
+                .values(
+                    status="running",
+                    attempts=chunks.c.attempts + 1,
+                    lease_owner=owner,
+                    lease_expires_at=expires,
+                    started_at=now,
+                )
+            ).rowcount
+            if not claimed:
+                return None
             connection.execute(
                 update(jobs)
                 .where(jobs.c.id == job_id, jobs.c.status == "queued")
-                .values(status="running", started_at=_now(), message="running")
+                .values(status="running", started_at=now, message="running")
             )
             return int(connection.execute(select(chunks.c.attempts).where(*where)).scalar_one())
+
+    def lease_owner(self, job_id: str, idx: int) -> str | None:
+        """Who holds the lease of a running chunk (None when nobody does)."""
+        with self.engine.connect() as connection:
+            return connection.execute(  # type: ignore[no-any-return]
+                select(chunks.c.lease_owner).where(
+                    chunks.c.job_id == job_id, chunks.c.idx == idx, chunks.c.status == "running"
+                )
+            ).scalar()
+
+    def lease_owners(self, node: str) -> list[str]:
+        """The owners of the leases of running chunks held by processes of ``node``."""
+        with self.engine.connect() as connection:
+            rows = connection.execute(
+                select(chunks.c.lease_owner)
+                .where(chunks.c.status == "running", chunks.c.lease_owner.startswith(node + "/"))
+                .distinct()
+            )
+            return [str(row.lease_owner) for row in rows]
+
+    def renew_leases(self, owners: Sequence[str], lease_s: float) -> int:
+        """Extend the leases of ``owners``' running chunks to ``lease_s`` from now; how many."""
+        if not owners:
+            return 0
+        with self.engine.begin() as connection:
+            return int(
+                connection.execute(
+                    update(chunks)
+                    .where(chunks.c.status == "running", chunks.c.lease_owner.in_(list(owners)))
+                    .values(lease_expires_at=_now() + timedelta(seconds=lease_s))
+                ).rowcount
+            )
+
+    def expire_leases(self, owners: Sequence[str]) -> int:
+        """End now the leases of ``owners`` (processes known dead); how many."""
+        if not owners:
+            return 0
+        with self.engine.begin() as connection:
+            return int(
+                connection.execute(
+                    update(chunks)
+                    .where(chunks.c.status == "running", chunks.c.lease_owner.in_(list(owners)))
+                    .values(lease_expires_at=_now())
+                ).rowcount
+            )
+
+    def requeue_expired(self) -> list[ChunkRef]:
+        """Move every running chunk whose lease has expired back to queued, counting it lost;
+        returns those chunks. Each is returned to exactly one caller, who dispatches it."""
+        now = _now()
+        with self.engine.begin() as connection:
+            rows = connection.execute(
+                update(chunks)
+                .where(chunks.c.status == "running", chunks.c.lease_expires_at < now)
+                .values(
+                    status="queued",
+                    lease_owner=None,
+                    lease_expires_at=None,
+                    queued_at=now,
+                    lost=chunks.c.lost + 1,
+                )
+                .returning(chunks.c.job_id, chunks.c.idx)
+            ).all()
+        return [(str(row.job_id), int(row.idx)) for row in rows]
+
+    def release_leases(self, node: str) -> list[ChunkRef]:
+        """Hand back the running chunks of ``node``'s processes (queued again, not counted lost);
+        returns them, for the caller to dispatch."""
+        with self.engine.begin() as connection:
+            rows = connection.execute(
+                update(chunks)
+                .where(chunks.c.status == "running", chunks.c.lease_owner.startswith(node + "/"))
+                .values(status="queued", lease_owner=None, lease_expires_at=None, queued_at=_now())
+                .returning(chunks.c.job_id, chunks.c.idx)
+            ).all()
+        return [(str(row.job_id), int(row.idx)) for row in rows]
+
+    # worker heartbeats ---------------------------------------------------------------------
+    def beat(self, worker_id: str, kind: str, processes: int) -> None:
+        """Record that worker node ``worker_id`` is alive now."""
+        now = _now()
+        with self.engine.begin() as connection:
+            seen = connection.execute(
+                update(workers)
+                .where(workers.c.id == worker_id)
+                .values(heartbeat_at=now, processes=processes)
+            ).rowcount
+            if not seen:
+                connection.execute(
+                    workers.insert().values(
+                        id=worker_id,
+                        kind=kind,
+                        processes=processes,
+                        started_at=now,
+                        heartbeat_at=now,
+                    )
+                )
+
+    def forget_worker(self, worker_id: str) -> None:
+        """Remove a worker node that stops."""
+        with self.engine.begin() as connection:
+            connection.execute(workers.delete().where(workers.c.id == worker_id))
+
+    def live_workers(self, within_s: float) -> list[dict[str, Any]]:
+        """The worker nodes whose last heartbeat is at most ``within_s`` seconds old."""
+        since = _now() - timedelta(seconds=within_s)
+        with self.engine.connect() as connection:
+            rows = connection.execute(
+                select(workers).where(workers.c.heartbeat_at >= since).order_by(workers.c.id)
+            )
+            return [dict(row._mapping) for row in rows]
 
     def report_progress(self, job_id: str, idx: int, fraction: float, message: str) -> bool:
         """Record a chunk's progress; returns True when the job has been cancelled."""
@@ -370,11 +535,21 @@ class JobStore:
         """Store a chunk's result; True when every chunk of the job is now done."""
         text = json.dumps(result, allow_nan=True)
         share = 1.0 / self._chunk_count(job_id)
+        now = _now()
+        where = and_(chunks.c.job_id == job_id, chunks.c.idx == idx, chunks.c.status != "done")
         with self.engine.begin() as connection:
+            started = connection.execute(select(chunks.c.started_at).where(where)).scalar()
             connection.execute(
                 update(chunks)
-                .where(chunks.c.job_id == job_id, chunks.c.idx == idx, chunks.c.status != "done")
-                .values(status="done", progress=share, result=text)
+                .where(where)
+                .values(
+                    status="done",
+                    progress=share,
+                    result=text,
+                    lease_owner=None,
+                    lease_expires_at=None,
+                    duration_s=(now - started).total_seconds() if started else None,
+                )
             )
             remaining = connection.execute(
                 select(func.count()).where(chunks.c.job_id == job_id, chunks.c.status != "done")

@@ -41,12 +41,18 @@ def statements() -> Iterator[list[str]]:
     event.remove(Engine, "before_cursor_execute", record)
 
 
+LEASE_COLUMNS = ("lease_owner", "lease_expires_at", "queued_at", "started_at", "duration_s", "lost")
+"""The chunk columns revision 0003 added."""
+
+
 def released_metadata() -> MetaData:
-    """The tables gearvib 0.1.0 (commit 28fb8d6) created with create_all: today's, less attempts."""
+    """The tables gearvib 0.1.0 (commit 28fb8d6) created with create_all: today's, less attempts
+    and the lease columns, without the workers table."""
     old = MetaData()
     for table in (designs, jobs):
         table.to_metadata(old)
-    kept = [column for column in chunks.c if column.name != "attempts"]
+    later = {"attempts", *LEASE_COLUMNS}
+    kept = [column for column in chunks.c if column.name not in later]
     Table(
         "chunks",
         old,
@@ -64,7 +70,7 @@ def test_migrated_head_schema_equals_the_store_tables(url: str) -> None:
     store = JobStore(url)
     assert schema_diff(store.engine) == []
     with store.engine.connect() as connection:
-        assert current_revision(connection) == head_revision() == "0002"
+        assert current_revision(connection) == head_revision() == "0003"
     store.engine.dispose()
 
 
@@ -220,14 +226,14 @@ def test_processes_opening_the_store_at_once_migrate_it_once(url: str) -> None:
         err.decode()[-500:] for _, _, err in outcomes
     ]
     ddl = [tuple(map(int, out.split())) for _, out, _ in outcomes]
-    assert sorted(ddl) == [(0, 0)] * 4 + [(4, 1)], (
-        "one process creates alembic_version + 3 tables, adds attempts"
+    assert sorted(ddl) == [(0, 0)] * 4 + [(5, 7)], (
+        "one process creates alembic_version + 4 tables, adds attempts and 6 lease columns"
     )
     store = JobStore(url)
     with store.engine.connect() as connection:
         assert connection.execute(
             text("SELECT version_num FROM alembic_version")
-        ).scalars().all() == ["0002"]
+        ).scalars().all() == ["0003"]
     assert schema_diff(store.engine) == []
     store.engine.dispose()
 
@@ -266,10 +272,10 @@ def test_downgrade_and_upgrade_keep_the_data(url: str, capsys: pytest.CaptureFix
     downgrade(store.engine, "0001")
     assert "attempts" not in {c["name"] for c in inspect(store.engine).get_columns("chunks")}
     main(["db", "current", "--database-url", url])
-    assert capsys.readouterr().out.split() == ["0001", "(head", "is", "0002)"]
+    assert capsys.readouterr().out.split() == ["0001", "(head", "is", "0003)"]
     main(["db", "upgrade", "--database-url", url])
-    assert "0002" in capsys.readouterr().out
-    assert migrate(store.engine) == "0002" and schema_diff(store.engine) == []
+    assert "0003" in capsys.readouterr().out
+    assert migrate(store.engine) == "0003" and schema_diff(store.engine) == []
     assert store.get_design(record.id).name == "kept"
     with store.engine.connect() as connection:
         assert connection.execute(select(metadata.tables["chunks"].c.attempts)).all() == []

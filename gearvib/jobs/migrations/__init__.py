@@ -18,7 +18,6 @@ import threading
 from collections.abc import Iterator
 from contextlib import contextmanager
 from functools import lru_cache
-from pathlib import Path
 
 from alembic import command
 from alembic.config import Config
@@ -35,7 +34,8 @@ ADVISORY_LOCK_KEY = 0x67656172766962
 
 def _config(connection: Connection | None = None) -> Config:
     config = Config()
-    config.set_main_option("script_location", str(Path(__file__).parent))
+    # Alembic finds the package through importlib.resources: a wheel works as the source tree.
+    config.set_main_option("script_location", "gearvib.jobs:migrations")
     config.attributes["connection"] = connection
     return config
 
@@ -61,7 +61,9 @@ def _legacy_revision(connection: Connection) -> str | None:
     if not inspector.has_table("jobs"):
         return None
     columns = {column["name"] for column in inspector.get_columns("chunks")}
-    # Stores created by the development snapshot just before migrations already had attempts.
+    # Stores created by a development snapshot with create_all already had later columns.
+    if "lease_owner" in columns:
+        return "0003"
     return "0002" if "attempts" in columns else "0001"
 
 

@@ -1,0 +1,176 @@
+"""Chunk leases in the store (claim, refusal, takeover, expiry swept once, hand-back, late
+finish), contradicting settings refused in one line, and the node's heartbeat renewing a lease
+while its pool process sits in one long numba call (which holds that process's GIL)."""
+
+import subprocess
+import sys
+import time
+from datetime import UTC, datetime
+from pathlib import Path
+from threading import Barrier, Thread
+
+import httpx
+import pytest
+from fault_injection import chunk_states, embedded_service, running_sweep_chunks, slow_sweep
+from sqlalchemy import select
+from support import REPO, service_env, wait_for
+
+from gearvib.config import Settings, check_settings
+from gearvib.jobs.store import JobStore, chunks
+
+OWNER_A, OWNER_B = "host-a:10/11", "host-b:20/21"
+
+
+@pytest.fixture
+def store(tmp_path: Path) -> JobStore:
+    return JobStore(f"sqlite:///{tmp_path / 'jobs.sqlite3'}")
+
+
+def two_chunk_job(store: JobStore) -> str:
+    return store.create_job("geometry", {"analysis": "geometry"}, "h" * 64, [{}, {}]).id
+
+
+def lease_of(store: JobStore, job_id: str, idx: int) -> tuple[str | None, datetime | None]:
+    with store.engine.connect() as connection:
+        row = connection.execute(
+            select(chunks.c.lease_owner, chunks.c.lease_expires_at).where(
+                chunks.c.job_id == job_id, chunks.c.idx == idx
+            )
+        ).one()
+    return row.lease_owner, row.lease_expires_at
+
+
+def test_a_chunk_under_a_live_lease_is_not_started_twice(store: JobStore) -> None:
+    job_id = two_chunk_job(store)
+    assert store.start_chunk(job_id, 0, OWNER_A, 60) == 1
+    assert store.start_chunk(job_id, 0, OWNER_B, 60) is None, "held by A"
+    assert store.lease_owner(job_id, 0) == OWNER_A
+    assert store.start_chunk(job_id, 0, OWNER_B, 60, takeover=[OWNER_A]) == 2, "A is dead"
+    assert store.lease_owner(job_id, 0) == OWNER_B
+
+
+def test_an_expired_lease_is_requeued_once_and_counted_lost(store: JobStore) -> None:
+    job_id = two_chunk_job(store)
+    store.start_chunk(job_id, 0, OWNER_A, 0.2)
+    store.start_chunk(job_id, 1, OWNER_B, 60)
+    assert store.requeue_expired() == []
+    time.sleep(0.3)
+    barrier, found = Barrier(4), []
+
+    def sweep() -> None:
+        barrier.wait()
+        found.extend(store.requeue_expired())
+
+    threads = [Thread(target=sweep) for _ in range(4)]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    assert found == [(job_id, 0)], "exactly one sweeper dispatches the expired chunk"
+    assert chunk_states(store, job_id) == ["queued", "running"]
+    with store.engine.connect() as connection:
+        lost = connection.execute(select(chunks.c.lost).order_by(chunks.c.idx)).scalars().all()
+    assert lost == [1, 0]
+    assert store.start_chunk(job_id, 0, OWNER_B, 60) == 2
+
+
+def test_renewal_keeps_a_lease_and_a_late_finish_is_harmless(store: JobStore) -> None:
+    job_id = two_chunk_job(store)
+    store.start_chunk(job_id, 0, OWNER_A, 0.5)
+    _, first = lease_of(store, job_id, 0)
+    assert store.renew_leases([OWNER_A], 60) == 1
+    _, renewed = lease_of(store, job_id, 0)
+    assert first is not None and renewed is not None and renewed > first
+    assert store.expire_leases([OWNER_A]) == 1
+    assert store.requeue_expired() == [(job_id, 0)]
+    assert store.start_chunk(job_id, 0, OWNER_B, 60) == 2
+    assert not store.complete_chunk(job_id, 0, {"attempt": 2})
+    assert not store.complete_chunk(job_id, 0, {"attempt": 1}), "the late first attempt"
+    assert store.start_chunk(job_id, 0, OWNER_A, 60) is None, "a finished chunk is not restarted"
+    assert store.complete_chunk(job_id, 1, {"attempt": 1})
+    assert store.chunk_results(job_id)[0] == {"attempt": 2}, "the first finish is kept"
+    assert lease_of(store, job_id, 0) == (None, None)
+
+
+def test_a_node_hands_back_its_running_chunks(store: JobStore) -> None:
+    job_id = two_chunk_job(store)
+    store.start_chunk(job_id, 0, "host-a:10/11", 60)
+    store.start_chunk(job_id, 1, "host-a:100/101", 60)
+    assert store.release_leases("host-a:10") == [(job_id, 0)]
+    assert chunk_states(store, job_id) == ["queued", "running"]
+    assert store.start_chunk(job_id, 0, OWNER_B, 60) == 2
+
+
+@pytest.mark.parametrize(
+    ("settings", "named"),
+    [
+        ({"chunk_lease_s": 10, "chunk_heartbeat_s": 10}, "GEARVIB_CHUNK_LEASE_S (10)"),
+        ({"task_soft_time_limit_s": 9, "task_hard_time_limit_s": 9}, "GEARVIB_TASK_HARD"),
+        ({"broker_visibility_timeout_s": 100}, "GEARVIB_TASK_HARD_TIME_LIMIT_S (3900)"),
+    ],
+)
+def test_contradicting_settings_are_refused_naming_both(
+    settings: dict[str, float], named: str
+) -> None:
+    with pytest.raises(ValueError) as refused:
+        check_settings(Settings(**settings))  # type: ignore[arg-type]
+    assert named in str(refused.value) and "\n" not in str(refused.value)
+    assert str(refused.value).count("GEARVIB_") == 2
+
+
+@pytest.mark.parametrize("command", ["worker", "serve"])
+def test_processes_refuse_to_start_with_a_lease_shorter_than_the_heartbeat(
+    tmp_path: Path, command: str
+) -> None:
+    env = service_env(
+        tmp_path,
+        GEARVIB_BROKER_URL="redis://127.0.0.1:1/0",
+        GEARVIB_CHUNK_LEASE_S="20",
+        GEARVIB_CHUNK_HEARTBEAT_S="30",
+    )
+    done = subprocess.run(
+        [sys.executable, "-m", "gearvib", command],
+        env=env,
+        cwd=REPO,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert done.returncode == 2
+    assert done.stderr.strip().splitlines() == [
+        "gearvib: GEARVIB_CHUNK_HEARTBEAT_S (30) must be below GEARVIB_CHUNK_LEASE_S (20): "
+        "leases would run out between renewals"
+    ]
+
+
+def test_the_lease_is_renewed_while_the_chunk_sits_in_one_numba_call(tmp_path: Path) -> None:
+    """One sweep frequency of 12 000 periods is one compiled call of 2.4 s or more; over 8 s of
+    such calls the lease (1.5 s, renewed every 0.3 s by the service, not by the computing
+    process) never runs out and the chunk is never dispatched again; then the job is cancelled."""
+    with embedded_service(
+        tmp_path, 1, GEARVIB_CHUNK_LEASE_S="1.5", GEARVIB_CHUNK_HEARTBEAT_S="0.3"
+    ) as (service, store):
+        with httpx.Client(base_url=service.url, timeout=30) as client:
+            job = client.post("/api/v1/jobs", json=slow_sweep(4, periods=12000)).json()
+            wait_for(lambda: running_sweep_chunks(store, job["id"]), 120, service.log)
+            (idx,) = running_sweep_chunks(store, job["id"])
+            seen, late = [], []
+            watch_until = time.monotonic() + 8
+            while time.monotonic() < watch_until:
+                _, expires = lease_of(store, job["id"], idx)
+                assert expires is not None
+                seen.append(expires)
+                late.append((datetime.now(UTC) - expires).total_seconds())
+                time.sleep(0.1)
+            assert running_sweep_chunks(store, job["id"]) == [idx], "still the same chunk"
+            client.post(f"/api/v1/jobs/{job['id']}/cancel")
+        with store.engine.connect() as connection:
+            row = connection.execute(
+                select(chunks.c.attempts, chunks.c.lost).where(
+                    chunks.c.job_id == job["id"], chunks.c.idx == idx
+                )
+            ).one()
+    print(f"lease renewals seen: {len(set(seen))}, latest check {max(late):+.2f} s past expiry")
+    assert len(set(seen)) >= 10, "the lease was renewed during the compiled calls"
+    assert max(late) < 0, "the lease never ran out"
+    assert tuple(row) == (1, 0), "the chunk was not dispatched again"

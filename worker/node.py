@@ -1,0 +1,68 @@
+"""The worker node's own duties, in the Celery main process (not in its pool processes): the
+heartbeat that renews its pool processes' chunk leases and dispatches again chunks whose lease
+expired anywhere, and handing back running chunks when the node is stopped cold.
+
+Stopping a node:
+- SIGTERM (warm shutdown): the node takes no new chunk and lets its running chunks finish —
+  each within the soft time limit, which ends it otherwise — while its heartbeat keeps their
+  leases; then it leaves.
+- SIGQUIT, or SIGTERM a second time after SIGINT (cold shutdown): its running chunks are handed
+  back at once — queued again in the store and sent to the broker — and its pool is stopped.
+"""
+
+import logging
+from typing import Any
+
+from celery import signals
+
+from gearvib.config import get_settings
+from gearvib.jobs.leases import Heartbeat, dispatch_all
+from gearvib.jobs.store import JobStore
+from gearvib.logs import configure_logging, log_event
+from worker.celery_app import TASK_RUN_CHUNK, celery_app
+
+log = logging.getLogger(__name__)
+
+_heartbeat: list[Heartbeat] = []
+
+
+def dispatch(job_id: str, chunk_indices: list[int]) -> None:
+    """Send the chunks to the broker, for any worker to run."""
+    for idx in chunk_indices:
+        celery_app.send_task(TASK_RUN_CHUNK, args=[job_id, idx])
+
+
+@signals.setup_logging.connect
+def _logging(**_: Any) -> None:
+    """The node and its pool log in the gearvib format (Celery leaves the root logger alone)."""
+    configure_logging()
+
+
+@signals.worker_ready.connect
+def _start_heartbeat(sender: Any = None, **_: Any) -> None:
+    """Once the pool runs: beat for the node (its own store connection, never forked)."""
+    processes = int(getattr(sender.controller, "concurrency", 1) or 1)
+    store = JobStore(get_settings().job_store_url)
+    _heartbeat.append(Heartbeat(store, "celery", processes, dispatch).start())
+    log_event(log, "worker.ready", worker=_heartbeat[0].node, processes=processes)
+
+
+def _stop_heartbeat() -> None:
+    while _heartbeat:
+        node = _heartbeat.pop()
+        handed = node.stop()
+        dispatch_all(handed, dispatch)
+        log_event(log, "worker.stopped", worker=node.node, handed_back=len(handed))
+
+
+@signals.worker_shutting_down.connect
+def _cold_shutdown(how: str = "", **_: Any) -> None:
+    """A cold shutdown hands the running chunks back at once."""
+    if how == "Cold":
+        _stop_heartbeat()
+
+
+@signals.worker_shutdown.connect
+def _warm_shutdown(**_: Any) -> None:
+    """After a warm shutdown nothing runs any more: the node leaves the store."""
+    _stop_heartbeat()
