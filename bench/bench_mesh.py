@@ -14,6 +14,7 @@ import numpy as np
 from numba import njit
 
 from gearvib.schemas.gear_pair import GearPairDesign
+from gearvib.solver.mesh.bearings import bearing_matrix
 from gearvib.solver.mesh.cycle import run_mesh_cycle
 from gearvib.solver.mesh.force import (
     PairMesh,
@@ -21,7 +22,6 @@ from gearvib.solver.mesh.force import (
     reference_generalized_force,
 )
 from gearvib.solver.mesh.static_solution import solve_static
-from gearvib.solver.pair.bearings import bearing_matrix
 
 EXAMPLE = (
     Path(__file__).resolve().parent.parent / "examples" / "mesh--table2.1-modified-helical.json"

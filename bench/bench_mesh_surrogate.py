@@ -12,6 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
+from gearvib.analyses.mesh_surrogate import surrogate_ranges
 from gearvib.schemas.gear_pair import GearPairDesign
 from gearvib.schemas.mesh_surrogate_analysis import SurrogateSettings
 from gearvib.solver.mesh.surrogate_force import surrogate_force_kernel, surrogate_mesh
@@ -30,7 +31,7 @@ def main() -> None:
     design = GearPairDesign.model_validate(json.loads(EXAMPLE.read_text())["design"])
     system = build_pair_system(design)
     start = time.perf_counter()
-    fast = surrogate_mesh(design, SurrogateSettings())
+    fast = surrogate_mesh(design, surrogate_ranges(SurrogateSettings()))
     fit_s = time.perf_counter() - start
     setups = {
         "contact": prepare_response(system),

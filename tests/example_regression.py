@@ -7,11 +7,13 @@ examples/<name>.json`` as it was before the solver and analyses were restructure
 - every non-numeric leaf (string, boolean, ``null``) and every dict's key set must be equal
   exactly, and every list must have the stored length;
 - every numeric leaf ``x`` must satisfy ``|x - stored| <= rel * max(|x|, |stored|, floor)``,
-  where ``floor`` is the largest magnitude in the numeric array the leaf belongs to (the
-  outermost list whose leaves are all numbers, stored side). A value that is numerically zero
-  next to large entries of its array (a round-off residue) is thus compared to
-  ``rel × max |array|`` absolutely; a scalar outside any array is compared purely relatively.
-  NaN equals NaN.
+  where ``floor`` is, for an entry of a numeric array (the outermost list whose leaves are all
+  numbers), the largest magnitude in that array (stored side), so that a round-off residue next
+  to large entries is compared to ``rel × max |array|`` absolutely;
+- a number that is a field of an object is compared relatively, except that one numerically
+  zero beside its sibling fields (stored ``|value| <= rel × max |numeric sibling|``, e.g. a
+  cancelled load level of 3e-15 beside levels of 0.6) may move by up to that bound;
+- NaN equals NaN.
 
 The first differing JSON path (``$.modes[3].frequency_hz``) is reported.
 """
@@ -101,8 +103,12 @@ def _compare_dicts(
         missing = sorted(stored.keys() - actual.keys())
         extra = sorted(actual.keys() - stored.keys())
         return f"{path}: keys differ (missing {missing}, extra {extra})"
+    siblings = [abs(v) for v in stored.values() if _is_number(v) and math.isfinite(v)]
+    largest = max(siblings, default=0.0)
     for key, value in stored.items():
-        difference = _compare(value, actual[key], f"{path}.{key}", rel, None)
+        zero = _is_number(value) and abs(value) <= rel * largest
+        field_floor = largest if zero else None
+        difference = _compare(value, actual[key], f"{path}.{key}", rel, field_floor)
         if difference is not None:
             return difference
     return None

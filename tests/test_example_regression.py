@@ -39,8 +39,17 @@ def test_a_round_off_zero_in_an_array_is_compared_to_the_array_scale() -> None:
     )
 
 
-def test_a_scalar_outside_an_array_is_compared_relatively() -> None:
+def test_a_round_off_zero_among_fields_is_compared_to_the_largest_field() -> None:
+    stored = {"relative_radial_force": 0.61, "relative_torque": 3.0598e-15}
+    residue = {"relative_radial_force": 0.61, "relative_torque": 3.0664e-15}
+    assert first_difference(stored, residue, 1e-12) is None
+    moved = {"relative_radial_force": 0.61, "relative_torque": 1e-12}
+    assert first_difference(stored, moved, 1e-12) is not None
+
+
+def test_a_lone_number_is_compared_relatively() -> None:
     assert first_difference({"x": 1e-300}, {"x": 0.0}, 1e-12) is not None
+    assert first_difference({"x": [1e-300]}, {"x": [0.0]}, 1e-12) is not None
 
 
 def test_strings_lengths_and_keys_must_match_exactly() -> None:

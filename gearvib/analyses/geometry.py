@@ -7,6 +7,7 @@ from pydantic import BaseModel, Field, RootModel
 
 from gearvib.analyses.base import InputRuleError, Progress, whole_analysis
 from gearvib.analyses.planetary_geometry import planetary_geometry_result
+from gearvib.analysis_catalogue import SUMMARIES
 from gearvib.schemas.design_union import design_union
 from gearvib.schemas.gear_pair import GearPairDesign
 from gearvib.schemas.geometry_analysis import (
@@ -97,8 +98,7 @@ def run_geometry(
 ANALYSES = [
     whole_analysis(
         name="geometry",
-        summary="Derived geometry: base radii, pressure angles, path of contact, contact ratios; "
-        "planetary assembly and mesh phases.",
+        summary=SUMMARIES["geometry"],
         design_type=GeometryDesign,
         options_model=GeometryOptions,
         result_model=GeometryResult,

@@ -7,6 +7,7 @@ import numpy as np
 
 from gearvib.analyses.base import Analysis, InputRuleError, JSONDict, Progress, whole_analysis
 from gearvib.analyses.geometry import check_pair
+from gearvib.analysis_catalogue import SUMMARIES
 from gearvib.schemas.gear_pair import GearPairDesign
 from gearvib.schemas.mesh_analysis import (
     ContactLineEnds,
@@ -274,8 +275,7 @@ def assemble_sweep(
 ANALYSES = [
     whole_analysis(
         name="mesh",
-        summary="Static mesh cycle of a gear pair (Ch. 2): transmission error, equivalent "
-        "stiffnesses, twist moments, contact pattern.",
+        summary=SUMMARIES["mesh"],
         design_type=GearPairDesign,
         options_model=MeshOptions,
         result_model=MeshResult,
@@ -284,8 +284,7 @@ ANALYSES = [
     ),
     Analysis(
         name="mesh-sweep",
-        summary="Mesh-period averaged equivalent stiffnesses versus torque, mesh deflection, "
-        "twist, face width or modification amplitude (Ch. 2).",
+        summary=SUMMARIES["mesh-sweep"],
         design_type=GearPairDesign,
         options_model=MeshSweepOptions,
         result_model=MeshSweepResult,

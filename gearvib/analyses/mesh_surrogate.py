@@ -5,29 +5,46 @@ the assembly fits the Legendre × Fourier coefficients and validates the fast me
 contact model at random off-grid states.
 """
 
-from math import degrees
+from math import degrees, radians
 
 import numpy as np
 
 from gearvib.analyses.base import Analysis, InputRuleError, JSONDict, Progress
 from gearvib.analyses.mesh import check_mesh_design
+from gearvib.analysis_catalogue import SUMMARIES
 from gearvib.schemas.gear_pair import GearPairDesign
 from gearvib.schemas.mesh_surrogate_analysis import (
     MeshSurrogateOptions,
     MeshSurrogateResult,
     SurrogateBasisResult,
     SurrogateQuantity,
+    SurrogateSettings,
     SurrogateValidation,
 )
 from gearvib.solver.mesh.force import PairMesh
 from gearvib.solver.mesh.surrogate import (
     FITTED,
+    SurrogateRanges,
     fit_samples,
     merge_samples,
     surrogate_grid,
     surrogate_samples,
 )
 from gearvib.solver.mesh.surrogate_force import SurrogateMesh, validate_surrogate
+
+
+def surrogate_ranges(settings: SurrogateSettings) -> SurrogateRanges:
+    """The solver's fitted ranges (SI) and grid of the options' ``settings`` (µm, degrees)."""
+    return SurrogateRanges(
+        deflection_range_m=(settings.deflection_min_um * 1e-6, settings.deflection_max_um * 1e-6),
+        twist_range_rad=(radians(settings.twist_min_deg), radians(settings.twist_max_deg)),
+        deflection_points=settings.deflection_points,
+        twist_points=settings.twist_points,
+        positions=settings.positions,
+        deflection_degree=settings.deflection_degree,
+        twist_degree=settings.twist_degree,
+        harmonics=settings.harmonics,
+    )
 
 
 def check_surrogate(design: GearPairDesign, options: MeshSurrogateOptions) -> None:
@@ -48,7 +65,7 @@ def plan_surrogate(design: GearPairDesign, options: MeshSurrogateOptions) -> lis
     """One chunk per sampled relative twist."""
     return [
         {"index": i, "twist_rad": float(t)}
-        for i, t in enumerate(surrogate_grid(options).twists_rad)
+        for i, t in enumerate(surrogate_grid(surrogate_ranges(options)).twists_rad)
     ]
 
 
@@ -56,7 +73,7 @@ def run_surrogate_chunk(
     design: GearPairDesign, options: MeshSurrogateOptions, chunk: JSONDict, progress: Progress
 ) -> JSONDict:
     """Exact equivalent quantities at one twist on the deflection × phase grid."""
-    grid = surrogate_grid(options)
+    grid = surrogate_grid(surrogate_ranges(options))
     progress(0.0, f"twist {degrees(chunk['twist_rad']):.4f}°")
     samples = surrogate_samples(
         _mesh(design, options), grid.deflections_m, float(chunk["twist_rad"]), grid.phases
@@ -69,7 +86,7 @@ def assemble_surrogate(
     design: GearPairDesign, options: MeshSurrogateOptions, results: list[JSONDict]
 ) -> MeshSurrogateResult:
     """Fit, then validate the fast mesh at random off-grid states."""
-    grid = surrogate_grid(options)
+    grid = surrogate_grid(surrogate_ranges(options))
     parts = [
         {k: np.asarray(v) for k, v in r.items() if k != "index"}
         for r in sorted(results, key=lambda r: r["index"])
@@ -116,8 +133,7 @@ def assemble_surrogate(
 ANALYSES = [
     Analysis(
         name="mesh-surrogate",
-        summary="Fitted k_m, k_t, b̄, c̄ (Legendre in mesh deflection and twist, Fourier in mesh "
-        "phase) with fit and validation errors (Sec. 7.2.1).",
+        summary=SUMMARIES["mesh-surrogate"],
         design_type=GearPairDesign,
         options_model=MeshSurrogateOptions,
         result_model=MeshSurrogateResult,

@@ -15,6 +15,7 @@ import numpy as np
 
 from gearvib.analyses.base import Analysis, InputRuleError, JSONDict, Progress
 from gearvib.analyses.geometry import check_pair
+from gearvib.analysis_catalogue import SUMMARIES
 from gearvib.schemas.contact_oscillator import (
     ForceTableInput,
     HertzContactInput,
@@ -611,8 +612,7 @@ def _deviations(numerical: list[NumericalPoint]) -> list[RegionDeviation]:
 ANALYSES = [
     Analysis(
         name="multiple-scales",
-        summary="Closed-form nonlinear frequency response of a contact oscillator by multiple "
-        "scales (Chapter 4): all branches, stability, regions, onset of total contact loss.",
+        summary=SUMMARIES["multiple-scales"],
         design_type=MultipleScalesDesign,
         options_model=MultipleScalesOptions,
         result_model=MultipleScalesResult,

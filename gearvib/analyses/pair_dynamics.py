@@ -16,6 +16,8 @@ import numpy as np
 
 from gearvib.analyses.base import Analysis, InputRuleError, JSONDict, Progress, whole_analysis
 from gearvib.analyses.geometry import check_pair
+from gearvib.analyses.mesh_surrogate import surrogate_ranges
+from gearvib.analysis_catalogue import SUMMARIES
 from gearvib.schemas.gear_pair import GearPairDesign
 from gearvib.schemas.mesh_surrogate_analysis import SurrogateSettings
 from gearvib.schemas.pair_dynamics_analysis import (
@@ -316,7 +318,8 @@ def assemble_response(
 @lru_cache(maxsize=4)
 def _surrogate(design_json: str, settings_json: str, segments: int) -> SurrogateMesh:
     design = GearPairDesign.model_validate_json(design_json)
-    return surrogate_mesh(design, SurrogateSettings.model_validate_json(settings_json), segments)
+    settings = SurrogateSettings.model_validate_json(settings_json)
+    return surrogate_mesh(design, surrogate_ranges(settings), segments)
 
 
 def response_surrogate(
@@ -335,8 +338,7 @@ def response_surrogate(
 ANALYSES = [
     whole_analysis(
         "pair-modes",
-        "Natural modes of a gear pair with modal strain energy, "
-        "mesh-deflection and twist modes (Ch. 3)",
+        SUMMARIES["pair-modes"],
         GearPairDesign,
         PairModesOptions,
         PairModesResult,
@@ -345,7 +347,7 @@ ANALYSES = [
     ),
     Analysis(
         name="pair-response",
-        summary="Linear and nonlinear (speed-up/down) frequency response of a gear pair (Ch. 3)",
+        summary=SUMMARIES["pair-response"],
         design_type=GearPairDesign,
         options_model=PairResponseOptions,
         result_model=PairResponseResult,

@@ -7,6 +7,7 @@ import numpy as np
 
 from gearvib.analyses.base import Analysis, InputRuleError, JSONDict, Progress, whole_analysis
 from gearvib.analyses.planetary_geometry import assembly_result, planet_phase_results
+from gearvib.analysis_catalogue import SUMMARIES
 from gearvib.schemas.phasing_analysis import (
     HarmonicResult,
     Member,
@@ -36,9 +37,9 @@ from gearvib.solver.planetary.assembly import (
     diametrically_opposed_angles,
     equal_angles,
 )
+from gearvib.solver.planetary.geometry import carrier_radius_m
 from gearvib.solver.planetary.mesh_waveform import (
     MeshGeometry,
-    carrier_radius_m,
     mesh_load_waveform,
     ring_planet_geometry,
     sun_planet_geometry,
@@ -312,8 +313,7 @@ def assemble_search(
 ANALYSES = [
     whole_analysis(
         "phasing",
-        "Planet mesh phasing (Chapter 6): which net loads on sun, ring and carrier vanish at each "
-        "mesh harmonic, assembly, and a numerical check by summing phased mesh loads.",
+        SUMMARIES["phasing"],
         PlanetaryDesign,
         PhasingOptions,
         PhasingResult,
@@ -322,8 +322,7 @@ ANALYSES = [
     ),
     Analysis(
         name="phasing-search",
-        summary="Search tooth counts, planet numbers and spacings whose mesh phasing cancels "
-        "the targeted net loads, within a gear-ratio tolerance, ranked.",
+        summary=SUMMARIES["phasing-search"],
         design_type=PhasingSearchSpace,
         options_model=PhasingSearchOptions,
         result_model=PhasingSearchResult,

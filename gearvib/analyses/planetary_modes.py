@@ -12,6 +12,7 @@ from pydantic import ValidationError
 
 from gearvib.analyses.base import Analysis, InputRuleError, JSONDict, Progress
 from gearvib.analyses.planetary_geometry import planetary_geometry_result
+from gearvib.analysis_catalogue import SUMMARIES
 from gearvib.schemas.planetary import PlanetaryDesign
 from gearvib.schemas.planetary_analysis import (
     BodyGeometry,
@@ -403,12 +404,7 @@ def assemble(
 ANALYSES = [
     Analysis(
         name="planetary-modes",
-        summary=(
-            "Planetary modal analysis (Chapter 5): natural frequencies, mode types "
-            "(rotational-axial, translational-tilting, planet), multiplicities, modal "
-            "energies and animated shapes; parameter sweeps with mode tracking; "
-            "optional carrier speed (gyroscopic)."
-        ),
+        summary=(SUMMARIES["planetary-modes"]),
         design_type=PlanetaryDesign,
         options_model=PlanetaryModesOptions,
         result_model=PlanetaryModesResult,

@@ -9,6 +9,7 @@ import numpy as np
 
 from gearvib.analyses.base import Analysis, InputRuleError, JSONDict, Progress
 from gearvib.analyses.planetary_modes import check as check_planetary_modes
+from gearvib.analysis_catalogue import SUMMARIES
 from gearvib.schemas.phasing_analysis import MemberVanishing
 from gearvib.schemas.planetary import PlanetaryDesign
 from gearvib.schemas.planetary_analysis import PlanetaryModesOptions
@@ -349,12 +350,7 @@ def assemble(
 ANALYSES = [
     Analysis(
         name="planetary-response",
-        summary=(
-            "Steady-state dynamic response of the Chapter 5 planetary model to phased transmission-"
-            "error excitation, harmonic by harmonic over a mesh-frequency sweep: central-member "
-            "motions, dynamic bearing and mesh loads, modal participation by mode type, and the "
-            "Chapter 6 suppression rules checked under dynamic conditions (Sections 7.2.3-7.2.4)."
-        ),
+        summary=(SUMMARIES["planetary-response"]),
         design_type=PlanetaryDesign,
         options_model=PlanetaryResponseOptions,
         result_model=PlanetaryResponseResult,

@@ -10,6 +10,7 @@ from typing import Any
 from gearvib.analyses.base import Analysis, InputRuleError, JSONDict, Progress
 from gearvib.analyses.registry import analysis_inputs
 from gearvib.analyses.result_source import current_result_source
+from gearvib.analysis_catalogue import SUMMARIES
 from gearvib.review.checks import check_applies, evaluate_check
 from gearvib.review.report import build_report, verdict
 from gearvib.schemas.review_analysis import (
@@ -101,9 +102,7 @@ def assemble_review(design: Any, options: ReviewOptions, results: list[JSONDict]
 ANALYSES = [
     Analysis(
         name="review",
-        summary="Design review: declarative checks (resonance, transmission error, contact "
-        "pattern, twist, dynamics, phasing, assembly) with a pass/fail verdict, JUnit report and "
-        "comparison with a baseline.",
+        summary=SUMMARIES["review"],
         design_type=ReviewDesign,
         options_model=ReviewOptions,
         result_model=ReviewResult,

@@ -14,6 +14,7 @@ import numpy as np
 
 from gearvib.analyses.base import Analysis, JSONDict, Progress
 from gearvib.analyses.geometry import check_pair
+from gearvib.analysis_catalogue import SUMMARIES
 from gearvib.schemas.gear_pair import GearPairDesign
 from gearvib.schemas.twist_response_analysis import (
     BackbonePoint,
@@ -24,14 +25,17 @@ from gearvib.schemas.twist_response_analysis import (
     TwistStiffnessFitResult,
     TwistStiffnessSample,
 )
+from gearvib.solver.mesh.bearings import bearing_matrix
 from gearvib.solver.mesh.force import PairMesh
-from gearvib.solver.pair.bearings import bearing_matrix
 from gearvib.solver.pair.model import build_pair_system
 from gearvib.solver.pair.twist_model import twist_model_of
+from gearvib.solver.pair.twist_sweep import (
+    backbone_Hz,
+    mean_static_twist_rad,
+    twist_frequency_sweep,
+)
 from gearvib.solver.pair.twist_vibration import (
     fit_twist_stiffness,
-    linear_twist_response,
-    primary_resonance,
     static_twist_harmonics,
     twist_mode,
     twist_moment_harmonics,
@@ -89,7 +93,7 @@ def run_chunk(
     matrix = system.cycle.mean_stiffness(options.stiffness)
     return {
         "kind": "reference",
-        "static_twist_rad": float(np.mean(q_static[:, 1] - q_static[:, 7])),
+        "static_twist_rad": mean_static_twist_rad(q_static),
         "inertias": [float(system.mass[1, 1]), float(system.mass[7, 7])],
         "bearings": [float(bearings[1, 1]), float(bearings[7, 7])],
         "eq_3_20_Hz": twist_model_of(system.mass, matrix, bearings).twist_frequency_Hz,
@@ -127,27 +131,27 @@ def assemble(
         harmonics = _complex(reference["static_twist"]) @ oscillator.linear_stiffness().T
     first = harmonics[0]
 
-    curve: list[TwistCurvePoint] = []
-    frequencies = np.linspace(
-        options.mesh_frequency_start_Hz, options.mesh_frequency_stop_Hz, options.points
+    sweep = twist_frequency_sweep(
+        oscillator,
+        mode,
+        first,
+        np.linspace(
+            options.mesh_frequency_start_Hz, options.mesh_frequency_stop_Hz, options.points
+        ),
     )
-    multivalued: list[float] = []
-    for f in frequencies:
-        linear = degrees(linear_twist_response(oscillator, first, float(f)))
-        branch_points = primary_resonance(mode, first, float(f))
-        if len(branch_points) > 1:
-            multivalued.append(float(f))
-        curve += [
-            TwistCurvePoint(
-                mesh_frequency_Hz=float(f),
-                twist_amplitude_deg=degrees(p.twist_amplitude_rad),
-                modal_amplitude_deg=degrees(p.modal_amplitude_rad),
-                linear_twist_amplitude_deg=linear,
-                stable=p.stable,
-                branch=b,
-            )
-            for b, p in enumerate(branch_points)
-        ]
+    multivalued = [s.mesh_frequency_Hz for s in sweep if len(s.branches) > 1]
+    curve = [
+        TwistCurvePoint(
+            mesh_frequency_Hz=s.mesh_frequency_Hz,
+            twist_amplitude_deg=degrees(p.twist_amplitude_rad),
+            modal_amplitude_deg=degrees(p.modal_amplitude_rad),
+            linear_twist_amplitude_deg=degrees(s.linear_twist_amplitude_rad),
+            stable=p.stable,
+            branch=b,
+        )
+        for s in sweep
+        for b, p in enumerate(s.branches)
+    ]
     peak = max(curve, key=lambda p: p.twist_amplitude_deg)
     amplitudes = np.radians(
         np.linspace(
@@ -157,11 +161,8 @@ def assemble(
         )
     )
     backbone = [
-        BackbonePoint(
-            twist_amplitude_deg=degrees(a),
-            frequency_Hz=None if np.isnan(w) else float(w / (2 * np.pi)),
-        )
-        for a, w in zip(amplitudes, mode.backbone_rad_s(amplitudes))
+        BackbonePoint(twist_amplitude_deg=degrees(a), frequency_Hz=f)
+        for a, f in zip(amplitudes, backbone_Hz(mode, amplitudes), strict=True)
     ]
     warnings = [
         (
@@ -237,8 +238,7 @@ def assemble(
 ANALYSES = [
     Analysis(
         name="twist-response",
-        summary="Exploratory closed-form twist-mode resonance from polynomial k(γ) (Sec. 7.2.2); "
-        "check against pair-response",
+        summary=SUMMARIES["twist-response"],
         design_type=GearPairDesign,
         options_model=TwistResponseOptions,
         result_model=TwistResponseResult,

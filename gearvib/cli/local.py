@@ -5,6 +5,7 @@ import json
 import sys
 from typing import Any
 
+from gearvib.analysis_catalogue import SUMMARIES
 from gearvib.cli.console import (
     EXIT_FAILED,
     fail,
@@ -34,12 +35,10 @@ def cmd_run(args: argparse.Namespace) -> None:
 
 
 def cmd_analyses(args: argparse.Namespace) -> None:
-    """List the registered analyses."""
-    from gearvib.analyses import REGISTRY
-
-    width = max(len(name) for name in REGISTRY)
-    for name, analysis in REGISTRY.items():
-        print(f"{name:<{width}}  {analysis.summary}")
+    """List the registered analyses (from the catalogue: no solver import)."""
+    width = max(len(name) for name in SUMMARIES)
+    for name, summary in SUMMARIES.items():
+        print(f"{name:<{width}}  {summary}")
 
 
 def register(commands: Any) -> None:

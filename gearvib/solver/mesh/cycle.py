@@ -27,10 +27,10 @@ from typing import Literal
 import numpy as np
 
 from gearvib.schemas.gear_pair import GearPairDesign
+from gearvib.solver.mesh.bearings import bearing_matrix
 from gearvib.solver.mesh.contact_lines import contact_lines
 from gearvib.solver.mesh.force import MeshState, Network, PairMesh
 from gearvib.solver.mesh.static_solution import DEFAULT_FREE_DOFS, StaticSolution, solve_static
-from gearvib.solver.pair.bearings import bearing_matrix
 
 Support = Literal["bearings", "rotation"]
 TwistMode = Literal["specified", "mounting"]

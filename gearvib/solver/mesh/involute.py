@@ -119,6 +119,12 @@ def _base_radii(design: GearPairDesign) -> tuple[float, float, float, float]:
     return r_bp, r_bg, acos((r_bp + r_bg) / a), alpha
 
 
+def tip_reach_m(tip_radius_m: float, base_radius_m: float) -> float:
+    """Distance from a gear's base tangency point to where its tip circle crosses the line of
+    action, √(r_a² − r_b²) (zero for a tip inside the base circle), m."""
+    return sqrt(max(tip_radius_m**2 - base_radius_m**2, 0.0))
+
+
 def pair_geometry(design: GearPairDesign) -> PairGeometry:
     """Derive the transverse geometry of ``design``.
 
@@ -152,8 +158,8 @@ def pair_geometry(design: GearPairDesign) -> PairGeometry:
         reference_helix_angle_rad=atan(tan(psi_b) / cos(alpha)),
         face_width_m=min(design.pinion.face_width_mm, design.gear.face_width_mm) * MM,
         line_of_action_length_m=big_b,
-        contact_start_m=big_b - sqrt(max(r_ag**2 - r_bg**2, 0.0)),
-        contact_end_m=sqrt(max(r_ap**2 - r_bp**2, 0.0)),
+        contact_start_m=big_b - tip_reach_m(r_ag, r_bg),
+        contact_end_m=tip_reach_m(r_ap, r_bp),
         base_pitch_m=2 * pi * r_bp / design.pinion.teeth,
     )
 

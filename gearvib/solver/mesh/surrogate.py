@@ -21,13 +21,12 @@ relative to each quantity's RMS over the samples.
 """
 
 from dataclasses import dataclass
-from math import cos, pi, radians
+from math import cos, pi
 
 import numpy as np
 from numpy.polynomial import legendre
 from scipy.optimize import brentq
 
-from gearvib.schemas.mesh_surrogate_analysis import SurrogateSettings
 from gearvib.solver.mesh.equivalent_stiffness import THETA_P, moment_arms
 from gearvib.solver.mesh.force import PairMesh
 from gearvib.solver.mesh.spring_network import segment_forces
@@ -210,6 +209,26 @@ def lobatto_nodes(lo: float, hi: float, count: int) -> np.ndarray:
 
 
 @dataclass(frozen=True)
+class SurrogateRanges:
+    """What is fitted: ranges (SI), sample counts and basis degrees of the surrogate.
+
+    Deflections and twists are sampled on ``deflection_points`` and ``twist_points`` Lobatto
+    nodes of their ranges (one twist, the range start, when the range is empty), times
+    ``positions`` equally spaced mesh phases; the basis has Legendre degrees
+    ``deflection_degree`` and ``twist_degree`` and ``harmonics`` Fourier harmonics.
+    """
+
+    deflection_range_m: tuple[float, float]
+    twist_range_rad: tuple[float, float]
+    deflection_points: int
+    twist_points: int
+    positions: int
+    deflection_degree: int
+    twist_degree: int
+    harmonics: int
+
+
+@dataclass(frozen=True)
 class SurrogateGrid:
     """Sampling grid (SI) and the basis fitted on it."""
 
@@ -219,18 +238,17 @@ class SurrogateGrid:
     basis: SurrogateBasis
 
 
-def surrogate_grid(settings: SurrogateSettings) -> SurrogateGrid:
-    """The grid and basis of ``settings`` (deflections and twists on Lobatto nodes)."""
-    deflection = (settings.deflection_min_um * 1e-6, settings.deflection_max_um * 1e-6)
-    twist = (radians(settings.twist_min_deg), radians(settings.twist_max_deg))
+def surrogate_grid(ranges: SurrogateRanges) -> SurrogateGrid:
+    """The grid and basis of ``ranges`` (deflections and twists on Lobatto nodes)."""
+    deflection, twist = ranges.deflection_range_m, ranges.twist_range_rad
     return SurrogateGrid(
-        deflections_m=lobatto_nodes(*deflection, settings.deflection_points),
-        twists_rad=lobatto_nodes(*twist, settings.twist_points)
+        deflections_m=lobatto_nodes(*deflection, ranges.deflection_points),
+        twists_rad=lobatto_nodes(*twist, ranges.twist_points)
         if twist[1] > twist[0]
         else np.array([twist[0]]),
-        phases=np.arange(settings.positions) / settings.positions,
+        phases=np.arange(ranges.positions) / ranges.positions,
         basis=SurrogateBasis(
-            settings.deflection_degree, settings.twist_degree, settings.harmonics, deflection, twist
+            ranges.deflection_degree, ranges.twist_degree, ranges.harmonics, deflection, twist
         ),
     )
 
@@ -240,9 +258,9 @@ def merge_samples(parts: list[dict[str, np.ndarray]]) -> dict[str, np.ndarray]:
     return {name: np.concatenate([np.asarray(p[name], float) for p in parts]) for name in parts[0]}
 
 
-def fit_surrogate(mesh: PairMesh, settings: SurrogateSettings) -> SurrogateFit:
-    """Sample the grid of ``settings`` on ``mesh`` and fit."""
-    grid = surrogate_grid(settings)
+def fit_surrogate(mesh: PairMesh, ranges: SurrogateRanges) -> SurrogateFit:
+    """Sample the grid of ``ranges`` on ``mesh`` and fit."""
+    grid = surrogate_grid(ranges)
     parts = [
         surrogate_samples(mesh, grid.deflections_m, float(t), grid.phases) for t in grid.twists_rad
     ]

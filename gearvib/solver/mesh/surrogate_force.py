@@ -25,13 +25,13 @@ from numba import njit
 from scipy.optimize import brentq
 
 from gearvib.schemas.gear_pair import GearPairDesign
-from gearvib.schemas.mesh_surrogate_analysis import SurrogateSettings
 from gearvib.solver.mesh.equivalent_stiffness import THETA_G, THETA_P, MeshFrame, deflection_rows
 from gearvib.solver.mesh.force import PairMesh
 from gearvib.solver.mesh.surrogate import (
     BETA_P,
     FITTED,
     SurrogateFit,
+    SurrogateRanges,
     approach_for_deflection,
     fit_surrogate,
     state_at,
@@ -310,8 +310,8 @@ def validate_surrogate(
 
 
 def surrogate_mesh(
-    design: GearPairDesign, settings: SurrogateSettings, segments_per_line: int = 40
+    design: GearPairDesign, ranges: SurrogateRanges, segments_per_line: int = 40
 ) -> SurrogateMesh:
-    """Fit ``settings`` on the Eq. (2.30) contact model of ``design`` and wrap it as a fast mesh."""
+    """Fit ``ranges`` on the Eq. (2.30) contact model of ``design`` and wrap it as a fast mesh."""
     mesh = PairMesh.from_design(design, segments_per_line=segments_per_line)
-    return SurrogateMesh.from_mesh(fit_surrogate(mesh, settings), mesh)
+    return SurrogateMesh.from_mesh(fit_surrogate(mesh, ranges), mesh)

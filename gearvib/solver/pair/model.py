@@ -9,9 +9,9 @@ the cycle means of the secant (Eq. 2.9) and tangent (∂g/∂q) mesh matrices gi
 import numpy as np
 
 from gearvib.schemas.gear_pair import GearPairDesign
+from gearvib.solver.mesh.bearings import bearing_matrix
 from gearvib.solver.mesh.force import PairMesh, generalized_force_kernel
 from gearvib.solver.mesh.static_solution import solve_static
-from gearvib.solver.pair.bearings import bearing_matrix
 from gearvib.solver.pair.system import MeshCycle, PairSystem, assemble_pair_system
 
 DEFAULT_POSITIONS = 24

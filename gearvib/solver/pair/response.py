@@ -103,8 +103,7 @@ def prepare_response(
 
 @dataclass(frozen=True)
 class PointData:
-    """One response point, field names as
-    :class:`~gearvib.schemas.pair_dynamics_analysis.ResponsePoint`."""
+    """One response point, field names as the pair-response result's ``ResponsePoint``."""
 
     mesh_frequency_Hz: float
     pinion_speed_rpm: float

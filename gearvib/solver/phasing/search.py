@@ -18,11 +18,8 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from gearvib.solver.planetary.assembly import (
-    equal_spacing_assemblable,
-    neighbours_clear,
-    opposed_min_gap_rad,
-)
+from gearvib.solver.planetary.assembly import equal_spacing_assemblable, opposed_min_gap_rad
+from gearvib.solver.planetary.geometry import neighbours_clear
 
 SearchSpacing = Literal["equal", "diametrically-opposed"]
 RatioKind = Literal["sun-to-carrier", "ring-to-carrier", "sun-to-ring"]

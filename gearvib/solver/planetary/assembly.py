@@ -148,14 +148,3 @@ def opposed_min_gap_rad(
     steps = np.sort(np.concatenate([half, half + tooth_sum / 2], axis=1), axis=1)
     gaps = np.diff(np.concatenate([steps, steps[:, :1] + tooth_sum], axis=1), axis=1)
     return np.asarray(gaps.min(axis=1) * TWO_PI / tooth_sum[:, 0])
-
-
-def neighbours_clear(
-    sun_teeth: NDArray[np.int64], planet_teeth: NDArray[np.int64], gap_rad: NDArray[np.float64]
-) -> NDArray[np.bool_]:
-    """Neighbouring planets' tip circles do not touch, standard proportions (addendum 1 module).
-
-    Centre distance (Z_s + Z_p)m/2 and tip diameter (Z_p + 2)m give
-    (Z_s + Z_p) sin(gap/2) > Z_p + 2.
-    """
-    return np.asarray((sun_teeth + planet_teeth) * np.sin(gap_rad / 2) > planet_teeth + 2)

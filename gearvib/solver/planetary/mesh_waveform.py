@@ -27,6 +27,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from gearvib.schemas.planetary import PlanetaryDesign
+from gearvib.solver.planetary.geometry import planetary_geometry
 
 MM = 1e-3
 E3 = np.array([0.0, 0.0, 1.0])
@@ -78,23 +79,6 @@ class MeshLoadWaveform:
         return np.hstack([self.force_N, self.moment_Nm])
 
 
-def _tip_radii(design: PlanetaryDesign) -> tuple[float, float, float]:
-    """Sun, planet and ring tip radii (m): addendum one module unless the planet tip is given."""
-    phi_s = radians(design.sun_planet_mesh.operating_pressure_angle_deg)
-    phi_r = radians(design.ring_planet_mesh.operating_pressure_angle_deg)
-    pitch_sun = design.sun.base_radius_mm * MM / cos(phi_s)
-    pitch_planet = design.planet.base_radius_mm * MM / cos(phi_s)
-    pitch_ring = design.ring.base_radius_mm * MM / cos(phi_r)
-    module_sun = 2 * pitch_sun / design.sun_teeth
-    module_ring = 2 * pitch_ring / design.ring_teeth
-    tip_planet = (
-        design.planet_tip_diameter_mm * MM / 2
-        if design.planet_tip_diameter_mm is not None
-        else pitch_planet + module_sun
-    )
-    return pitch_sun + module_sun, tip_planet, pitch_ring - module_ring
-
-
 def _mean_normal_force(design: PlanetaryDesign, sun_torque_Nm: float) -> float:
     psi = radians(design.sun_planet_mesh.base_helix_angle_deg)
     return sun_torque_Nm / (design.planet_count * design.sun.base_radius_mm * MM * cos(psi))
@@ -102,15 +86,14 @@ def _mean_normal_force(design: PlanetaryDesign, sun_torque_Nm: float) -> float:
 
 def sun_planet_geometry(design: PlanetaryDesign, sun_torque_Nm: float) -> MeshGeometry:
     """Sun-planet mesh: line of action tangent to both base circles (external pair)."""
-    phi = radians(design.sun_planet_mesh.operating_pressure_angle_deg)
+    geometry = planetary_geometry(design)
+    phi = geometry.sun_planet_pressure_rad
     psi = radians(design.sun_planet_mesh.base_helix_angle_deg)
-    r_s, r_p = design.sun.base_radius_mm * MM, design.planet.base_radius_mm * MM
-    tip_s, tip_p, _ = _tip_radii(design)
+    r_s = geometry.sun_base_radius_m
     direction = np.array([-sin(phi), cos(phi), 0.0])
-    start = max(r_s * tan(phi) - sqrt(max(tip_s**2 - r_s**2, 0.0)), -r_p * tan(phi))
-    end = min(-r_p * tan(phi) + sqrt(max(tip_p**2 - r_p**2, 0.0)), r_s * tan(phi))
+    start, end = geometry.sun_planet_path_of_contact_m()
     return MeshGeometry(
-        pitch_point_m=np.array([r_s / cos(phi), 0.0, 0.0]),
+        pitch_point_m=np.array([geometry.sun_pitch_radius_m, 0.0, 0.0]),
         direction=direction,
         normal=cos(psi) * direction - sin(psi) * E3,
         contact_start_m=start,
@@ -124,16 +107,15 @@ def sun_planet_geometry(design: PlanetaryDesign, sun_torque_Nm: float) -> MeshGe
 
 def ring_planet_geometry(design: PlanetaryDesign, sun_torque_Nm: float) -> MeshGeometry:
     """Ring-planet mesh: internal pair, both base tangency points on one side of the pitch point."""
-    phi = radians(design.ring_planet_mesh.operating_pressure_angle_deg)
+    geometry = planetary_geometry(design)
+    phi = geometry.ring_planet_pressure_rad
     psi = radians(design.ring_planet_mesh.base_helix_angle_deg)
     psi_sun = radians(design.sun_planet_mesh.base_helix_angle_deg)
-    r_r, r_p = design.ring.base_radius_mm * MM, design.planet.base_radius_mm * MM
-    _, tip_p, tip_r = _tip_radii(design)
+    r_r = geometry.ring_base_radius_m
     direction = np.array([sin(phi), cos(phi), 0.0])
-    start = max(-r_r * tan(phi) + sqrt(max(tip_r**2 - r_r**2, 0.0)), -r_p * tan(phi))
-    end = -r_p * tan(phi) + sqrt(max(tip_p**2 - r_p**2, 0.0))
+    start, end = geometry.ring_planet_path_of_contact_m()
     return MeshGeometry(
-        pitch_point_m=np.array([r_r / cos(phi), 0.0, 0.0]),
+        pitch_point_m=np.array([geometry.ring_pitch_radius_m, 0.0, 0.0]),
         direction=direction,
         normal=cos(psi) * direction + sin(psi) * E3,
         contact_start_m=start,
@@ -143,12 +125,6 @@ def ring_planet_geometry(design: PlanetaryDesign, sun_torque_Nm: float) -> MeshG
         line_slope=-tan(psi),
         mean_normal_force_N=_mean_normal_force(design, sun_torque_Nm) * cos(psi_sun) / cos(psi),
     )
-
-
-def carrier_radius_m(design: PlanetaryDesign) -> float:
-    """Planet-centre radius from the sun-planet base radii and operating pressure angle."""
-    phi = radians(design.sun_planet_mesh.operating_pressure_angle_deg)
-    return (design.sun.base_radius_mm + design.planet.base_radius_mm) * MM / cos(phi)
 
 
 def contact_lines(

@@ -12,12 +12,13 @@ side gives a = (r_r − r_p) / cos Φ_rp; the two must agree (checked by the ana
 """
 
 from dataclasses import dataclass, field
-from math import cos, pi, radians, tan
+from math import pi, radians, tan
 
 import numpy as np
 
 from gearvib.schemas.planetary import PlanetaryBody, PlanetaryDesign, PlanetaryMesh
 from gearvib.solver.planetary.assembly import design_planet_angles
+from gearvib.solver.planetary.geometry import external_centre_distance_m
 
 BODY_NAMES_CENTRAL = ("sun", "ring", "carrier")
 DOF_NAMES = ("phi", "theta", "beta", "x", "y", "z")
@@ -94,7 +95,9 @@ class PlanetaryModel:
     @property
     def carrier_radius_m(self) -> float:
         """Centre distance a = (r_s + r_p) / cos Φ_sp, m."""
-        return self.planet_offset_m / cos(self.sun_pressure_rad)
+        return external_centre_distance_m(
+            self.sun_base_radius_m, self.planet_base_radius_m, self.sun_pressure_rad
+        )
 
     @property
     def planet_center_angle_offset_rad(self) -> float:

@@ -7,9 +7,9 @@ import pytest
 from support import load_example
 
 from gearvib.schemas.gear_pair import GearPairDesign
+from gearvib.solver.mesh.bearings import bearing_matrix
 from gearvib.solver.mesh.force import PairMesh
 from gearvib.solver.mesh.static_solution import solve_static
-from gearvib.solver.pair.bearings import bearing_matrix
 
 
 def _setup(name: str) -> tuple[GearPairDesign, PairMesh, np.ndarray]:

@@ -5,8 +5,10 @@ import numpy as np
 import pytest
 from support import load_example
 
+from gearvib.analyses.mesh_surrogate import surrogate_ranges
 from gearvib.schemas.gear_pair import GearPairDesign
 from gearvib.schemas.mesh_surrogate_analysis import SurrogateSettings
+from gearvib.solver.mesh.bearings import bearing_matrix
 from gearvib.solver.mesh.cycle import solve_position
 from gearvib.solver.mesh.force import PairMesh
 from gearvib.solver.mesh.surrogate import approach_for_deflection, fit_surrogate, state_at
@@ -15,7 +17,6 @@ from gearvib.solver.mesh.surrogate_force import (
     surrogate_force_kernel,
     validate_surrogate,
 )
-from gearvib.solver.pair.bearings import bearing_matrix
 
 
 @pytest.fixture(scope="module")
@@ -27,7 +28,8 @@ def mesh() -> PairMesh:
 
 @pytest.fixture(scope="module")
 def fast(mesh: PairMesh) -> SurrogateMesh:
-    return SurrogateMesh.from_mesh(fit_surrogate(mesh, SurrogateSettings()), mesh)
+    ranges = surrogate_ranges(SurrogateSettings())
+    return SurrogateMesh.from_mesh(fit_surrogate(mesh, ranges), mesh)
 
 
 def test_sampled_state_is_the_rotation_only_static_solution(mesh: PairMesh) -> None:

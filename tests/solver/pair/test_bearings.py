@@ -5,7 +5,7 @@ import pytest
 from support import load_example
 
 from gearvib.schemas.gear_pair import GearPairDesign
-from gearvib.solver.pair.bearings import bearing_matrix
+from gearvib.solver.mesh.bearings import bearing_matrix
 
 
 def test_eq_2_14_entries_for_table_2_1() -> None:

@@ -3,7 +3,7 @@
 import numpy as np
 from pair_standin import bearing_matrix_from_rows, standin_system, table_2_1_design
 
-from gearvib.solver.pair.bearings import bearing_matrix
+from gearvib.solver.mesh.bearings import bearing_matrix
 from gearvib.solver.pair.modes import (
     driveline_rotation,
     pair_modes,

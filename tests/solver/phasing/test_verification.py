@@ -19,8 +19,8 @@ from gearvib.solver.phasing.verification import (
     verify_phasing,
 )
 from gearvib.solver.planetary.assembly import diametrically_opposed_angles, equal_angles
+from gearvib.solver.planetary.geometry import carrier_radius_m
 from gearvib.solver.planetary.mesh_waveform import (
-    carrier_radius_m,
     contact_lines,
     mesh_load_waveform,
     ring_planet_geometry,

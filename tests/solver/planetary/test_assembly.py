@@ -8,10 +8,10 @@ from gearvib.solver.planetary.assembly import (
     diametrically_opposed_angles,
     equal_angles,
     equal_spacing_assemblable,
-    neighbours_clear,
     opposed_min_gap_rad,
     spacing_pattern,
 )
+from gearvib.solver.planetary.geometry import neighbours_clear
 
 
 def test_table_5_1_equal_spacing_assembly() -> None:
