@@ -10,7 +10,7 @@ allowance (``upper_center_distance_allowance``, or the DIN 3964 ``center_distanc
 field``). Face offsets are the gears' axial positions from the midpoint between their mid faces.
 """
 
-from typing import Any
+from typing import Any, Literal
 
 from gearvib.rexs.errors import RexsError
 from gearvib.rexs.model import Component, RexsModel
@@ -108,7 +108,9 @@ def _offsets(pinion: Component, gear: Component) -> tuple[float, float]:
     return here - middle, there - middle
 
 
-def _hand(stage: Component, pinion: Component, gear: Component, internal: bool) -> str:
+def _hand(
+    stage: Component, pinion: Component, gear: Component, internal: bool
+) -> Literal["left", "right"]:
     beta_p = float(pinion.value("helix_angle_reference_diameter") or 0.0)
     beta_g = float(gear.value("helix_angle_reference_diameter") or 0.0)
     if beta_p != 0 and beta_g != 0 and (beta_p * beta_g > 0) != internal:
@@ -125,7 +127,7 @@ def allowance_mm(stage: Component, center_distance_mm: float | None) -> float | 
     """How far the centre distance may exceed the backlash-free one, mm, or None."""
     upper = stage.value("upper_center_distance_allowance")
     if upper is not None:
-        return abs(float(upper))
+        return abs(float(upper)) * 1e-3  # µm in REXS
     field = stage.value("center_distance_tolerance_field_din_3964_1980")
     if field is None or center_distance_mm is None:
         return None
@@ -161,7 +163,7 @@ def iso_pair(
         normal_module_mm=module,
         normal_pressure_angle_deg=alpha,
         helix_angle_deg=beta,
-        hand=_hand(stage, pinion, gear, internal),  # type: ignore[arg-type]
+        hand=_hand(stage, pinion, gear, internal),
         pinion=iso_gear(model, pinion, offset_pinion, warnings),
         gear=iso_gear(model, gear, offset_gear, warnings),
         center_distance_mm=None if center is None else abs(float(center)),

@@ -1,12 +1,13 @@
 """Bearings of a gear body from the REXS bearings on its shaft, or the stated defaults.
 
-A bearing belongs to a body when a ``side`` relation has the body's shaft as its ``inner_part``.
-Its position along the axis from the gear's mid face is the difference of their axial
-coordinates (``support_vector`` projected on the gear's ``u_axis_vector``), or of their
-``u_coordinate_on_shaft`` values on the same shaft; without either it is ±b/2. Stiffnesses come
-from ``radial_stiffness``, ``axial_stiffness`` (zero for a bearing taking no axial force) and
-``bending_stiffness``; absent or beyond gearvib's limit they are the defaults of
-:mod:`gearvib.rexs.estimates`, reported as estimated.
+A bearing belongs to a body when a ``side`` relation has the body's shaft as its ``inner_part``
+(a shaft bearing) or ``outer_part`` (a planet bearing on its pin). Its position along the axis
+from the gear's mid face is the difference of their axial coordinates (``support_vector``
+projected on the gear's ``u_axis_vector``), or of their ``u_coordinate_on_shaft`` values on the
+same shaft; without either it is ±b/2. Stiffnesses come from ``radial_stiffness``,
+``axial_stiffness`` (zero for a bearing taking no radial or no axial force),
+``bending_stiffness`` and gearvib's ``custom_gearvib_rotational_stiffness``; absent or beyond
+gearvib's limit they are the defaults of :mod:`gearvib.rexs.estimates`, reported as estimated.
 """
 
 from typing import Any
@@ -16,8 +17,9 @@ import numpy as np
 from gearvib.rexs.estimates import DEFAULT_BEARING_STIFFNESS_N_PER_M, usable_stiffness
 from gearvib.rexs.model import Component, RexsModel
 from gearvib.rexs.stages import BEARING_TYPES, shaft_of
+from gearvib.rexs.vocabulary import CUSTOM_ROTATION
 
-N_MM_TO_N_M = 1e-3
+N_MM_PER_N_M = 1e3
 
 
 def axial_coordinate(component: Component, axis: Any) -> float | None:
@@ -67,14 +69,18 @@ def _bearing(
     if bearing.value("axial_force_absorption") != "no_direction":
         axial = _stiffness(bearing, "axial_stiffness", warnings)
     tilt = usable_stiffness(bearing.value("bending_stiffness"))
-    custom_rotation = bearing.value("custom_gearvib_rotational_stiffness")
+    custom_rotation = bearing.value(CUSTOM_ROTATION)
     return {
         "position_mm": position,
-        "k_radial_N_per_m": _stiffness(bearing, "radial_stiffness", warnings),
+        "k_radial_N_per_m": (
+            0.0
+            if bearing.value("radial_force_absorption") is False
+            else _stiffness(bearing, "radial_stiffness", warnings)
+        ),
         "k_axial_N_per_m": axial,
-        "kappa_tilt_Nm_per_rad": 0.0 if tilt is None else tilt * N_MM_TO_N_M,
+        "kappa_tilt_Nm_per_rad": 0.0 if tilt is None else tilt / N_MM_PER_N_M,
         "kappa_rotation_Nm_per_rad": (
-            rotation if custom_rotation is None else custom_rotation * N_MM_TO_N_M
+            rotation if custom_rotation is None else custom_rotation / N_MM_PER_N_M
         ),
     }
 
@@ -109,10 +115,11 @@ def body_bearings(
     shafts = shafts or ([] if own is None else [own])
     found = []
     for shaft in shafts:
-        for bearing_id in model.partners("side", shaft.id, "inner_part", "assembly"):
-            bearing = model.components[bearing_id]
-            if bearing.type in BEARING_TYPES:
-                found.append((bearing, own is not None and shaft.id == own.id))
+        for side in ("inner_part", "outer_part"):
+            for bearing_id in model.partners("side", shaft.id, side, "assembly"):
+                bearing = model.components[bearing_id]
+                if bearing.type in BEARING_TYPES:
+                    found.append((bearing, own is not None and shaft.id == own.id))
     positioned = [(b, _position(b, gear, same)) for b, same in found]
     usable = sorted(
         ((b, p) for b, p in positioned if p is not None), key=lambda item: (item[1], item[0].id)

@@ -15,38 +15,33 @@ READ_ATTRIBUTES = frozenset(
         "face_width",
         "tip_diameter",
         "root_diameter",
-        "root_form_diameter",
+        "inner_diameter",
         "addendum_modification_coefficient",
         "addendum_coefficient_reference_profile",
-        "dedendum_coefficient_reference_profile",
         "tip_radius_factor",
         "center_distance",
-        "u_coordinate_on_shaft",
-        "u_coordinate_on_shaft_inner_side",
-        "u_coordinate_on_shaft_outer_side",
+        "upper_center_distance_allowance",
         "radial_stiffness",
         "axial_stiffness",
         "bending_stiffness",
-        "torsional_stiffness",
         "density",
         "elastic_modulus",
-        "inner_diameter",
         "torque_around_u_axis",
-        "rotating_angle_around_neg_u_axis",
     }
 )
-"""Standard attributes whose value type and unit must be right: a wrong one is an error."""
+"""The numbers gearvib builds a design from: a value of the wrong type is an error. Other
+attributes it reads (positions, orientations, flags, tolerance fields) with a wrong type are
+dropped with a warning, and their estimates or defaults apply."""
 
+CUSTOM_JSON = "custom_gearvib_json"
+"""A JSON object of gearvib data on a component: ``inertia`` of a gear or carrier body, ``mesh``
+of a stage, ``carrier``, ``planet_spacing``, ``planet_angles_deg`` and ``planet_overrides`` of a
+planetary stage, ``mesh_stiffness``, ``relative_twist_deg`` of a gear-pair stage,
+``modifications``, ``form_diameter_mm``, ``transverse_tooth_thickness_mm`` of a pair's gear."""
+CUSTOM_ROTATION = "custom_gearvib_rotational_stiffness"
+"""Rotational stiffness κ^z of a bearing about the gear axis (REXS bearings hold none)."""
 CUSTOM_ATTRIBUTES: dict[str, tuple[str, str]] = {
-    "custom_gearvib_mass": ("kg", "floating_point"),
-    "custom_gearvib_tilting_inertia": ("kg m^2", "floating_point"),
-    "custom_gearvib_rotational_inertia": ("kg m^2", "floating_point"),
-    "custom_gearvib_center_of_mass": ("mm", "floating_point"),
-    "custom_gearvib_tilting_stiffness": ("N mm / rad", "floating_point"),
-    "custom_gearvib_rotational_stiffness": ("N mm / rad", "floating_point"),
-    "custom_gearvib_mesh_stiffness": ("N / m", "floating_point"),
-    "custom_gearvib_mesh_tilting_stiffness": ("N mm / rad", "floating_point"),
-    "custom_gearvib_center_of_stiffness": ("mm", "floating_point"),
-    "custom_gearvib_json": ("none", "string"),
+    CUSTOM_JSON: ("none", "string"),
+    CUSTOM_ROTATION: ("N mm / rad", "floating_point"),
 }
 """gearvib's custom attributes: id -> (unit, value type)."""
