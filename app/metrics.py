@@ -12,11 +12,11 @@ service only serves on the loopback interface, and the scrape needs none.
 """
 
 import time
-from collections.abc import Awaitable, Callable, Iterator
+from collections.abc import Callable, Iterator
 from datetime import UTC, datetime
 from typing import Any
 
-from fastapi import APIRouter, FastAPI, Request, Response, params
+from fastapi import APIRouter, FastAPI, Response, params
 from prometheus_client import CONTENT_TYPE_LATEST, CollectorRegistry, Histogram, generate_latest
 from prometheus_client.core import (
     CounterMetricFamily,
@@ -26,6 +26,7 @@ from prometheus_client.core import (
 )
 from prometheus_client.registry import Collector
 from sqlalchemy import case, func, select
+from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from gearvib.config import get_settings
 from gearvib.jobs.store import JobStore, chunks, jobs
@@ -145,9 +146,43 @@ class StoreCollector(Collector):
         return family
 
 
-def _route_of(request: Request) -> str:
-    route = request.scope.get("route")
-    return str(getattr(route, "path", "unmatched"))
+def route_template(scope: Scope) -> str:
+    """The routed path with its parameters as ``{name}`` (``/api/v1/jobs/{job_id}``), so that
+    the label set stays bounded; ``unmatched`` for dashboard files and unknown paths."""
+    if scope.get("route") is None:
+        return "unmatched"
+    segments = str(scope["path"]).split("/")
+    for name, value in scope.get("path_params", {}).items():
+        segments = [f"{{{name}}}" if part == str(value) else part for part in segments]
+    return "/".join(segments)
+
+
+class RequestTimer:
+    """ASGI middleware observing every HTTP request's latency by method, route template (as
+    routed, e.g. ``/api/v1/jobs/{job_id}``; ``unmatched`` for files and unknown paths) and
+    status."""
+
+    def __init__(self, app: ASGIApp, latency: Histogram) -> None:
+        self.app, self.latency = app, latency
+
+    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "http":
+            await self.app(scope, receive, send)
+            return
+        start, status = time.perf_counter(), [500]
+
+        async def send_status(message: Message) -> None:
+            if message["type"] == "http.response.start":
+                status[0] = int(message["status"])
+            await send(message)
+
+        try:
+            await self.app(scope, receive, send_status)
+        finally:
+            route = route_template(scope)
+            self.latency.labels(scope["method"], route, str(status[0])).observe(
+                time.perf_counter() - start
+            )
 
 
 def install_metrics(app: FastAPI, dependencies: list[params.Depends]) -> None:
@@ -162,15 +197,7 @@ def install_metrics(app: FastAPI, dependencies: list[params.Depends]) -> None:
         registry=registry,
     )
 
-    @app.middleware("http")
-    async def time_request(
-        request: Request, call_next: Callable[[Request], Awaitable[Response]]
-    ) -> Response:
-        start = time.perf_counter()
-        response = await call_next(request)
-        labels = (request.method, _route_of(request), str(response.status_code))
-        latency.labels(*labels).observe(time.perf_counter() - start)
-        return response
+    app.add_middleware(RequestTimer, latency=latency)
 
     router = APIRouter(tags=["health"])
 
