@@ -206,9 +206,10 @@ def test_example_end_to_end_through_the_inline_runner() -> None:
     spec = json.loads((EXAMPLES / "planetary-modes--table5.1-p5.json").read_text())
     result = run_job_inline(spec)
     # Table 5.2, five planets: 1011, 3068, 3068, 3114 Hz, printed to 1 Hz. The code gives
-    # 1011.05, 3068.64, 3068.64 and 3112.56 Hz with the ERRATA's best-fit ring mass of 2.51 kg
-    # (the printed 100e-6 kg cannot reproduce the table; the fit leaves every tabulated
-    # frequency within 0.06 %): here at most 0.05 % (3114 Hz), under TABLE_5_2_REL = 0.1 %.
+    # 1011.05, 3068.64, 3068.64 and 3112.56 Hz with the best-fit ring mass of 2.51 kg
+    # (docs/readings.md#r5-1: the printed 100e-6 kg cannot reproduce the table; the fit leaves
+    # every tabulated frequency within 0.06 %): here at most 0.05 % (3114 Hz), under
+    # TABLE_5_2_REL = 0.1 %.
     frequencies = [m["frequency_Hz"] for m in result["modes"][:4]]
     assert frequencies == pytest.approx(TABLE_5_2[5][:4], rel=TABLE_5_2_REL)
     assert result["counts_by_type"]["planet"] == 12
