@@ -7,14 +7,14 @@ or internal, e.g. a planetary stage's sun–planet and ring–planet meshes) its
 """
 
 from gearvib.analyses.base import InputRuleError
-from gearvib.analyses.mesh import check_mesh_design
+from gearvib.analyses.rules.gear_pair import check_mesh_design
 from gearvib.schemas.iso21771 import (
     IsoConversion,
     IsoDerivedGeometry,
     IsoGearPairDesign,
     IsoPairGeometry,
 )
-from gearvib.solver.mesh.iso21771 import derive_geometry, geometry_violations
+from gearvib.solver.mesh.iso21771 import ShiftsError, derive_geometry, geometry_violations
 from gearvib.solver.mesh.iso_design import unmodified_gear_pair, with_micro_geometry
 from gearvib.solver.mesh.micro_geometry import MicroGeometryError
 
@@ -23,7 +23,10 @@ Location = tuple[str | int, ...]
 
 def checked_geometry(pair: IsoPairGeometry, location: Location = ("design",)) -> IsoDerivedGeometry:
     """The derived-geometry table of ``pair``; InputRuleError at the first broken rule."""
-    table = derive_geometry(pair)
+    try:
+        table = derive_geometry(pair)
+    except ShiftsError as error:
+        raise InputRuleError((*location, "pinion", "profile_shift"), str(error)) from error
     problems = geometry_violations(pair, table)
     if problems:
         field, message = problems[0]

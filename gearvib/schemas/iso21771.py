@@ -12,9 +12,9 @@ design's own sub-models, and converts into a :class:`~gearvib.schemas.gear_pair.
 (``POST /api/v1/designs/convert``, ``gearvib iso convert FILE``).
 """
 
-from typing import Literal, Self
+from typing import Annotated, Any, Literal, Self
 
-from pydantic import Field, model_validator
+from pydantic import Discriminator, Field, Tag, model_validator
 
 from gearvib.schemas.bearings import Bearings, Inertia
 from gearvib.schemas.common import MAX_NAME_LENGTH, ResultSchema, Schema
@@ -144,6 +144,19 @@ class IsoGearPairDesign(IsoPairGeometry):
         description="Specified misalignment: relative twist γ = θp − θg, deg.",
     )
     mesh_stiffness: MeshStiffness = Field(default_factory=Iso6336Stiffness)
+
+
+def _iso_input_kind(value: Any) -> str:
+    if isinstance(value, dict):
+        return "design" if "kind" in value else "geometry"
+    return "design" if isinstance(value, IsoGearPairDesign) else "geometry"
+
+
+IsoInput = Annotated[
+    Annotated[IsoGearPairDesign, Tag("design")] | Annotated[IsoPairGeometry, Tag("geometry")],
+    Discriminator(_iso_input_kind),
+]
+"""What the conversion takes: a design (it has ``kind``) or the geometry of a pair alone."""
 
 
 class IsoGearGeometry(ResultSchema):

@@ -81,12 +81,25 @@ def generating_shift(gear: IsoGear, t: _Transverse) -> float:
     return gear.profile_shift + gear.tooth_thickness_allowance_mm / (2 * t.m_n * tan(t.alpha_n))
 
 
+class ShiftsError(ValueError):
+    """Profile shifts for which no backlash-free operating pressure angle exists."""
+
+
 def _pressure_angle_from_shifts(
     pair: IsoPairGeometry, t: _Transverse, x1: float, x2: float
 ) -> float:
-    """α_wt of the backlash-free mesh: inv α_wt = inv α_t + 2 tan α_n Σx / Σz (signed)."""
+    """α_wt of the backlash-free mesh: inv α_wt = inv α_t + 2 tan α_n Σx / Σz (signed).
+
+    Raises :class:`ShiftsError` when inv α_wt falls outside (0, inv 80°).
+    """
     z_sum = pair.pinion.teeth + t.sigma * pair.gear.teeth
-    return inverse_involute(involute(t.alpha_t) + 2 * tan(t.alpha_n) * (x1 + x2) / z_sum)
+    value = involute(t.alpha_t) + 2 * tan(t.alpha_n) * (x1 + x2) / z_sum
+    if not 0 < value < involute(radians(80.0)):
+        raise ShiftsError(
+            f"the profile shifts x₁ + x₂ = {x1 + x2:.4f} give inv α_wt = {value:.5f}: no "
+            "backlash-free operating pressure angle between 0° and 80°"
+        )
+    return inverse_involute(value)
 
 
 def _reference_center_distance(pair: IsoPairGeometry, t: _Transverse) -> float:

@@ -344,3 +344,11 @@ def test_an_internal_pair_checks_the_ring_side_rules() -> None:
         checked_geometry(_pair(gear={**ring, "root_diameter_mm": 170.0}))
     assert caught.value.loc == ("design", "gear", "root_diameter_mm")
     assert "outside" in caught.value.msg
+
+
+def test_shifts_without_an_operating_pressure_angle_name_the_shift() -> None:
+    """Σx = −3 on 20 + 40 teeth: inv α_wt = inv 20° + 2 tan 20° (−3)/60 = 0.0149 − 0.0364 < 0."""
+    with pytest.raises(InputRuleError) as caught:
+        checked_geometry(_pair(pinion={"profile_shift": -1.5}, gear={"profile_shift": -1.5}))
+    assert caught.value.loc == ("design", "pinion", "profile_shift")
+    assert "no backlash-free operating pressure angle" in caught.value.msg
