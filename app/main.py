@@ -16,7 +16,7 @@ from app.body_limit import BodySizeLimit
 from app.errors import install_error_handlers
 from app.metrics import install_metrics
 from app.openapi import install_openapi
-from app.routes import analyses, designs, health, jobs, rexs
+from app.routes import analyses, designs, health, iso, jobs, rexs
 from gearvib import __version__
 from gearvib.config import Settings, check_settings, get_settings
 from gearvib.jobs.local_runner import LocalRunner
@@ -65,7 +65,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     )
     install_error_handlers(app)
     protected = [key_dependency(digests)] if digests else []
-    for router in (designs.router, rexs.router, jobs.router):
+    for router in (designs.router, iso.router, rexs.router, jobs.router):
         app.include_router(router, prefix=API_PREFIX, dependencies=protected)
     for router in (analyses.router, health.router):
         app.include_router(router, prefix=API_PREFIX)
