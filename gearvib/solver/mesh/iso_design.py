@@ -6,6 +6,10 @@ operating pressure angle, cos Φ = (r_bp + r_bg) / a, the α_wt of ISO 21771. Ti
 form diameters and the transverse tooth thickness come from the derived-geometry table; the
 micro-geometry is mapped on the flanks of the converted pair (SAP and tip roll angles as the mesh
 model places them).
+
+The helix hand is not carried over: the pair model has one contact-line hand (b = b₀ + c tan ψ,
+docs/readings.md#r2-7), so both hands convert to the same design; a pair of the other hand
+is that design mirrored axially (bearing positions, face offsets and lead modifications negated).
 """
 
 from typing import Any
