@@ -2,7 +2,7 @@
 
 from collections.abc import AsyncIterator
 from contextlib import asynccontextmanager
-from pathlib import Path
+from importlib import resources
 
 from fastapi import FastAPI
 from fastapi.middleware.cors import CORSMiddleware
@@ -24,7 +24,8 @@ from gearvib.jobs.store import JobStore
 from gearvib.jobs.submission import Runner
 from gearvib.logs import configure_logging
 
-FRONTEND_DIR = Path(__file__).resolve().parent.parent / "frontend"
+FRONTEND_PACKAGE = "gearvib.frontend"
+"""The dashboard's files: ``frontend/`` of the repository, a data package once installed."""
 API_PREFIX = "/api/v1"
 
 
@@ -102,12 +103,16 @@ class DashboardMount(Mount):
 def _mount_frontend(app: FastAPI) -> None:
     import plotly
 
-    plotly_js = Path(plotly.__file__).parent / "package_data" / "plotly.min.js"
+    plotly_js = str(resources.files(plotly) / "package_data" / "plotly.min.js")
 
     @app.get("/vendor/plotly.min.js", include_in_schema=False)
     def plotly_bundle() -> FileResponse:
         return FileResponse(plotly_js, media_type="text/javascript")
 
     app.router.routes.append(
-        DashboardMount("/", app=StaticFiles(directory=FRONTEND_DIR, html=True), name="frontend")
+        DashboardMount(
+            "/",
+            app=StaticFiles(directory=str(resources.files(FRONTEND_PACKAGE)), html=True),
+            name="frontend",
+        )
     )
