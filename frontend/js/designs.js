@@ -31,6 +31,7 @@ export class SavedDesigns {
     editor.el.save.addEventListener("click", () => this.save());
     editor.el.duplicate.addEventListener("click", () => this.duplicate());
     editor.el.remove.addEventListener("click", () => this.remove());
+    import("./rexs_import.js").then((module) => module.installRexsImport(this));
   }
 
   async refresh() {
