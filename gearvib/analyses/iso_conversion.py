@@ -6,6 +6,8 @@ every gear-pair analysis accepts, an :class:`~gearvib.schemas.iso21771.IsoPairGe
 or internal, e.g. a planetary stage's sun–planet and ring–planet meshes) its derived geometry.
 """
 
+from pydantic import ValidationError
+
 from gearvib.analyses.base import InputRuleError
 from gearvib.analyses.rules.gear_pair import check_mesh_design
 from gearvib.schemas.iso21771 import (
@@ -14,7 +16,7 @@ from gearvib.schemas.iso21771 import (
     IsoGearPairDesign,
     IsoPairGeometry,
 )
-from gearvib.solver.mesh.iso21771 import ShiftsError, derive_geometry, geometry_violations
+from gearvib.solver.mesh.iso21771 import UnmeshableGeometry, derive_geometry, geometry_violations
 from gearvib.solver.mesh.iso_design import unmodified_gear_pair, with_micro_geometry
 from gearvib.solver.mesh.micro_geometry import MicroGeometryError
 
@@ -25,9 +27,9 @@ def checked_geometry(pair: IsoPairGeometry, location: Location = ("design",)) ->
     """The derived-geometry table of ``pair``; InputRuleError at the first broken rule."""
     try:
         table = derive_geometry(pair)
-    except ShiftsError as error:
-        raise InputRuleError((*location, "pinion", "profile_shift"), str(error)) from error
-    problems = geometry_violations(pair, table)
+        problems = geometry_violations(pair, table)
+    except UnmeshableGeometry as error:
+        raise InputRuleError((*location, *error.field), error.msg) from error
     if problems:
         field, message = problems[0]
         raise InputRuleError((*location, *field), message)
@@ -43,11 +45,18 @@ def convert_design(design: IsoGearPairDesign, location: Location = ("design",)) 
             "geometry only (give it without the dynamics fields)",
         )
     table = checked_geometry(design, location)
-    pair = unmodified_gear_pair(design, table)
     try:
-        pair = with_micro_geometry(pair, design.pinion.micro_geometry, design.gear.micro_geometry)
+        pair = with_micro_geometry(
+            unmodified_gear_pair(design, table),
+            design.pinion.micro_geometry,
+            design.gear.micro_geometry,
+        )
     except MicroGeometryError as error:
         raise InputRuleError((*location, *error.field), error.msg) from error
+    except ValidationError as error:
+        first = error.errors(include_url=False)[0]
+        field = ".".join(str(part) for part in first["loc"])
+        raise InputRuleError(location, f"converted design: {field}: {first['msg']}") from error
     check_mesh_design(pair, location)
     return IsoConversion(design=pair, geometry=table)
 

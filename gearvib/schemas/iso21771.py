@@ -21,6 +21,9 @@ from gearvib.schemas.common import MAX_NAME_LENGTH, ResultSchema, Schema
 from gearvib.schemas.gear_pair import GearPairDesign, Iso6336Stiffness, MeshStiffness
 from gearvib.schemas.micro_geometry import MicroGeometry
 
+MAX_DIAMETER_MM = 100_000.0
+"""Largest diameter or centre distance, mm (100 m): beyond it a value is a unit slip."""
+
 
 class BasicRack(Schema):
     """Basic rack tooth profile (ISO 53), in units of the normal module."""
@@ -52,14 +55,22 @@ class IsoGear(Schema):
     )
     face_width_mm: float = Field(gt=0, le=2000, description="Face width b, mm.")
     face_offset_mm: float = Field(
-        default=0.0, description="Axial offset of this gear's mid face from the mesh mid plane, mm."
+        default=0.0,
+        ge=-2000,
+        le=2000,
+        description="Axial offset of this gear's mid face from the mesh mid plane, mm.",
     )
-    tip_diameter_mm: float | None = Field(default=None, gt=0, description="Tip diameter |d_a|, mm.")
+    tip_diameter_mm: float | None = Field(
+        default=None, gt=0, le=MAX_DIAMETER_MM, description="Tip diameter |d_a|, mm."
+    )
     tip_alteration_coefficient: float | None = Field(
         default=None, ge=-2, le=2, description="Tip alteration coefficient k (k m_n added to r_a)."
     )
     root_diameter_mm: float | None = Field(
-        default=None, gt=0, description="Root diameter |d_f|, mm (default from the basic rack)."
+        default=None,
+        gt=0,
+        le=MAX_DIAMETER_MM,
+        description="Root diameter |d_f|, mm (default from the basic rack).",
     )
     tooth_thickness_allowance_mm: float = Field(
         default=0.0,
@@ -97,11 +108,13 @@ class IsoPairGeometry(Schema):
     center_distance_mm: float | None = Field(
         default=None,
         gt=0,
+        le=MAX_DIAMETER_MM,
         description="Operating centre distance |a|, mm (default: backlash-free from the shifts).",
     )
     center_distance_allowance_mm: float | None = Field(
         default=None,
         ge=0,
+        le=1000,
         description="How far a may exceed the backlash-free centre distance, mm (default 0.1 m_n).",
     )
     min_tip_clearance_coefficient: float = Field(

@@ -81,8 +81,13 @@ def generating_shift(gear: IsoGear, t: _Transverse) -> float:
     return gear.profile_shift + gear.tooth_thickness_allowance_mm / (2 * t.m_n * tan(t.alpha_n))
 
 
-class ShiftsError(ValueError):
-    """Profile shifts for which no backlash-free operating pressure angle exists."""
+class UnmeshableGeometry(ValueError):
+    """Input for which the formula chain has no solution; ``field`` names the input to change."""
+
+    def __init__(self, field: tuple[str, ...], msg: str) -> None:
+        super().__init__(msg)
+        self.field = field
+        self.msg = msg
 
 
 def _pressure_angle_from_shifts(
@@ -90,14 +95,15 @@ def _pressure_angle_from_shifts(
 ) -> float:
     """α_wt of the backlash-free mesh: inv α_wt = inv α_t + 2 tan α_n Σx / Σz (signed).
 
-    Raises :class:`ShiftsError` when inv α_wt falls outside (0, inv 80°).
+    Raises :class:`UnmeshableGeometry` when inv α_wt falls outside (0, inv 80°).
     """
     z_sum = pair.pinion.teeth + t.sigma * pair.gear.teeth
     value = involute(t.alpha_t) + 2 * tan(t.alpha_n) * (x1 + x2) / z_sum
     if not 0 < value < involute(radians(80.0)):
-        raise ShiftsError(
+        raise UnmeshableGeometry(
+            ("pinion", "profile_shift"),
             f"the profile shifts x₁ + x₂ = {x1 + x2:.4f} give inv α_wt = {value:.5f}: no "
-            "backlash-free operating pressure angle between 0° and 80°"
+            "backlash-free operating pressure angle between 0° and 80°",
         )
     return inverse_involute(value)
 
@@ -196,6 +202,25 @@ def _path(pinion: _Circles, gear: _Circles, a: float, alpha_w: float) -> _Path:
     return _Path(t1t2=t1t2, start=start, end=end)
 
 
+def _require_positive_circles(pair: IsoPairGeometry, pinion: _Circles, gear: _Circles) -> None:
+    """Derived tip and root circles must be real circles (d > 0), and a ring needs more teeth
+    than its pinion; raises :class:`UnmeshableGeometry` otherwise."""
+    if pair.gear.internal and pair.gear.teeth <= pair.pinion.teeth:
+        raise UnmeshableGeometry(
+            ("gear", "teeth"), "an internal gear needs more teeth than the pinion it meshes with"
+        )
+    for name, body, circles in (("pinion", pair.pinion, pinion), ("gear", pair.gear, gear)):
+        if circles.d_a <= 0:
+            raise UnmeshableGeometry(
+                (name, _tip_field(body)), "the tip circle from the shift and basic rack is not > 0"
+            )
+        if circles.d_f <= 0:
+            raise UnmeshableGeometry(
+                (name, "root_diameter_mm"),
+                "the root circle from the shift and basic rack is not > 0",
+            )
+
+
 def _tip_clearances(pinion: _Circles, gear: _Circles, a: float) -> tuple[float, float]:
     """(c₁, c₂): each tip circle's radial gap to the mate's root circle, mm."""
     if gear.sigma > 0:
@@ -222,6 +247,7 @@ def derive_geometry(pair: IsoPairGeometry) -> IsoDerivedGeometry:
     """The derived-geometry table of ``pair``; :func:`geometry_violations` checks its rules."""
     t = _transverse(pair)
     pinion, gear = _circles(pair.pinion, t), _circles(pair.gear, t)
+    _require_positive_circles(pair, pinion, gear)
     a = center_distance_mm(pair)
     a_d = _reference_center_distance(pair, t)
     alpha_w = acos(min(a_d * cos(t.alpha_t) / a, 1.0))

@@ -271,6 +271,12 @@ def test_the_reference_pair_meets_every_rule() -> None:
             "below its base circle",
         ),
         ({"center_distance_mm": 89.9}, ("center_distance_mm",), "jam"),
+        ({"gear": {"teeth": 20, "internal": True}}, ("gear", "teeth"), "more teeth than"),
+        (
+            {"pinion": {"teeth": 3, "profile_shift": -2.9}},
+            ("pinion", "tip_diameter_mm"),
+            "tip circle from the shift and basic rack is not > 0",
+        ),
         ({"center_distance_mm": 90.31}, ("center_distance_mm",), "allowance of 0.3000 mm"),
         (
             {"pinion": {"tip_alteration_coefficient": 0.2}},
