@@ -3,6 +3,7 @@
 Independent of the package: reads the tracked files of the git checkout (skipped outside one).
 """
 
+import gzip
 import re
 import subprocess
 from functools import cache
@@ -32,8 +33,10 @@ def tracked_files() -> tuple[str, ...]:
 
 @cache
 def text_of(path: str) -> str | None:
-    """The file as UTF-8 text, or None for a binary file."""
+    """The file as UTF-8 text (gzip files decompressed), or None for a binary file."""
     data = (ROOT / path).read_bytes()
+    if path.endswith(".gz"):
+        data = gzip.decompress(data)
     if b"\0" in data:
         return None
     try:
