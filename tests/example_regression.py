@@ -1,7 +1,8 @@
 """Compare an example's result with the result stored from main before the restructuring.
 
 ``tests/data/example_results/<name>.json.gz`` holds the standard output of ``gearvib run
-examples/<name>.json`` as it was before the solver and analyses were restructured (issue 14).
+examples/<name>.json`` as it was before the solver and analyses were restructured (issue 14);
+an example added later is stored as its first run gave it.
 :func:`assert_matches_stored` walks the stored and the new result together:
 
 - every non-numeric leaf (string, boolean, ``null``) and every dict's key set must be equal

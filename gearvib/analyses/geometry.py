@@ -5,8 +5,9 @@ from typing import Annotated
 
 from pydantic import BaseModel, Field, RootModel
 
-from gearvib.analyses.base import InputRuleError, Progress, whole_analysis
+from gearvib.analyses.base import Progress, whole_analysis
 from gearvib.analyses.planetary_geometry import planetary_geometry_result
+from gearvib.analyses.rules.gear_pair import check_pair
 from gearvib.analysis_catalogue import SUMMARIES
 from gearvib.schemas.design_union import design_union
 from gearvib.schemas.gear_pair import GearPairDesign
@@ -16,7 +17,7 @@ from gearvib.schemas.geometry_analysis import (
     PlanetaryGeometryResult,
 )
 from gearvib.schemas.planetary import PlanetaryDesign
-from gearvib.solver.mesh.involute import meshing_violations, pair_geometry
+from gearvib.solver.mesh.involute import pair_geometry
 
 MM_PER_M = 1e3
 
@@ -28,18 +29,6 @@ class GeometryResult(
     RootModel[Annotated[PairGeometryResult | PlanetaryGeometryResult, Field(discriminator="kind")]]
 ):
     """The geometry of a gear pair or of a planetary set, by the design's ``kind``."""
-
-
-def check_pair(design: GearPairDesign, options: object = None) -> None:
-    """Reject a pair whose geometry is inconsistent or that does not mesh."""
-    try:
-        geometry = pair_geometry(design)
-    except ValueError as error:
-        raise InputRuleError(("design", "center_distance_mm"), str(error)) from error
-    problems = meshing_violations(geometry)
-    if problems:
-        loc, message = problems[0]
-        raise InputRuleError(("design", *loc), message)
 
 
 def pair_geometry_result(design: GearPairDesign) -> PairGeometryResult:

@@ -6,7 +6,7 @@ from math import degrees
 import numpy as np
 
 from gearvib.analyses.base import Analysis, InputRuleError, JSONDict, Progress, whole_analysis
-from gearvib.analyses.geometry import check_pair
+from gearvib.analyses.rules.gear_pair import check_mesh_design
 from gearvib.analysis_catalogue import SUMMARIES
 from gearvib.schemas.gear_pair import GearPairDesign
 from gearvib.schemas.mesh_analysis import (
@@ -22,57 +22,11 @@ from gearvib.schemas.mesh_analysis import (
     MeshSweepPoint,
     MeshSweepResult,
 )
-from gearvib.solver.mesh.contact_lines import face_overlap_m
 from gearvib.solver.mesh.cycle import MeshCycle, run_mesh_cycle
-from gearvib.solver.mesh.involute import pair_geometry
-from gearvib.solver.mesh.stiffness_estimate import N_PER_MM_UM, N_PER_UM, mesh_stiffness_constants
-from gearvib.solver.mesh.surface_modifications import (
-    flank_ranges,
-    max_removal_m,
-    tip_normal_thickness_m,
-)
+from gearvib.solver.mesh.stiffness_estimate import N_PER_MM_UM, N_PER_UM
 from gearvib.solver.mesh.sweep import SweepSettings, sweep_point, varied_design
 
 MM, UM = 1e3, 1e6
-
-
-def check_mesh_design(
-    design: GearPairDesign, location: tuple[str | int, ...] = ("design",)
-) -> None:
-    """Reject pairs that do not mesh, faces that do not overlap, modifications deeper than the
-    tooth and stiffness data that give non-positive stiffness (InputRuleError naming the field)."""
-    check_pair(design)
-    c_lo, c_hi = face_overlap_m(design)
-    if c_hi <= c_lo:
-        raise InputRuleError(
-            (*location, "gear", "face_offset_mm"), "the pinion and gear faces do not overlap"
-        )
-    geometry = pair_geometry(design)
-    for name, body, flank, base_radius in zip(
-        ("pinion", "gear"),
-        (design.pinion, design.gear),
-        flank_ranges(design, geometry),
-        (geometry.base_radius_pinion_m, geometry.base_radius_gear_m),
-    ):
-        if not body.modifications:
-            continue
-        half_tip = 0.5 * tip_normal_thickness_m(
-            body, base_radius, geometry.module_m, geometry.base_helix_angle_rad
-        )
-        removal = max_removal_m(body, flank, base_radius)
-        if removal >= half_tip:
-            deepest = int(np.argmax([abs(mod.amount_um) for mod in body.modifications]))
-            raise InputRuleError(
-                (*location, name, "modifications", deepest, "amount_um"),
-                f"modifications remove {removal * UM:.1f} µm, deeper than half the tip tooth "
-                f"thickness ({half_tip * UM:.1f} µm)",
-            )
-    try:
-        constants = mesh_stiffness_constants(design, geometry)
-    except ValueError as error:
-        raise InputRuleError((*location, "mesh_stiffness", "ste_um"), str(error)) from error
-    if not (constants.k_c_N_per_m2 > 0 and constants.k_b_N_per_m > 0):
-        raise InputRuleError((*location, "mesh_stiffness"), "the mesh stiffness must be positive")
 
 
 def check_mesh(design: GearPairDesign, options: MeshOptions) -> None:

@@ -10,7 +10,7 @@ from math import degrees, radians
 import numpy as np
 
 from gearvib.analyses.base import Analysis, InputRuleError, JSONDict, Progress
-from gearvib.analyses.mesh import check_mesh_design
+from gearvib.analyses.rules.gear_pair import check_mesh_design
 from gearvib.analysis_catalogue import SUMMARIES
 from gearvib.schemas.gear_pair import GearPairDesign
 from gearvib.schemas.mesh_surrogate_analysis import (

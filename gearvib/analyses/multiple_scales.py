@@ -14,7 +14,7 @@ from typing import Any, Literal
 import numpy as np
 
 from gearvib.analyses.base import Analysis, InputRuleError, JSONDict, Progress
-from gearvib.analyses.geometry import check_pair
+from gearvib.analyses.rules.gear_pair import check_pair
 from gearvib.analysis_catalogue import SUMMARIES
 from gearvib.schemas.contact_oscillator import (
     ForceTableInput,
@@ -51,19 +51,24 @@ from gearvib.solver.oscillator.force_expansion import (
     expand_force_table,
 )
 from gearvib.solver.oscillator.gear_force_table import gear_oscillator
-from gearvib.solver.oscillator.integration import sweep
 from gearvib.solver.oscillator.multiple_scales import (
     REGION_LABELS,
     FrequencyResponse,
     first_order_onset,
     frequency_response,
-    initial_state,
-    interpolate_along,
     onset_amplitude_printed,
     predicted_sweep,
 )
+from gearvib.solver.oscillator.numerical_sweep import (
+    IntegrationSettings,
+    band_frequencies,
+    between_jumps,
+    flag_runs,
+    jump_indices,
+    sweep_band,
+)
 from gearvib.solver.oscillator.parameters import OscillatorParameters
-from gearvib.solver.oscillator.separation_function import separation_numerical
+from gearvib.solver.oscillator.separation_check import compare_separation
 
 MultipleScalesDesign = design_union(
     NondimensionalInput, ForceTableInput, HertzContactInput, GearPairDesign
@@ -274,9 +279,6 @@ def _regions(curve: FrequencyResponse) -> list[RegionSpan]:
 
 def _artefact_warnings(curve: FrequencyResponse) -> list[ValidityWarning]:
     """One warning per contiguous run of artefact points along the curve."""
-    flags = np.concatenate([[False], curve.stability_artefact, [False]])
-    starts = np.nonzero(flags[1:] & ~flags[:-1])[0]
-    ends = np.nonzero(flags[:-1] & ~flags[1:])[0]
     return [
         _warning(
             "stability-artefact",
@@ -285,7 +287,7 @@ def _artefact_warnings(curve: FrequencyResponse) -> list[ValidityWarning]:
             "integration stays on this branch); read these points as stable",
             curve.omega[i:j],
         )
-        for i, j in zip(starts, ends)
+        for i, j in flag_runs(curve.stability_artefact)
     ]
 
 
@@ -294,33 +296,10 @@ def _separation_check(
 ) -> tuple[SeparationCheck | None, list[ValidityWarning]]:
     if count == 0:
         return None, []
-    indices = np.unique(np.linspace(0, curve.omega.size - 1, count).astype(int))
-    if curve.order == 2:
-        geometry: dict[str, Any] = {
-            "alpha_0_0": parameters.alpha_0_0,
-            "alpha_2_0": parameters.alpha_2_0,
-            "alpha_3_0": parameters.alpha_3_0,
-            "e_1": parameters.e_1,
-            "psi_1": parameters.psi_1,
-        }
-    else:
-        geometry = {"alpha_0_0": 0.0, "alpha_2_0": 0.0, "alpha_3_0": 0.0, "e_1": 0.0, "psi_1": 0.0}
-    worst = np.zeros(3)
-    losses = np.zeros(indices.size, dtype=int)
-    for k, i in enumerate(indices):
-        s = separation_numerical(curve.amplitude[i], curve.gamma[i], **geometry)
-        d0, d1, d2, nu1, nu2 = curve.delta[i]
-        losses[k] = s.losses_per_period
-        worst = np.maximum(
-            worst,
-            [
-                abs(d0 - s.delta_0),
-                abs(d1 * np.exp(1j * nu1) - s.delta_1 * np.exp(1j * s.nu_1)),
-                abs(d2 * np.exp(1j * nu2) - s.delta_2 * np.exp(1j * s.nu_2)),
-            ],
-        )
+    comparison = compare_separation(parameters, curve, count)
+    losses, worst = comparison.losses_per_period, comparison.max_differences
     warnings = []
-    many = curve.omega[indices[losses > 1]]
+    many = curve.omega[comparison.indices[losses > 1]]
     if many.size:
         warnings.append(
             _warning(
@@ -331,7 +310,7 @@ def _separation_check(
             )
         )
     check = SeparationCheck(
-        points_checked=int(indices.size),
+        points_checked=int(comparison.indices.size),
         max_losses_per_period=int(losses.max()),
         max_delta_0_difference=float(worst[0]),
         max_delta_1_difference=float(worst[1]),
@@ -455,59 +434,38 @@ def _sweep_band(
     parameters = _oscillator(design, options)[0]
     grid = _grid(options)
     up = chunk["sweep"] == "up"
-    band = grid[chunk["first"] : chunk["last"] + 1]
-    lead = (
-        grid[(grid >= band[0] - options.numerical_overlap_Omega) & (grid < band[0])]
-        if up
-        else grid[(grid <= band[-1] + options.numerical_overlap_Omega) & (grid > band[-1])]
+    omegas, lead = band_frequencies(
+        grid, chunk["first"], chunk["last"], up, options.numerical_overlap_Omega, chunk["band"] != 0
     )
-    if chunk["band"] == 0:
-        lead = lead[:0]
-    omegas = np.concatenate([lead, band]) if up else np.concatenate([lead[::-1], band[::-1]])
-    curve = _curve(parameters, options, options.order)
-    sweep_grid = grid if up else grid[::-1]
-    _, positions, _ = predicted_sweep(
-        curve,
-        sweep_grid[
-            : int(
-                np.searchsorted(sweep_grid if up else -sweep_grid, omegas[0] if up else -omegas[0])
-            )
-            + 1
-        ],
+
+    def report(fraction: float, omega: float) -> None:
+        progress(fraction, f"{chunk['sweep']} sweep, Ω = {omega:.4f}")
+
+    settings = IntegrationSettings(
+        options.steps_per_period, options.max_periods, options.settle_tolerance
     )
-    position = positions[-1]
-    state = initial_state(
+    points = sweep_band(
         parameters,
-        float(omegas[0]),
-        interpolate_along(curve.amplitude, position),
-        interpolate_along(curve.gamma, position),
-        interpolate_along(curve.delta[:, 0], position),
+        _curve(parameters, options, options.order),
+        grid,
+        omegas,
+        lead,
+        up,
+        settings,
+        report,
     )
-    result = None
-    states = []
-    for k, omega in enumerate(omegas):
-        progress(k / omegas.size, f"{chunk['sweep']} sweep, Ω = {omega:.4f}")
-        result = sweep(
-            parameters,
-            np.array([omega]),
-            state,
-            steps_per_period=options.steps_per_period,
-            max_periods=options.max_periods,
-            tolerance=options.settle_tolerance,
-        )
-        state = result.final_state
-        if k >= lead.size:
-            states.append(
-                {
-                    "Omega": float(omega),
-                    "amplitude": float(result.amplitude[0]),
-                    "sweep": chunk["sweep"],
-                    "contact_loss_fraction": float(result.contact_loss_fraction[0]),
-                    "losses_per_period": float(result.losses_per_period[0]),
-                    "periods": int(result.periods[0]),
-                    "converged": bool(result.converged[0]),
-                }
-            )
+    states = [
+        {
+            "Omega": p.omega,
+            "amplitude": p.amplitude,
+            "sweep": chunk["sweep"],
+            "contact_loss_fraction": p.contact_loss_fraction,
+            "losses_per_period": p.losses_per_period,
+            "periods": p.periods,
+            "converged": p.converged,
+        }
+        for p in points
+    ]
     return {"part": "sweep", "sweep": chunk["sweep"], "points": states}
 
 
@@ -544,8 +502,7 @@ def assemble(
         omegas = np.array([p["Omega"] for p in points])
         amplitudes, positions, predicted = predicted_sweep(curve, omegas)
         measured = np.array([p["amplitude"] for p in points])
-        change = np.abs(np.diff(measured)) / np.maximum(measured[:-1], measured[1:])
-        jumped = np.nonzero(change > 0.3)[0] + 1
+        jumped = jump_indices(measured)
         for i in jumped:
             result.jumps.append(
                 Jump(
@@ -556,7 +513,7 @@ def assemble(
                     amplitude_to=float(measured[i]),
                 )
             )
-        apart = _apart(
+        apart = between_jumps(
             omegas, jumped, [j["Omega"] for j in predicted], options.numerical_Omega_step
         )
         for k, (p, a, s) in enumerate(zip(points, amplitudes, positions)):
@@ -572,21 +529,6 @@ def assemble(
     result.numerical = numerical
     result.deviation_by_region = _deviations(numerical)
     return result
-
-
-def _apart(
-    omegas: np.ndarray, jumped: np.ndarray, predicted: list[float], step: float
-) -> np.ndarray:
-    """Points of a sweep lying between a numerical jump and the closed-form jump matched to it."""
-    apart = np.zeros(omegas.size, dtype=bool)
-    for i in jumped:
-        if predicted:
-            other = min(predicted, key=lambda o: abs(o - omegas[i]))
-        else:
-            other = omegas[-1]
-        lo, hi = sorted((omegas[i], other))
-        apart |= (omegas >= lo - 1.5 * step) & (omegas <= hi + 1.5 * step)
-    return apart
 
 
 def _deviations(numerical: list[NumericalPoint]) -> list[RegionDeviation]:

@@ -15,8 +15,8 @@ from typing import Any
 import numpy as np
 
 from gearvib.analyses.base import Analysis, InputRuleError, JSONDict, Progress, whole_analysis
-from gearvib.analyses.geometry import check_pair
 from gearvib.analyses.mesh_surrogate import surrogate_ranges
+from gearvib.analyses.rules.gear_pair import check_constrained, check_pair
 from gearvib.analysis_catalogue import SUMMARIES
 from gearvib.schemas.gear_pair import GearPairDesign
 from gearvib.schemas.mesh_surrogate_analysis import SurrogateSettings
@@ -43,20 +43,10 @@ from gearvib.solver.pair.modes import (
     pair_modes,
     role_frequency,
     twist_spring,
-    unconstrained_modes,
 )
 from gearvib.solver.pair.response import linear_point, prepare_response, sweep_band
 from gearvib.solver.pair.system import DOF_NAMES, PairSystem
 from gearvib.solver.pair.twist_model import twist_model_of
-
-_DOF_FIELD = {
-    0: "kappa_tilt_Nm_per_rad",
-    1: "kappa_tilt_Nm_per_rad",
-    2: "kappa_rotation_Nm_per_rad",
-    3: "k_radial_N_per_m",
-    4: "k_radial_N_per_m",
-    5: "k_axial_N_per_m",
-}
 
 
 @lru_cache(maxsize=4)
@@ -76,23 +66,7 @@ def pair_system(
 def check_dynamics(design: GearPairDesign, options: PairModesOptions | PairResponseOptions) -> None:
     """Geometry rules, then no rigid-body mode except a removed driveline rotation."""
     check_pair(design)
-    system = pair_system(design, options)
-    free = unconstrained_modes(system, options.remove_rigid_body_rotation)
-    if free.shape[1] == 0:
-        return
-    dof = int(np.argmax(np.abs(free[:, 0])))
-    body = "pinion" if dof < 6 else "gear"
-    if dof % 6 == 2 and not options.remove_rigid_body_rotation:
-        raise InputRuleError(
-            ("options", "remove_rigid_body_rotation"),
-            "the driveline rotation is unconstrained (no rotational bearing stiffness): set "
-            "remove_rigid_body_rotation or give kappa_rotation_Nm_per_rad",
-        )
-    raise InputRuleError(
-        ("design", body, "bearings", 0, _DOF_FIELD[dof % 6]),
-        f"the {body} has an unconstrained rigid-body mode in {DOF_NAMES[dof]}: the bearings and "
-        "the mesh do not hold it",
-    )
+    check_constrained(pair_system(design, options), options.remove_rigid_body_rotation)
 
 
 def _mode_json(index: int, mode: PairMode, system: PairSystem) -> JSONDict:

@@ -11,7 +11,7 @@ import numpy as np
 from pydantic import ValidationError
 
 from gearvib.analyses.base import Analysis, InputRuleError, JSONDict, Progress
-from gearvib.analyses.planetary_geometry import planetary_geometry_result
+from gearvib.analyses.rules.planetary import Loc, check_constrained, check_planetary_geometry, fail
 from gearvib.analysis_catalogue import SUMMARIES
 from gearvib.schemas.planetary import PlanetaryDesign
 from gearvib.schemas.planetary_analysis import (
@@ -25,26 +25,24 @@ from gearvib.schemas.planetary_analysis import (
 )
 from gearvib.solver.planetary.energy import kinetic_energy_fractions, strain_energy_fractions
 from gearvib.solver.planetary.gyroscopic import gyroscopic_modes
-from gearvib.solver.planetary.mass import body_mass_diagonal
 from gearvib.solver.planetary.mode_classification import (
     classify_modes,
     count_types,
-    frequency_groups,
+    group_signatures,
 )
 from gearvib.solver.planetary.model import (
-    DOF_NAMES,
     PlanetaryModel,
+    fixed_basis_motions,
     planet_center_in_frame,
     planetary_model,
 )
-from gearvib.solver.planetary.modes import planetary_modes, rigid_mask
+from gearvib.solver.planetary.modes import planetary_modes
 from gearvib.solver.planetary.reduced import reduced_applicable, reduced_modes
-from gearvib.solver.planetary.stiffness import planetary_springs, stiffness_matrix
-from gearvib.solver.vibration.mode_tracking import SIGNATURE_DOFS, signature, track_groups
+from gearvib.solver.planetary.stiffness import planetary_springs
+from gearvib.solver.vibration.mode_tracking import SIGNATURE_DOFS, track_groups
 
 MM = 1e3
 RPM = 2 * pi / 60
-Loc = tuple[str | int, ...]
 
 
 def swept_design(design: PlanetaryDesign, parameter: str, value: float) -> PlanetaryDesign:
@@ -84,92 +82,25 @@ def _sweep_designs(
     return out
 
 
-def _fail(sweep_loc: Loc, field: Loc, message: str) -> None:
-    if sweep_loc:
-        raise InputRuleError(sweep_loc, f"{'.'.join(map(str, field))}: {message}")
-    raise InputRuleError(field, message)
-
-
-_ASSEMBLY_FIELD: dict[str, Loc] = {
-    "equal": ("design", "planet_count"),
-    "diametrically-opposed": ("design", "planet_spacing"),
-}
-
-
-def _check_geometry(design: PlanetaryDesign, at: Loc) -> None:
-    geometry = planetary_geometry_result(design)
-    if abs(geometry.ring_side_center_distance_mm / geometry.carrier_radius_mm - 1) > 1e-3:
-        _fail(
-            at,
-            ("design", "ring", "base_radius_mm"),
-            "rule: (r_r - r_p)/cos(Φ_rp) must equal the sun-side centre "
-            "distance (r_s + r_p)/cos(Φ_sp)",
-        )
-    for planet in geometry.assembly.planets:
-        if not planet.assemblable:
-            field = _ASSEMBLY_FIELD.get(
-                design.planet_spacing, ("design", "planet_angles_deg", planet.planet - 1)
-            )
-            _fail(
-                at,
-                field,
-                f"rule: (Z_s + Z_r)·(ψ_i − ψ_1)/360° must be an integer; planet {planet.planet} at "
-                f"{planet.angle_deg:.3f}° cannot be assembled (nearest "
-                f"{planet.nearest_angle_deg:.3f}°)",
-            )
-    if geometry.min_planet_tip_clearance_mm <= 0:
-        field = (
-            ("design", "planet_tip_diameter_mm")
-            if design.planet_tip_diameter_mm
-            else ("design", "planet_count")
-        )
-        _fail(
-            at,
-            field,
-            "rule: adjacent planets collide (tip circles of "
-            f"{geometry.planet_tip_diameter_mm:.2f} mm overlap)",
-        )
-
-
-def _check_rigid(model: PlanetaryModel, at: Loc) -> None:
-    scale = 1 / np.sqrt(body_mass_diagonal(model))
-    lam, vec = np.linalg.eigh(stiffness_matrix(model) * scale[:, None] * scale[None, :])
-    rigid = rigid_mask(lam)
-    if rigid.any():
-        energy = (vec[:, rigid] ** 2).sum(axis=1).reshape(-1, 6)
-        b, dof = np.unravel_index(int(np.argmax(energy)), energy.shape)
-        share = energy.sum(axis=1) / energy.sum()
-        moving = ", ".join(body.name for body, e in zip(model.bodies, share) if e > 0.01)
-        body = model.bodies[int(b)]
-        name = "planet" if body.name.startswith("planet") else body.name
-        _fail(
-            at,
-            ("design", name, "bearings"),
-            f"rule: the set has {int(rigid.sum())} unconstrained rigid-body mode(s), mostly "
-            f"{body.name} {DOF_NAMES[int(dof)]} (moving: {moving}); add bearing stiffness or set "
-            "options.allow_rigid_body_modes",
-        )
-
-
 def check(design: PlanetaryDesign, options: PlanetaryModesOptions) -> None:
     """Rules the schemas cannot express: geometry, assembly, collisions, constraints, method."""
     for at, point in _sweep_designs(design, options):
         model = planetary_model(point)
-        _check_geometry(point, at)
+        check_planetary_geometry(point, at)
         if options.method == "reduced" and not reduced_applicable(model):
-            _fail(
+            fail(
                 at,
                 ("options", "method"),
                 "rule: 'reduced' needs a tuned set with p >= 3 equally spaced planets",
             )
         if options.method == "reduced" and options.carrier_speed_rpm:
-            _fail(
+            fail(
                 at,
                 ("options", "method"),
                 "rule: the gyroscopic problem (carrier_speed_rpm != 0) needs method 'full'",
             )
         if not options.allow_rigid_body_modes:
-            _check_rigid(model, at)
+            check_constrained(model, at)
 
 
 def plan(design: PlanetaryDesign, options: PlanetaryModesOptions) -> list[JSONDict]:
@@ -177,17 +108,6 @@ def plan(design: PlanetaryDesign, options: PlanetaryModesOptions) -> list[JSONDi
     if options.sweep is None:
         return [{"index": 0, "value": None}]
     return [{"index": k, "value": v} for k, v in enumerate(options.sweep.values)]
-
-
-def _to_fixed_basis(model: PlanetaryModel, shape: np.ndarray) -> np.ndarray:
-    """Body motions (bodies × 6) in {E}: planet components turned back from {E^i}."""
-    out = shape.reshape(-1, 6).copy()
-    for i, alpha in enumerate(model.planet_angles_rad):
-        c, s = cos(alpha), sin(alpha)
-        turn = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-        out[3 + i, :3] = turn @ out[3 + i, :3]
-        out[3 + i, 3:] = turn @ out[3 + i, 3:]
-    return out
 
 
 def geometry(design: PlanetaryDesign, model: PlanetaryModel) -> PlanetaryGeometry:
@@ -253,7 +173,7 @@ def _mode_entries(
             entry["strain_energy_fraction"] = dict(zip(elements, strain[:, k].tolist()))
             entry["kinetic_energy_fraction"] = dict(zip(bodies, kinetic[:, k].tolist()))
         if k < options.shape_mode_count:
-            motion = _to_fixed_basis(model, real[:, k])
+            motion = fixed_basis_motions(model, real[:, k])
             entry["motion"] = [
                 dict(
                     zip(
@@ -265,21 +185,6 @@ def _mode_entries(
             ]
         entries.append(entry)
     return entries
-
-
-def _signatures(
-    model: PlanetaryModel, frequencies: np.ndarray, shapes: np.ndarray, tolerance: float
-) -> list[list[list[float]]]:
-    """Tracking signature of every frequency group (see
-    :mod:`gearvib.solver.vibration.mode_tracking`)."""
-    weighted = shapes * np.sqrt(body_mass_diagonal(model))[:, None]
-    out = []
-    for members in frequency_groups(frequencies, tolerance):
-        part = weighted[:, members]
-        if np.iscomplexobj(part):
-            part = np.hstack([part.real, part.imag])
-        out.append(signature(part).tolist())
-    return out
 
 
 def run_chunk(
@@ -335,7 +240,7 @@ def run_chunk(
         "frequencies_Hz": frequencies.tolist(),
         "types": list(types),
         "group": [int(g) for g in group],
-        "signatures": _signatures(model, frequencies, shapes, options.degeneracy_tolerance),
+        "signatures": group_signatures(model, frequencies, shapes, options.degeneracy_tolerance),
     }
     if chunk["index"] == 0:
         out["modes"] = _mode_entries(

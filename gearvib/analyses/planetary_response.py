@@ -8,11 +8,10 @@ The mesh-frequency grid is split into bands of ``points_per_chunk`` frequencies,
 import numpy as np
 
 from gearvib.analyses.base import Analysis, InputRuleError, JSONDict, Progress
-from gearvib.analyses.planetary_modes import check as check_planetary_modes
+from gearvib.analyses.rules.planetary import check_planetary_set
 from gearvib.analysis_catalogue import SUMMARIES
 from gearvib.schemas.phasing_analysis import MemberVanishing
 from gearvib.schemas.planetary import PlanetaryDesign
-from gearvib.schemas.planetary_analysis import PlanetaryModesOptions
 from gearvib.schemas.planetary_response_analysis import (
     HarmonicResponse,
     LoadSpectrum,
@@ -25,7 +24,14 @@ from gearvib.schemas.planetary_response_analysis import (
     ResponsePeak,
     RuleCheck,
 )
-from gearvib.solver.phasing.rules import MEMBERS, Member, PhasingRules, phasing_rules
+from gearvib.solver.phasing.rules import (
+    MEMBERS,
+    HarmonicPhasing,
+    Member,
+    PhasingRules,
+    phasing_rules,
+    vanishing_mask,
+)
 from gearvib.solver.planetary.assembly import design_planet_angles
 from gearvib.solver.planetary.mesh_waveform import ring_planet_geometry, sun_planet_geometry
 from gearvib.solver.planetary.model import planetary_model
@@ -33,7 +39,6 @@ from gearvib.solver.planetary.response import (
     CANCELLED_LEVEL,
     LOAD_GROUPS,
     MOTION_GROUPS,
-    OFFERED_LEVEL,
     ResponseSystem,
     cancellation_ratio,
     contact_transmission_error,
@@ -48,6 +53,12 @@ from gearvib.solver.planetary.response import (
     response_peaks,
     response_system,
     spring_excitation,
+)
+from gearvib.solver.planetary.response_summary import (
+    participation_shares,
+    response_norm,
+    rms_over_harmonics,
+    rule_levels,
 )
 
 UM = 1e-6
@@ -88,7 +99,7 @@ def _transmission_error(
 
 def check(design: PlanetaryDesign, options: PlanetaryResponseOptions) -> None:
     """The planetary-modes rules (geometry, assembly, collisions, constraints), then excitation."""
-    check_planetary_modes(design, PlanetaryModesOptions())
+    check_planetary_set(design)
     needed = 2 * options.harmonics + 1
     for mesh in _MESHES:
         field = f"{mesh}_transmission_error_um"
@@ -167,13 +178,11 @@ def run_chunk(
     progress(0.7, f"{frequencies.size} frequencies × {options.harmonics} harmonics solved")
     loads = [member_loads(system, response, excitation, h) for h in range(3)]
     participation = modal_participation(system, response)
-    norm = np.sqrt(np.einsum("fpn,n,fpn->fp", response.conj(), system.mass_diagonal, response).real)
+    norm = response_norm(system, response)
     harmonics = []
     for row, harmonic in enumerate(rules.harmonics):
         relative = member_levels(loads, row)
-        vanishing = np.array(
-            [[getattr(harmonic.vanishing[h], g) for g in LOAD_GROUPS] for h in MEMBERS]
-        )
+        vanishing = vanishing_mask(harmonic)
         harmonics.append(
             {
                 "motion": [_lists(motion_groups(response[:, row], h)) for h in range(3)],
@@ -226,19 +235,15 @@ def _members(
     }
 
 
-def _rule_check(
-    results: list[JSONDict], row: int, vanishing: dict[Member, MemberVanishing]
-) -> RuleCheck:
+def _rule_check(results: list[JSONDict], row: int, rule: HarmonicPhasing) -> RuleCheck:
     rel_max = np.max([r["harmonics"][row]["relative_max"] for r in results], axis=0)
     rel_min = np.min([r["harmonics"][row]["relative_min"] for r in results], axis=0)
     ratio = max(r["harmonics"][row]["ratio_max"] for r in results)
-    mask = np.array([[getattr(vanishing[h], g) for g in LOAD_GROUPS] for h in MEMBERS])[:, None, :]
-    mask = np.broadcast_to(mask, rel_max.shape)
-    offered = ~mask & (rel_max > OFFERED_LEVEL)
+    cancelled, surviving = rule_levels(rel_max, rel_min, vanishing_mask(rule))
     return RuleCheck(
-        vanishing=vanishing,
-        max_cancelled_relative=float(rel_max[mask].max(initial=0.0)),
-        min_surviving_relative=float(rel_min[offered].min()) if offered.any() else None,
+        vanishing={h: MemberVanishing(**vars(rule.vanishing[h])) for h in MEMBERS},
+        max_cancelled_relative=cancelled,
+        min_surviving_relative=surviving,
         max_cancellation_ratio=ratio,
         agrees=ratio < CANCELLED_LEVEL,
     )
@@ -257,11 +262,7 @@ def _harmonic(
         t: np.concatenate([r["harmonics"][row]["participation"][t] for r in results])
         for t in results[0]["harmonics"][row]["participation"]
     }
-    total = sum(a**2 for a in participation.values())
-    share = {
-        t: np.divide(a**2, total, out=np.zeros_like(a), where=total > 0)
-        for t, a in participation.items()
-    }
+    share = participation_shares(participation)
     norm = np.concatenate([r["harmonics"][row]["norm"] for r in results])
     freqs, types = system.modes.frequencies_Hz, system.classified.types
     peaks = [
@@ -273,7 +274,6 @@ def _harmonic(
         )
         for p in response_peaks(frequencies, norm, rule.harmonic, freqs, types, rule.mode_types)
     ]
-    vanishing = {h: MemberVanishing(**vars(rule.vanishing[h])) for h in MEMBERS}
     response = HarmonicResponse(
         harmonic=rule.harmonic,
         k=rule.k,
@@ -284,7 +284,7 @@ def _harmonic(
         modal_participation={t: a.tolist() for t, a in participation.items()},
         participation_share={t: s.tolist() for t, s in share.items()},
         peaks=peaks,
-        rule_check=_rule_check(results, row, vanishing),
+        rule_check=_rule_check(results, row, rule),
     )
     return response, np.stack([motion, bearing, planet])
 
@@ -330,7 +330,7 @@ def assemble(
     harmonics, stacks = zip(
         *(_harmonic(results, row, rules, system, frequencies) for row in range(options.harmonics))
     )
-    rms = np.sqrt((np.array(stacks) ** 2).sum(axis=0) / 2)
+    rms = rms_over_harmonics(np.array(stacks))
     return PlanetaryResponseResult(
         mesh_frequencies_Hz=frequencies.tolist(),
         damping_ratio=options.damping_ratio,

@@ -14,7 +14,7 @@ equal spacing reproduce Table 6.1 and for diametrically opposed planets Table 6.
 also cover arbitrary spacing.
 """
 
-from dataclasses import dataclass
+from dataclasses import astuple, dataclass
 from typing import Literal
 
 import numpy as np
@@ -69,6 +69,13 @@ class HarmonicPhasing:
     planet_relation: PlanetRelation
     planet_multipliers_deg: tuple[float, ...]
     mode_types: tuple[ModeType, ...]
+
+
+def vanishing_mask(harmonic: HarmonicPhasing) -> NDArray[np.bool_]:
+    """(members, load groups) of which net loads cancel at ``harmonic``: members in
+    :data:`MEMBERS` order, groups in :class:`MemberLoads` field order (radial force, tilting
+    moment, axial thrust, torque)."""
+    return np.array([astuple(harmonic.vanishing[h]) for h in MEMBERS])
 
 
 @dataclass(frozen=True)

@@ -25,6 +25,7 @@ import numpy as np
 from gearvib.solver.planetary.mass import body_mass_diagonal
 from gearvib.solver.planetary.model import PlanetaryModel
 from gearvib.solver.planetary.modes import ModalSolution
+from gearvib.solver.vibration.mode_tracking import signature
 
 ModeType = Literal[
     "rotational-axial", "translational-tilting", "planet", "unclassified", "rigid-body"
@@ -223,3 +224,18 @@ def count_types(types: tuple[ModeType, ...] | list[ModeType]) -> dict[str, int]:
     """Number of modes of each type (all five types listed)."""
     names = ("rotational-axial", "translational-tilting", "planet", "unclassified", "rigid-body")
     return {name: sum(1 for t in types if t == name) for name in names}
+
+
+def group_signatures(
+    model: PlanetaryModel, frequencies: np.ndarray, shapes: np.ndarray, tolerance: float
+) -> list[list[list[float]]]:
+    """Tracking signature of every frequency group (see
+    :mod:`gearvib.solver.vibration.mode_tracking`)."""
+    weighted = shapes * np.sqrt(body_mass_diagonal(model))[:, None]
+    out = []
+    for members in frequency_groups(frequencies, tolerance):
+        part = weighted[:, members]
+        if np.iscomplexobj(part):
+            part = np.hstack([part.real, part.imag])
+        out.append(signature(part).tolist())
+    return out

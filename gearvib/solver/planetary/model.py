@@ -12,7 +12,7 @@ side gives a = (r_r − r_p) / cos Φ_rp; the two must agree (checked by the ana
 """
 
 from dataclasses import dataclass, field
-from math import pi, radians, tan
+from math import cos, pi, radians, sin, tan
 
 import numpy as np
 
@@ -209,3 +209,15 @@ def planet_center_in_frame(model: PlanetaryModel) -> tuple[float, float]:
     """Planet centre (P1, P2) in {E^i}, m."""
     r = model.planet_offset_m
     return r * tan(model.sun_pressure_rad), -r
+
+
+def fixed_basis_motions(model: PlanetaryModel, shape: np.ndarray) -> np.ndarray:
+    """Body motions (bodies × 6) of a mode shape in {E}: planet components turned back from
+    {E^i} by their planet angles α_i."""
+    out = shape.reshape(-1, 6).copy()
+    for i, alpha in enumerate(model.planet_angles_rad):
+        c, s = cos(alpha), sin(alpha)
+        turn = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+        out[3 + i, :3] = turn @ out[3 + i, :3]
+        out[3 + i, 3:] = turn @ out[3 + i, 3:]
+    return out
