@@ -29,9 +29,7 @@ def required(component: Component, attribute: str) -> Any:
     return value
 
 
-def _flank_value(
-    model: RexsModel, gear: Component, attribute: str, warnings: list[str] | None
-) -> float | None:
+def _flank_value(model: RexsModel, gear: Component, attribute: str) -> float | None:
     values = []
     for relation in model.relations_of("flank", gear.id, "gear"):
         for ref in relation.refs:
@@ -72,7 +70,7 @@ def basic_rack(model: RexsModel, gear: Component) -> BasicRack:
 
 def iso_gear(model: RexsModel, gear: Component, offset_mm: float, warnings: list[str]) -> IsoGear:
     """One gear in ISO 21771 terms."""
-    shift = _flank_value(model, gear, "addendum_modification_coefficient", warnings)
+    shift = _flank_value(model, gear, "addendum_modification_coefficient")
     if shift is None:
         warnings.append(
             f"{gear.label}: no addendum_modification_coefficient; profile shift x = 0 assumed"
@@ -151,7 +149,7 @@ def iso_pair(
     )
 
     def pressure_angle(g: Component) -> float:
-        value = _flank_value(model, g, "normal_pressure_angle", None)
+        value = _flank_value(model, g, "normal_pressure_angle")
         if value is None:
             raise RexsError(g.label, "required attribute normal_pressure_angle is missing")
         return value

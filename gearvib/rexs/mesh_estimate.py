@@ -58,7 +58,7 @@ def sun_planet_pair(
         base_helix_angle_deg=abs(table.base_helix_angle_deg),
         pinion=_gear_body(table.pinion, sun, width_mm),
         gear=_gear_body(table.gear, planet, width_mm),
-        torque_Nm=1.0,
+        torque_Nm=1.0,  # c′ and c_γα do not depend on the load
         mesh_stiffness=Iso6336Stiffness(),
     )
 

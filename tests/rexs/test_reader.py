@@ -146,3 +146,19 @@ def test_coded_array_decodes() -> None:
     }
     model, _ = read_rexs(json.dumps(document).encode())
     assert model.components[1].value("support_vector") == [1.5, 0.0, -2.0]
+
+
+@pytest.mark.parametrize("version", ["1.0", "1.1", "1.2", "1.3", "1.4", "1.5", "1.6"])
+def test_every_version_reads_its_angle_unit_as_degrees(version: str) -> None:
+    unit = "°" if version in ("1.0", "1.1", "1.2", "1.3") else "deg"  # 'deg' since REXS 1.4
+    helix = f'<attribute id="helix_angle_reference_diameter" unit="{unit}">-12.5</attribute>'
+    document = gear_xml(version).replace(b"</component>", helix.encode() + b"</component>")
+    model, _ = read_rexs(document)
+    attribute = model.components[1].attributes["helix_angle_reference_diameter"]
+    assert (attribute.unit, attribute.value) == ("deg", -12.5)
+
+
+def test_a_component_type_of_another_version_is_refused() -> None:
+    document = gear_xml("1.6").replace(b'type="cylindrical_gear"', b'type="flank_geometry"')
+    with pytest.raises(RexsError, match="component 1 .*not a component type of REXS 1.6"):
+        read_rexs(document)
