@@ -168,3 +168,28 @@ def test_sampled_table_2_2_modifications_give_the_same_mesh_results(
     )
     assert np.abs(ste - reference).max() <= ste_error_um
     np.testing.assert_allclose(ours["mesh_cycle"]["F_N"], theirs["mesh_cycle"]["F_N"], rtol=1e-9)
+
+
+def test_diameter_nodes_are_the_roll_angle_nodes_they_sit_at() -> None:
+    """Profile nodes given as diameters d = 2 r_b √(1 + ε²) remove what the same grid given as
+    roll angles ε removes."""
+    design = _design()
+    by_roll = sampled_topography(design, "gear", 7, 3)
+    r_b_mm = pair_geometry(design).base_radius_gear_m / MM
+    diameters = [2 * r_b_mm * np.sqrt(1 + (e * DEG) ** 2) for e in by_roll.roll_angles_deg or []]
+    by_diameter = Topography(
+        diameters_mm=diameters,
+        face_positions_mm=by_roll.face_positions_mm,
+        amounts_um=by_roll.amounts_um,
+    )
+    geometry = pair_geometry(design)
+    field = contact_field(design, geometry)
+    rng = np.random.default_rng(4)
+    b = rng.uniform(field.b_start_m, field.b_end_m, 500)
+    c = rng.uniform(field.c_lo_m, field.c_hi_m, 500)
+    np.testing.assert_allclose(
+        separation_m(_replaced(design, "gear", by_diameter), geometry, b, c),
+        separation_m(_replaced(design, "gear", by_roll), geometry, b, c),
+        rtol=1e-12,
+        atol=1e-18,
+    )
