@@ -162,3 +162,14 @@ def test_a_component_type_of_another_version_is_refused() -> None:
     document = gear_xml("1.6").replace(b'type="cylindrical_gear"', b'type="flank_geometry"')
     with pytest.raises(RexsError, match="component 1 .*not a component type of REXS 1.6"):
         read_rexs(document)
+
+
+def test_total_uncompressed_size_is_bounded(monkeypatch: pytest.MonkeyPatch) -> None:
+    import zipfile
+
+    from gearvib.rexs import containers
+
+    monkeypatch.setattr(containers, "MAX_ZIP_UNCOMPRESSED_BYTES", 1000)
+    archive = zipped({"model.rexs": gear_xml(), "data.bin": b"x" * 2000}, zipfile.ZIP_STORED)
+    with pytest.raises(RexsError, match="zip archive: uncompresses to .* bytes"):
+        read_rexs(archive)
