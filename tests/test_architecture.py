@@ -58,6 +58,25 @@ def test_no_function_level_imports_of_gearvib_code() -> None:
     assert function_level_imports(PACKAGE) == []
 
 
+def test_listing_analyses_imports_no_numerics_and_no_service() -> None:
+    """``gearvib analyses`` reads the catalogue: no solver, numba, scipy, FastAPI or Celery (the
+    start-up time this keeps under 1 s is measured by bench/, not here)."""
+    script = (
+        "import sys\n"
+        "from gearvib.cli import main\n"
+        "main(['analyses'])\n"
+        "heavy = ('gearvib.solver', 'gearvib.analyses', 'numba', 'scipy', 'fastapi', 'celery')\n"
+        "print(sorted(m for m in sys.modules\n"
+        "             if any(m == h or m.startswith(h + '.') for h in heavy)))\n"
+    )
+    completed = subprocess.run(
+        [sys.executable, "-c", script], cwd=REPO, capture_output=True, text=True, timeout=120
+    )
+    assert completed.returncode == 0, completed.stderr
+    assert "geometry" in completed.stdout
+    assert completed.stdout.strip().splitlines()[-1] == "[]"
+
+
 def test_a_function_level_import_is_found(tmp_path: Path) -> None:
     module = tmp_path / "gearvib" / "solver" / "late.py"
     module.parent.mkdir(parents=True)
