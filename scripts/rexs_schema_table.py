@@ -89,7 +89,7 @@ def version_sets(reference: Path) -> list[tuple[dict[str, Definition], set[str]]
 def table(reference: Path) -> dict[str, object]:
     """The compact schema table of every version."""
     sets = version_sets(reference)
-    attributes: dict[str, list[list[object]]] = {}
+    attributes: dict[str, list[tuple[str | None, str | None, int]]] = {}
     components: dict[str, int] = {}
     renames: dict[str, dict[str, str]] = {}
     latest = sets[-1][0]
@@ -97,11 +97,11 @@ def table(reference: Path) -> dict[str, object]:
         bit = 1 << index
         for number, (name, unit, value_type) in definitions.items():
             entries = attributes.setdefault(name, [])
-            match = next((e for e in entries if e[0] == unit and e[1] == value_type), None)
-            if match is None:
-                entries.append([unit, value_type, bit])
+            same = [i for i, e in enumerate(entries) if e[:2] == (unit, value_type)]
+            if same:
+                entries[same[0]] = (unit, value_type, entries[same[0]][2] | bit)
             else:
-                match[2] = int(match[2]) | bit
+                entries.append((unit, value_type, bit))
             if number in latest and latest[number][0] != name:
                 renames.setdefault(version, {})[name] = latest[number][0]
         for component in component_ids:

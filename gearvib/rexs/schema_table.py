@@ -81,11 +81,12 @@ def latest_component(component_type: str) -> str:
     return COMPONENT_RENAMES.get(component_type, component_type)
 
 
-def unit_names() -> set[str]:
+@cache
+def unit_names() -> frozenset[str]:
     """Every unit name the schemas use."""
-    return {
+    return frozenset(
         entry[0]
         for entries in _table()["attributes"].values()
         for entry in entries
         if entry[0] is not None
-    }
+    )
