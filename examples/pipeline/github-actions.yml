@@ -1,6 +1,7 @@
 # GitHub Actions job: review every changed gearbox design against the one on the main branch.
 # Copy to .github/workflows/design-review.yml in the repository that holds the designs.
-# Needs a reachable gearvib service (GEARVIB_URL secret) and Python with httpx.
+# Needs a reachable gearvib service (GEARVIB_URL secret) and Python with the gearvib
+# package (the gate uses its client, gearvib.client).
 name: design review
 on:
   pull_request:
@@ -16,7 +17,7 @@ jobs:
       - uses: actions/setup-python@v5
         with:
           python-version: "3.11"
-      - run: pip install httpx
+      - run: pip install gearvib
       - name: Review against the main branch
         env:
           GEARVIB_URL: ${{ secrets.GEARVIB_URL }}

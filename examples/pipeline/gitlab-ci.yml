@@ -4,7 +4,7 @@ design-review:
   rules:
     - changes: ["designs/**/*.json", "review/checks.json"]
   script:
-    - pip install httpx
+    - pip install gearvib
     - git fetch origin "$CI_MERGE_REQUEST_TARGET_BRANCH_NAME"
     - git show "origin/$CI_MERGE_REQUEST_TARGET_BRANCH_NAME:designs/gearbox.json" > baseline.json
     - python examples/pipeline/review_gate.py designs/gearbox.json --checks review/checks.json

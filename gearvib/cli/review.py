@@ -59,10 +59,9 @@ def review_locally(document: dict[str, Any], progress: Any) -> dict[str, Any]:
 
 def review_remotely(document: dict[str, Any], url: str, timeout_s: float) -> dict[str, Any]:
     """Post the review to the service at ``url``, follow it, return its result."""
-    from gearvib.cli.remote import run_remotely, service_client
+    from gearvib.cli.remote import run_remotely
 
-    with service_client(url) as client:
-        job_id, result = run_remotely(client, document, timeout_s)
+    job_id, result = run_remotely(url, document, timeout_s)
     print(f"review job {job_id}", file=sys.stderr)
     return result
 
