@@ -1,4 +1,4 @@
-"""ISO 21771 input: ``POST /designs/convert`` turns an ISO gear pair into the solver's design."""
+"""ISO 21771 input: ``POST /designs/iso/convert`` turns an ISO pair into the solver's design."""
 
 from fastapi import APIRouter, Response
 
@@ -18,7 +18,7 @@ class ConvertedDesign(IsoConversion):
     design_id: str | None = None
 
 
-@router.post("/convert", response_model=ConvertedDesign)
+@router.post("/iso/convert", response_model=ConvertedDesign)
 def convert_iso_design(
     body: IsoInput, store: StoreDep, response: Response, save: bool = False
 ) -> ConvertedDesign:

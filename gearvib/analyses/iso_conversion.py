@@ -1,6 +1,6 @@
 """ISO 21771 input into the solver's designs, with the geometry rules as InputRuleErrors.
 
-The entry for the API (``POST /api/v1/designs/convert``), the CLI (``gearvib iso convert``) and
+The entry for the API (``POST /api/v1/designs/iso/convert``), the CLI (``gearvib iso convert``) and
 importers: an :class:`~gearvib.schemas.iso21771.IsoGearPairDesign` becomes a gear-pair design that
 every gear-pair analysis accepts, an :class:`~gearvib.schemas.iso21771.IsoPairGeometry` (external
 or internal, e.g. a planetary stage's sun–planet and ring–planet meshes) its derived geometry.

@@ -9,7 +9,7 @@ for an internal gear too (its tip circle then moves towards the axis).
 and ring–planet meshes of a planetary stage); :class:`IsoGearPairDesign` (``kind:
 "gear-pair-iso"``) adds what the dynamics needs and ISO 21771 does not hold, with the gear-pair
 design's own sub-models, and converts into a :class:`~gearvib.schemas.gear_pair.GearPairDesign`
-(``POST /api/v1/designs/convert``, ``gearvib iso convert FILE``).
+(``POST /api/v1/designs/iso/convert``, ``gearvib iso convert FILE``).
 """
 
 from typing import Annotated, Any, Literal, Self

@@ -1,4 +1,4 @@
-"""``POST /api/v1/designs/convert``: ISO 21771 input converted, stored on request, 422 on rules."""
+"""``POST /api/v1/designs/iso/convert``: ISO 21771 input converted, stored on request, 422."""
 
 import json
 from typing import Any
@@ -12,7 +12,7 @@ ISO_DESIGN: dict[str, Any] = json.loads(
 
 
 def test_an_iso_design_converts_and_runs_as_a_gear_pair(client: httpx.Client) -> None:
-    answer = client.post("/api/v1/designs/convert", json=ISO_DESIGN)
+    answer = client.post("/api/v1/designs/iso/convert", json=ISO_DESIGN)
     assert answer.status_code == 200, answer.text
     body = answer.json()
     assert body["design"]["kind"] == "gear-pair" and body["design_id"] is None
@@ -22,7 +22,7 @@ def test_an_iso_design_converts_and_runs_as_a_gear_pair(client: httpx.Client) ->
 
 
 def test_save_stores_the_converted_design(client: httpx.Client) -> None:
-    answer = client.post("/api/v1/designs/convert", params={"save": "true"}, json=ISO_DESIGN)
+    answer = client.post("/api/v1/designs/iso/convert", params={"save": "true"}, json=ISO_DESIGN)
     assert answer.status_code == 200, answer.text
     design_id = answer.json()["design_id"]
     assert answer.headers["Location"] == f"/api/v1/designs/{design_id}"
@@ -37,19 +37,19 @@ def test_geometry_only_input_gives_the_table(client: httpx.Client) -> None:
         "pinion": {"teeth": 20, "face_width_mm": 20.0},
         "gear": {"teeth": 60, "internal": True, "profile_shift": -0.5, "face_width_mm": 20.0},
     }
-    body = client.post("/api/v1/designs/convert", json=pair).json()
+    body = client.post("/api/v1/designs/iso/convert", json=pair).json()
     assert body["design"] is None and body["geometry"]["internal"] is True
 
 
 def test_a_broken_rule_is_a_422_naming_the_field(client: httpx.Client) -> None:
     design = {**ISO_DESIGN, "pinion": {**ISO_DESIGN["pinion"], "teeth": 8}}
-    answer = client.post("/api/v1/designs/convert", json=design, params={"save": "true"})
+    answer = client.post("/api/v1/designs/iso/convert", json=design, params={"save": "true"})
     assert answer.status_code == 422
     (entry,) = answer.json()["detail"]
     assert entry["loc"] == ["body", "pinion", "profile_shift"] and "undercut" in entry["msg"]
 
 
 def test_a_malformed_design_is_a_422(client: httpx.Client) -> None:
-    answer = client.post("/api/v1/designs/convert", json={**ISO_DESIGN, "torque_Nm": "a lot"})
+    answer = client.post("/api/v1/designs/iso/convert", json={**ISO_DESIGN, "torque_Nm": "a lot"})
     assert answer.status_code == 422
     assert any(entry["loc"][-1] == "torque_Nm" for entry in answer.json()["detail"])
