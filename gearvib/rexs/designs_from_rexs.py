@@ -7,7 +7,9 @@ design and is skipped with a warning. The designs are validated; a rule they bre
 RexsError naming the stage.
 """
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
+from functools import partial
 from typing import Any
 
 from pydantic import TypeAdapter, ValidationError
@@ -37,13 +39,22 @@ class ImportedDesigns:
 _DESIGN = TypeAdapter(Design)
 
 
-def _validated(stage: Component, document: dict[str, Any]) -> dict[str, Any]:
+def _first_error(error: ValidationError) -> str:
+    first = error.errors()[0]
+    return f"{'.'.join(str(part) for part in first['loc'])}: {first['msg']}"
+
+
+def _design(stage: Component, build: Callable[[], dict[str, Any]]) -> dict[str, Any]:
+    """The validated design ``build`` makes of ``stage``; RexsError naming the stage when the
+    stage's data break a rule of the ISO input, the conversion or the design."""
     try:
-        design = _DESIGN.validate_python(document)
+        design = _DESIGN.validate_python(build())
+    except RexsError:
+        raise
     except ValidationError as error:
-        first = error.errors()[0]
-        where = ".".join(str(part) for part in first["loc"])
-        raise RexsError(stage.label, f"as a gearvib design: {where}: {first['msg']}") from None
+        raise RexsError(stage.label, f"as a gearvib design: {_first_error(error)}") from None
+    except (ValueError, ArithmeticError) as error:
+        raise RexsError(stage.label, f"inconsistent gear data: {error}") from None
     dumped: dict[str, Any] = design.model_dump(mode="json")
     return dumped
 
@@ -52,7 +63,7 @@ def designs_of(model: RexsModel, warnings: list[str]) -> list[dict[str, Any]]:
     """One validated design per stage of ``model``."""
     all_meshes = meshes(model)
     planetary = planetary_stages(model, all_meshes)
-    designs = [_validated(p.stage, planetary_design(model, p, warnings)) for p in planetary]
+    designs = [_design(p.stage, partial(planetary_design, model, p, warnings)) for p in planetary]
     for mesh in pair_meshes(all_meshes, planetary):
         if "ring_gear" in (mesh.gear_1.type, mesh.gear_2.type):
             warnings.append(
@@ -60,7 +71,7 @@ def designs_of(model: RexsModel, warnings: list[str]) -> list[dict[str, Any]]:
                 "has no gearvib design; skipped"
             )
             continue
-        designs.append(_validated(mesh.stage, pair_design(model, mesh, warnings)))
+        designs.append(_design(mesh.stage, partial(pair_design, model, mesh, warnings)))
     if not designs:
         raise RexsError("model", "has no cylindrical or planetary stage to import")
     return designs

@@ -99,6 +99,8 @@ def parse_json(data: bytes) -> RexsModel:
         raise RexsError(
             f"JSON line {error.lineno} column {error.colno}", f"malformed: {error.msg}"
         ) from None
+    except RecursionError:
+        raise RexsError("JSON", "nested too deeply") from None
     model_data = _object(_object(document, "JSON document").get("model"), "JSON model")
     if "version" not in model_data:
         raise RexsError("model version", "the model has no version")

@@ -68,7 +68,7 @@ def _same_planets(stage: PlanetaryStage, pairs: list[IsoPairGeometry], role: str
 def _support_angle(model_sun: Component, planet: Component) -> float | None:
     axis = gear_axis(model_sun)
     here, centre = planet.value("support_vector"), model_sun.value("support_vector")
-    if axis is None or here is None or centre is None:
+    if axis is None or here is None or centre is None or len(here) != 3 or len(centre) != 3:
         return None
     radial = np.asarray(here, dtype=float) - np.asarray(centre, dtype=float)
     radial -= np.dot(radial, axis) * axis

@@ -81,3 +81,20 @@ def test_a_file_without_stages_is_refused() -> None:
       <component id="1" name="shaft" type="shaft"/></components></model>"""
     with pytest.raises(RexsError, match="model: has no cylindrical or planetary stage"):
         import_designs(document)
+
+
+def test_gear_data_outside_the_iso_input_rules_names_the_stage() -> None:
+    document = _edited(
+        (53,),
+        '<attribute id="number_of_teeth" unit="none">17</attribute>',
+        '<attribute id="number_of_teeth" unit="none">2</attribute>',
+    )
+    with pytest.raises(RexsError) as caught:
+        import_designs(document)
+    assert caught.value.element == "component 9 (planetary_stage)"
+    assert "teeth" in caught.value.rule
+
+
+def test_deeply_nested_json_is_refused() -> None:
+    with pytest.raises(RexsError, match="JSON: nested too deeply"):
+        import_designs(b'{"model": ' + b"[" * 100_000)
