@@ -2,7 +2,6 @@
 shows its result; a user who cancels the prompt is not asked again."""
 
 import hashlib
-import time
 from collections.abc import Iterator
 
 import pytest
@@ -68,7 +67,7 @@ def test_a_cancelled_prompt_is_not_repeated(browser: object, keyed: Service) -> 
     context, page, prompts, _ = open_page(browser, keyed.url, None)
     try:
         page.wait_for_selector(".notices *", state="attached")
-        time.sleep(2)
+        page.wait_for_load_state("networkidle")
         assert len(prompts) == 1, prompts
         assert page.evaluate("localStorage.getItem('gearvib.apiKey')") is None
     finally:

@@ -4,6 +4,7 @@ before and after submission, save / duplicate / delete against the real API."""
 import json
 
 import httpx
+from support import wait_for
 
 REJECTED = "status of 422"
 
@@ -97,8 +98,7 @@ def test_save_duplicate_delete(dashboard) -> None:
     page.wait_for_function(
         f"() => document.querySelector('#design-origin').textContent.includes('{saved_id[:8]}')"
     )
-    page.wait_for_timeout(300)
-    assert httpx.get(f"{api}/{saved_id}").json()["design"]["gear"]["teeth"] == 37
+    wait_for(lambda: httpx.get(f"{api}/{saved_id}").json()["design"]["gear"]["teeth"] == 37, 15)
 
     page.click("#design-duplicate")
     page.wait_for_selector("#designs-list button:text-is('editor test pair (copy)')")

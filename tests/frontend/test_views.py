@@ -11,6 +11,7 @@ from frontend.browser_support import (
     plot,
     run_view_with_plots,
 )
+from support import wait_for
 
 
 def result_of(url: str, job_id: str) -> dict:
@@ -96,6 +97,12 @@ def _shape_traces(page) -> list[dict]:
     )
 
 
+def _at_rest(pinion: dict) -> bool:
+    """True once the pinion's axis start (after two rims of 50 points) sits at the origin: the
+    shape is drawn at amplitude 0."""
+    return bool(abs(pinion["x"][2 * 50]) < 1e-9 and abs(pinion["y"][2 * 50]) < 1e-9)
+
+
 def check_pair_modes(page, result) -> None:
     energy = plot(page, "energy")
     assert len(energy["traces"]) == 3 and len(energy["traces"][0]["y"]) == len(result["modes"])
@@ -105,7 +112,7 @@ def check_pair_modes(page, result) -> None:
     assert canvas_not_blank(page, "mode-shape") > 3
     # The animation moves the bodies between frames and leaves the line of action at rest.
     first = _shape_traces(page)
-    page.wait_for_timeout(300)
+    wait_for(lambda: _shape_traces(page)[0]["x"] != first[0]["x"], 15)
     second = _shape_traces(page)
     assert first[0]["x"] != second[0]["x"] and first[1]["y"] != second[1]["y"]
     assert first[2] == second[2]
@@ -116,7 +123,7 @@ def check_pair_modes(page, result) -> None:
         "a => { a.value = '0'; a.dispatchEvent(new Event('input')); }",
     )
     page.click("#result-view .play-pause")
-    page.wait_for_timeout(200)
+    wait_for(lambda: _at_rest(_shape_traces(page)[0]), 15)
     rest = _shape_traces(page)
     bodies = result["bodies"]
     r_p, r_g = bodies["base_radius_pinion_mm"], bodies["base_radius_gear_mm"]

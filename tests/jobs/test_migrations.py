@@ -5,7 +5,6 @@ import json
 import subprocess
 import sys
 import threading
-import time
 from collections.abc import Iterator
 from datetime import UTC, datetime
 from pathlib import Path
@@ -196,32 +195,40 @@ def test_store_created_with_attempts_but_no_version_is_stamped_head(
 
 
 OPENER = """
-import sys, time
+import os, sys, time
 from sqlalchemy import Engine, event
 ddl = []
 event.listen(
     Engine, "before_cursor_execute", lambda c, cur, statement, *a: ddl.append(statement.split()[:2])
 )
 from gearvib.jobs.store import JobStore
-while time.time() < float(sys.argv[2]):
+print("ready", flush=True)
+while not os.path.exists(sys.argv[2]):
     time.sleep(0.001)
 JobStore(sys.argv[1])
 print(sum(w == ["CREATE", "TABLE"] for w in ddl), sum(w == ["ALTER", "TABLE"] for w in ddl))
 """
 
 
-def test_processes_opening_the_store_at_once_migrate_it_once(url: str) -> None:
-    """The API, pool workers and Celery workers start together: one of them migrates."""
-    start_at = f"{time.time() + 3:.3f}"
+def test_processes_opening_the_store_at_once_migrate_it_once(url: str, tmp_path: Path) -> None:
+    """The API, pool workers and Celery workers start together: one of them migrates. Each
+    opener imports the store, reports ready and waits for the go file, created once all five
+    are ready (a start barrier on the condition, not on a clock)."""
+    go = tmp_path / "go"
     openers = [
         subprocess.Popen(
-            [sys.executable, "-c", OPENER, url, start_at],
+            [sys.executable, "-c", OPENER, url, str(go)],
             stdout=subprocess.PIPE,
             stderr=subprocess.PIPE,
         )
         for _ in range(5)
     ]
-    outcomes = [(p.wait(60), *p.communicate()) for p in openers]
+    for opener in openers:
+        assert opener.stdout is not None and opener.stdout.readline() == b"ready\n", (
+            opener.communicate()[1].decode()[-500:]
+        )
+    go.touch()
+    outcomes = [(p.wait(120), *p.communicate()) for p in openers]
     assert [code for code, _, _ in outcomes] == [0] * 5, [
         err.decode()[-500:] for _, _, err in outcomes
     ]
