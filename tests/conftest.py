@@ -1,11 +1,67 @@
-"""Fixtures shared by the whole suite: stores, a live service, HTTP clients."""
+"""Fixtures shared by the whole suite: stores, a live service, HTTP clients; the service
+markers applied from the fixtures a test uses, and one clear line when a selected test needs a
+service this machine does not have."""
 
+import shutil
 import uuid
 from collections.abc import Iterator
+from pathlib import Path
 
 import httpx
 import pytest
 from support import POSTGRES_ADMIN_URL, Service, service_env
+
+CHROMIUM = Path("/usr/bin/chromium")
+MARKER_FIXTURES = {
+    "browser": ("browser",),
+    "postgres": ("postgres_url",),
+    "distributed": ("cluster", "distributed"),
+}
+"""Marker → the fixtures whose use applies it (``cluster`` and ``distributed`` start Celery
+workers on a private redis-server)."""
+REMEDY = "run scripts/ensure-test-services.sh as root, or deselect with -m 'not {marker}'"
+
+
+def postgres_answers() -> bool:
+    """True when the PostgreSQL server of ``POSTGRES_ADMIN_URL`` accepts a connection."""
+    from sqlalchemy import create_engine, text
+    from sqlalchemy.exc import SQLAlchemyError
+
+    engine = create_engine(POSTGRES_ADMIN_URL, connect_args={"connect_timeout": 3})
+    try:
+        with engine.connect() as connection:
+            connection.execute(text("SELECT 1"))
+        return True
+    except SQLAlchemyError:
+        return False
+    finally:
+        engine.dispose()
+
+
+MISSING = {
+    "browser": lambda: None if CHROMIUM.exists() else f"Chromium ({CHROMIUM})",
+    "postgres": lambda: None if postgres_answers() else "PostgreSQL on 127.0.0.1:5432",
+    "distributed": lambda: None if shutil.which("redis-server") else "the redis-server binary",
+}
+
+
+def pytest_itemcollected(item: pytest.Item) -> None:
+    """Mark a test by the fixtures it uses (before ``-m`` selects)."""
+    used = set(getattr(item, "fixturenames", ()))
+    for marker, fixtures in MARKER_FIXTURES.items():
+        if used.intersection(fixtures):
+            item.add_marker(marker)
+
+
+@pytest.hookimpl(trylast=True)
+def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
+    """Stop at once, in one line, if a selected test needs a service that is missing (after
+    ``-m`` has deselected what it deselects)."""
+    needed = {m for item in items for m in MISSING if item.get_closest_marker(m)}
+    for marker in sorted(needed):
+        missing = MISSING[marker]()
+        if missing:
+            pytest.exit(f"{missing} is missing: {REMEDY.format(marker=marker)}", returncode=4)
 
 
 @pytest.fixture
