@@ -40,6 +40,8 @@ from gearvib.solver.pair.integration import DEFAULT_STEPS_PER_PERIOD, MIN_STEPS_
 from gearvib.solver.pair.model import build_pair_system
 from gearvib.solver.pair.modes import (
     PairMode,
+    display_scale,
+    mesh_stiffness_of,
     pair_modes,
     role_frequency,
     twist_spring,
@@ -70,8 +72,7 @@ def check_dynamics(design: GearPairDesign, options: PairModesOptions | PairRespo
 
 
 def _mode_json(index: int, mode: PairMode, system: PairSystem) -> JSONDict:
-    rows = np.vstack([system.dte_row] + [b.rows[:3] for b in system.bearing_rows])
-    scale = 1e-3 / np.abs(rows @ mode.shape).max()
+    scale = display_scale(mode.shape, system)
     return {
         "index": index,
         "frequency_Hz": mode.frequency_Hz,
@@ -120,7 +121,7 @@ def run_modes(
             full_model_twist_frequency_Hz=role_frequency(modes, "mesh-twist"),
         ),
         mean_stiffness=MeanMeshStiffness(
-            k_m_N_per_m=float(mesh_matrix[2, 2] / system.dte_row[2] ** 2),
+            k_m_N_per_m=mesh_stiffness_of(mesh_matrix, system),
             k_t_Nm_per_rad=twist_spring(mesh_matrix),
             k_pt_Nm_per_rad=float(mesh_matrix[1, 1]),
             k_gt_Nm_per_rad=float(mesh_matrix[7, 7]),

@@ -101,6 +101,17 @@ def twist_spring(mesh_matrix: np.ndarray) -> float:
     return float(mesh_matrix[1, 1] - mesh_matrix[1, 2] ** 2 / mesh_matrix[2, 2])
 
 
+def mesh_stiffness_of(mesh_matrix: np.ndarray, system: PairSystem) -> float:
+    """Mesh stiffness k_m = K₃₃ / (DTE row)₃² of a mesh matrix in the pair's DOFs, N/m."""
+    return float(mesh_matrix[2, 2] / system.dte_row[2] ** 2)
+
+
+def display_scale(shape: np.ndarray, system: PairSystem) -> float:
+    """Factor that makes the largest mesh (DTE) or bearing displacement of ``shape`` 1 mm."""
+    rows = np.vstack([system.dte_row] + [b.rows[:3] for b in system.bearing_rows])
+    return float(1e-3 / np.abs(rows @ shape).max())
+
+
 def _oriented(shape: np.ndarray, system: PairSystem) -> np.ndarray:
     """Sign convention: the largest bearing-deflection or DTE component is positive."""
     rows = np.vstack([system.dte_row] + [b.rows[:3] for b in system.bearing_rows])
