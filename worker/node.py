@@ -7,7 +7,8 @@ Stopping a node:
   each within the soft time limit, which ends it otherwise — while its heartbeat keeps their
   leases; then it leaves.
 - SIGQUIT, or SIGTERM a second time after SIGINT (cold shutdown): its running chunks are handed
-  back at once — queued again in the store and sent to the broker — and its pool is stopped.
+  back at once — their leases end — and its pool is stopped; the API's or another node's next
+  sweep (within ``SWEEP_INTERVAL_S``) sends them to the broker again.
 """
 
 import logging
@@ -16,7 +17,7 @@ from typing import Any
 from celery import signals
 
 from gearvib.config import get_settings
-from gearvib.jobs.leases import Heartbeat, dispatch_all
+from gearvib.jobs.leases import Heartbeat
 from gearvib.jobs.store import JobStore
 from gearvib.logs import configure_logging, log_event
 from worker.celery_app import TASK_RUN_CHUNK, celery_app
@@ -51,7 +52,6 @@ def _stop_heartbeat() -> None:
     while _heartbeat:
         node = _heartbeat.pop()
         handed = node.stop()
-        dispatch_all(handed, dispatch)
         log_event(log, "worker.stopped", worker=node.node, handed_back=len(handed))
 
 

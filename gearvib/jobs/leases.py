@@ -11,8 +11,10 @@ whose whole node died simply runs out.
 
 Every node (and the API) sweeps the store every few seconds: each chunk whose lease expired is
 moved back to queued by one conditional UPDATE and dispatched again by the one sweeper that
-moved it, whatever the time limits. A late finish of the earlier attempt is harmless: a finished
-chunk is never counted again, and a second start of a chunk held under a live lease is refused.
+moved it, whatever the time limits; if it has not started one lease later (its message went to
+a node that stopped first), it is dispatched once more. A late finish of the earlier attempt is
+harmless: a finished chunk is never counted again, and a second start of a chunk held under a
+live lease is refused.
 """
 
 import logging
@@ -63,12 +65,6 @@ def owner_is_dead_here(owner: str) -> bool:
     return not _pid_alive(int(pid)) or not _pid_alive(int(node))
 
 
-def dispatch_all(refs: list[ChunkRef], dispatch: Dispatch) -> None:
-    """Dispatch each chunk of ``refs``."""
-    for job_id, idx in refs:
-        dispatch(job_id, [idx])
-
-
 class Sweeper:
     """A thread dispatching again, every few seconds, the chunks whose lease expired anywhere
     (the API runs one; each worker node's :class:`Heartbeat` is one)."""
@@ -87,10 +83,22 @@ class Sweeper:
 
     def sweep(self) -> list[ChunkRef]:
         """Dispatch again every chunk whose lease has expired; returns them."""
-        expired = self.store.requeue_expired()
+        expired = self.store.requeue_expired(self.lease_s)
         for job_id, idx in expired:
             log_event(log, "chunk.lease_expired", job_id=job_id, chunk=idx, worker=self.node)
-        dispatch_all(expired, self.dispatch)
+        for job_id, idx in expired:
+            try:
+                self.dispatch(job_id, [idx])
+            except Exception as error:  # noqa: BLE001 - the broker is down: the next sweep retries
+                self.store.release_chunk(job_id, idx)
+                log_event(
+                    log,
+                    "chunk.dispatch_failed",
+                    logging.WARNING,
+                    job_id=job_id,
+                    chunk=idx,
+                    error=str(error),
+                )
         return expired
 
     def beat(self) -> None:
@@ -142,8 +150,9 @@ class Heartbeat(Sweeper):
         self.store.expire_leases(dead)
 
     def stop(self) -> list[ChunkRef]:
-        """Stop beating, hand back the chunks still running on the node's processes (queued
-        again, for the caller to dispatch) and remove the node; returns the chunks handed back."""
+        """Stop beating, hand back the chunks still running on the node's processes (the next
+        sweep of another node or of the API dispatches them — not this node, whose consumer
+        could take them back while it stops) and remove the node; returns them."""
         super().stop()
         handed = self.store.release_leases(self.node)
         for job_id, idx in handed:

@@ -10,7 +10,7 @@ dies.)
 
 The service process is the pool's node: its heartbeat thread renews the leases of the chunks its
 processes run and dispatches again, onto the pool, chunks whose lease expired. On shutdown it
-hands the running chunks back (queued in the store) before the pool stops; they resume on the
+hands the running chunks back (their leases end) once the pool has stopped; they resume on the
 next start.
 """
 
@@ -88,8 +88,8 @@ class LocalRunner:
         return {"mode": self.name, "ok": not self._stopping, "workers": self.workers}
 
     def shutdown(self) -> None:
-        """Stop the pool and its processes, and hand back their running chunks (queued in the
-        store): unfinished chunks resume on the next start."""
+        """Stop the pool and its processes, and hand back their running chunks (their leases
+        end): unfinished chunks resume on the next start."""
         self._stopping = True
         self._pool.terminate()
         self._heartbeat.stop()

@@ -30,6 +30,7 @@ from sqlalchemy import (
     Text,
     TypeDecorator,
     and_,
+    case,
     create_engine,
     event,
     func,
@@ -448,36 +449,52 @@ class JobStore:
                 ).rowcount
             )
 
-    def requeue_expired(self) -> list[ChunkRef]:
-        """Move every running chunk whose lease has expired back to queued, counting it lost;
-        returns those chunks. Each is returned to exactly one caller, who dispatches it."""
+    def requeue_expired(self, lease_s: float) -> list[ChunkRef]:
+        """Move every chunk whose lease has expired back to queued, counting it lost unless it
+        was handed back; returns those chunks. Each is returned to exactly one caller, who
+        dispatches it.
+
+        A chunk dispatched again this way must start within ``lease_s``, or it is dispatched
+        once more (its message may have gone to a node that stopped before running it);
+        chunks queued by their job's submission wait in the broker as long as it takes."""
         now = _now()
+        was_held = and_(chunks.c.status == "running", chunks.c.lease_owner.is_not(None))
         with self.engine.begin() as connection:
             rows = connection.execute(
                 update(chunks)
-                .where(chunks.c.status == "running", chunks.c.lease_expires_at < now)
+                .where(chunks.c.status.in_(["queued", "running"]), chunks.c.lease_expires_at < now)
                 .values(
                     status="queued",
                     lease_owner=None,
-                    lease_expires_at=None,
+                    lease_expires_at=now + timedelta(seconds=lease_s),
                     queued_at=now,
-                    lost=chunks.c.lost + 1,
+                    lost=chunks.c.lost + case((was_held, 1), else_=0),
                 )
                 .returning(chunks.c.job_id, chunks.c.idx)
             ).all()
         return [(str(row.job_id), int(row.idx)) for row in rows]
 
     def release_leases(self, node: str) -> list[ChunkRef]:
-        """Hand back the running chunks of ``node``'s processes (queued again, not counted lost);
-        returns them, for the caller to dispatch."""
+        """Hand back the running chunks of ``node``'s processes: their leases end now, with no
+        owner, so that the next sweep anywhere dispatches them again (not counted lost) and a
+        start claims them at once; returns them."""
         with self.engine.begin() as connection:
             rows = connection.execute(
                 update(chunks)
                 .where(chunks.c.status == "running", chunks.c.lease_owner.startswith(node + "/"))
-                .values(status="queued", lease_owner=None, lease_expires_at=None, queued_at=_now())
+                .values(lease_owner=None, lease_expires_at=_now())
                 .returning(chunks.c.job_id, chunks.c.idx)
             ).all()
         return [(str(row.job_id), int(row.idx)) for row in rows]
+
+    def release_chunk(self, job_id: str, idx: int) -> None:
+        """Give a requeued chunk that could not be dispatched back to the next sweep."""
+        with self.engine.begin() as connection:
+            connection.execute(
+                update(chunks)
+                .where(chunks.c.job_id == job_id, chunks.c.idx == idx, chunks.c.status == "queued")
+                .values(lease_expires_at=_now())
+            )
 
     # worker heartbeats ---------------------------------------------------------------------
     def beat(self, worker_id: str, kind: str, processes: int) -> None:

@@ -53,13 +53,13 @@ def test_an_expired_lease_is_requeued_once_and_counted_lost(store: JobStore) -> 
     job_id = two_chunk_job(store)
     store.start_chunk(job_id, 0, OWNER_A, 0.2)
     store.start_chunk(job_id, 1, OWNER_B, 60)
-    assert store.requeue_expired() == []
+    assert store.requeue_expired(60) == []
     time.sleep(0.3)
     barrier, found = Barrier(4), []
 
     def sweep() -> None:
         barrier.wait()
-        found.extend(store.requeue_expired())
+        found.extend(store.requeue_expired(60))
 
     threads = [Thread(target=sweep) for _ in range(4)]
     for thread in threads:
@@ -82,7 +82,7 @@ def test_renewal_keeps_a_lease_and_a_late_finish_is_harmless(store: JobStore) ->
     _, renewed = lease_of(store, job_id, 0)
     assert first is not None and renewed is not None and renewed > first
     assert store.expire_leases([OWNER_A]) == 1
-    assert store.requeue_expired() == [(job_id, 0)]
+    assert store.requeue_expired(60) == [(job_id, 0)]
     assert store.start_chunk(job_id, 0, OWNER_B, 60) == 2
     assert not store.complete_chunk(job_id, 0, {"attempt": 2})
     assert not store.complete_chunk(job_id, 0, {"attempt": 1}), "the late first attempt"
@@ -97,8 +97,12 @@ def test_a_node_hands_back_its_running_chunks(store: JobStore) -> None:
     store.start_chunk(job_id, 0, "host-a:10/11", 60)
     store.start_chunk(job_id, 1, "host-a:100/101", 60)
     assert store.release_leases("host-a:10") == [(job_id, 0)]
+    assert lease_of(store, job_id, 0)[0] is None
+    assert store.requeue_expired(60) == [(job_id, 0)], "the next sweep dispatches it"
     assert chunk_states(store, job_id) == ["queued", "running"]
     assert store.start_chunk(job_id, 0, OWNER_B, 60) == 2
+    with store.engine.connect() as connection:
+        assert connection.execute(select(chunks.c.lost)).scalars().all() == [0, 0], "not lost"
 
 
 @pytest.mark.parametrize(
@@ -174,3 +178,17 @@ def test_the_lease_is_renewed_while_the_chunk_sits_in_one_numba_call(tmp_path: P
     assert len(set(seen)) >= 10, "the lease was renewed during the compiled calls"
     assert max(late) < 0, "the lease never ran out"
     assert tuple(row) == (1, 0), "the chunk was not dispatched again"
+
+
+def test_a_chunk_dispatched_again_but_not_started_is_dispatched_once_more(store: JobStore) -> None:
+    job_id = two_chunk_job(store)
+    store.start_chunk(job_id, 0, OWNER_A, 0.1)
+    time.sleep(0.2)
+    assert store.requeue_expired(0.2) == [(job_id, 0)]
+    assert store.requeue_expired(0.2) == [], "it has one lease to start"
+    time.sleep(0.3)
+    assert store.requeue_expired(0.2) == [(job_id, 0)], "its message was lost: again"
+    assert store.requeue_expired(60) == [] and chunk_states(store, job_id) == ["queued", "queued"]
+    with store.engine.connect() as connection:
+        assert connection.execute(select(chunks.c.lost)).scalars().all() == [1, 0], "lost once"
+    assert store.start_chunk(job_id, 0, OWNER_B, 60) == 2

@@ -1,0 +1,100 @@
+"""What the lease machinery costs a chunk: the same numerical-sweep chunk run through
+``execute_chunk`` (claim under a lease, progress, completion) with no heartbeat, and with a
+heartbeat thread renewing and sweeping every 0.25 s in the computing process itself — harsher
+than production, where the node's heartbeat (every lease / 4 = 15 s) runs in another process.
+Also prints the longest gap of that in-process heartbeat during the chunk's compiled calls: the
+reason leases are renewed by the node, not by the computing process.
+
+    .venv/bin/python bench/bench_leases.py [--repeats 3] [--points 3] [--periods 3000]
+"""
+
+import argparse
+import os
+import statistics
+import sys
+import tempfile
+import threading
+import time
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
+
+from fault_injection import slow_sweep
+
+from gearvib.analyses import REGISTRY
+from gearvib.jobs.execution import execute_chunk
+from gearvib.jobs.leases import Heartbeat, node_id
+from gearvib.jobs.spec import parse_spec, spec_hash
+from gearvib.jobs.store import JobStore
+
+BAND = 1
+"""The chunk timed: the first numerical sweep band."""
+
+
+class GapMeter(Heartbeat):
+    """A heartbeat that also records the longest time between two of its ticks."""
+
+    def __init__(self, store: JobStore) -> None:
+        super().__init__(store, "bench", 1, lambda *_: None, node=node_id(os.getppid()))
+        self.period_s = 0.25
+        self.ticks: list[float] = []
+
+    def beat(self) -> None:
+        self.ticks.append(time.monotonic())
+        super().beat()
+
+    def longest_gap_s(self) -> float:
+        return max((b - a for a, b in zip(self.ticks, self.ticks[1:])), default=0.0)
+
+
+def run_band(store: JobStore, document: dict[str, object], heartbeat: bool) -> tuple[float, float]:
+    """Seconds to run the band of a fresh job, and the longest heartbeat gap (0 without)."""
+    spec = parse_spec(document)
+    analysis = REGISTRY[spec.analysis]
+    descriptors = analysis.plan(spec.design, spec.options)
+    job = store.create_job(
+        spec.analysis, spec.model_dump(mode="json"), spec_hash(spec), descriptors
+    )
+    meter = GapMeter(store).start() if heartbeat else None
+    start = time.perf_counter()
+    execute_chunk(store, job.id, BAND)
+    elapsed = time.perf_counter() - start
+    gap = 0.0
+    if meter is not None:
+        meter.stop()
+        gap = meter.longest_gap_s()
+    assert store.pending_chunks(job.id) == [i for i in range(len(descriptors)) if i != BAND]
+    return elapsed, gap
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--points", type=int, default=4, help="frequencies in the band")
+    parser.add_argument("--periods", type=int, default=3000, help="periods per frequency")
+    args = parser.parse_args()
+    document = slow_sweep(args.points, periods=args.periods)
+    with tempfile.TemporaryDirectory(prefix="gearvib-leases-") as data:
+        store = JobStore(f"sqlite:///{Path(data) / 'jobs.sqlite3'}")
+        run_band(store, document, heartbeat=False)  # compile and warm up
+        plain, beating, gaps = [], [], []
+        for _ in range(args.repeats):
+            plain.append(run_band(store, document, heartbeat=False)[0])
+            elapsed, gap = run_band(store, document, heartbeat=True)
+            beating.append(elapsed)
+            gaps.append(gap)
+        threads = threading.active_count()
+    base, with_beat = statistics.median(plain), statistics.median(beating)
+    print(f"band of {args.points} frequencies x {args.periods} periods, {args.repeats} repeats")
+    for label, median, runs in (("without", base, plain), ("with", with_beat, beating)):
+        listed = ", ".join(f"{t:.3f}" for t in runs)
+        print(f"{label:>7} heartbeat: median {median:.3f} s  (runs {listed})")
+    print(f"overhead: {100 * (with_beat - base) / base:+.2f} % (target < 2 %)")
+    print(
+        f"in-process heartbeat (0.25 s period): longest gap {max(gaps):.2f} s during the compiled "
+        f"calls; threads at the end: {threads}"
+    )
+
+
+if __name__ == "__main__":
+    main()
