@@ -87,13 +87,16 @@ def carrier_parts(model: RexsModel, carrier_shafts: list[Component]) -> list[Com
     return plates + sections
 
 
+def _mean(part: Component, name: str) -> float | None:
+    """Mean of ``<name>_begin`` and ``<name>_end`` (either alone when the other is absent)."""
+    values = [v for v in (part.value(f"{name}_begin"), part.value(f"{name}_end")) if v is not None]
+    return sum(values) / len(values) if values else None
+
+
 def part_cylinder(part: Component, density_kg_m3: float) -> MassProperties | None:
     """A side plate or shaft section as a hollow cylinder (mean of begin and end diameters)."""
-    outer = part.value("outer_diameter")
-    inner = part.value("inner_diameter")
-    if outer is None and part.value("outer_diameter_begin") is not None:
-        outer = (part.value("outer_diameter_begin") + part.value("outer_diameter_end")) / 2
-        inner = (part.value("inner_diameter_begin") + part.value("inner_diameter_end")) / 2
+    outer = part.value("outer_diameter") or _mean(part, "outer_diameter")
+    inner = part.value("inner_diameter") or _mean(part, "inner_diameter")
     length = part.value("length")
     if outer is None or length is None:
         return None
