@@ -98,3 +98,9 @@ def test_gear_data_outside_the_iso_input_rules_names_the_stage() -> None:
 def test_deeply_nested_json_is_refused() -> None:
     with pytest.raises(RexsError, match="JSON: nested too deeply"):
         import_designs(b'{"model": ' + b"[" * 100_000)
+
+
+def test_a_shaft_section_with_one_diameter_end_still_estimates_the_carrier() -> None:
+    document = _edited((268,), '<attribute id="inner_diameter_end" unit="mm">60.0</attribute>', "")
+    (design,) = import_designs(document).designs
+    assert design["carrier"]["mass_kg"] > 0
