@@ -78,6 +78,7 @@ def export_gear_pair(design: GearPairDesign) -> RexsModel:
             "transverse_operating_pressure_angle_deg": (
                 design.transverse_operating_pressure_angle_deg
             ),
+            "mesh_plane_mm": 0.0,
         },
         component_id=stage_id,
     )

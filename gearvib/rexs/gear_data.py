@@ -7,11 +7,13 @@ from its flanks (``flank`` relation) ``normal_pressure_angle`` and
 from the gear's tool (``ordered_reference``): h_fP* = the tool's addendum coefficient, ρ_fP* =
 its tip radius factor (ISO 53 defaults without a tool). Per stage: ``center_distance`` and its
 allowance (``upper_center_distance_allowance``, or the DIN 3964 ``center_distance_tolerance_
-field``). Face offsets are the gears' axial positions from the midpoint between their mid faces.
+field``). Face offsets are the gears' axial positions from the mesh plane: gearvib's own
+``mesh_plane_mm`` on the stage, else the midpoint between the gears' mid faces.
 """
 
 from typing import Any, Literal
 
+from gearvib.rexs.custom_data import custom_data
 from gearvib.rexs.errors import RexsError
 from gearvib.rexs.model import Component, RexsModel
 from gearvib.rexs.supports import axial_coordinate, gear_axis
@@ -97,12 +99,13 @@ def _same(stage: Component, pinion: Component, gear: Component, name: str, value
     return own
 
 
-def _offsets(pinion: Component, gear: Component) -> tuple[float, float]:
+def _offsets(stage: Component, pinion: Component, gear: Component) -> tuple[float, float]:
     axis = gear_axis(pinion)
     here, there = axial_coordinate(pinion, axis), axial_coordinate(gear, axis)
     if here is None or there is None:
         return 0.0, 0.0
-    middle = (here + there) / 2
+    plane = custom_data(stage).get("mesh_plane_mm")
+    middle = (here + there) / 2 if plane is None else float(plane)
     return here - middle, there - middle
 
 
@@ -155,7 +158,7 @@ def iso_pair(
         return value
 
     alpha = _same(stage, pinion, gear, "normal_pressure_angle", pressure_angle)
-    offset_pinion, offset_gear = _offsets(pinion, gear)
+    offset_pinion, offset_gear = _offsets(stage, pinion, gear)
     center = stage.value("center_distance")
     return IsoPairGeometry(
         normal_module_mm=module,

@@ -34,10 +34,11 @@ attributes it reads (positions, orientations, flags, tolerance fields) with a wr
 dropped with a warning, and their estimates or defaults apply."""
 
 CUSTOM_JSON = "custom_gearvib_json"
-"""A JSON object of gearvib data on a component: ``inertia`` of a gear or carrier body, ``mesh``
-of a stage, ``carrier``, ``planet_spacing``, ``planet_angles_deg`` and ``planet_overrides`` of a
-planetary stage, ``mesh_stiffness``, ``relative_twist_deg`` of a gear-pair stage,
-``modifications``, ``form_diameter_mm``, ``transverse_tooth_thickness_mm`` of a pair's gear."""
+"""A JSON object of gearvib data on a component: ``inertia`` of a gear body; ``mesh`` of a
+planetary mesh stage; ``carrier``, ``planet_spacing``, ``planet_angles_deg``, ``profile_shifted``
+and ``planet_overrides`` of a planetary stage; ``mesh_stiffness``, ``relative_twist_deg``,
+``transverse_operating_pressure_angle_deg`` and ``mesh_plane_mm`` of a gear-pair stage;
+``modifications``, ``form_diameter_mm`` and ``transverse_tooth_thickness_mm`` of a pair's gear."""
 CUSTOM_ROTATION = "custom_gearvib_rotational_stiffness"
 """Rotational stiffness κ^z of a bearing about the gear axis (REXS bearings hold none)."""
 CUSTOM_ATTRIBUTES: dict[str, tuple[str, str]] = {

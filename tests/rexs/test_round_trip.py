@@ -112,3 +112,12 @@ def test_rexs_to_design_to_rexs_keeps_the_gear_data() -> None:
     assert_same(_stage_values(original), _stage_values(written))
     again = import_designs(write_rexs(export_design(design), "json")).designs[0]
     assert_same(design.model_dump(mode="json"), again)
+
+
+def test_face_offsets_round_trip() -> None:
+    document = json.loads((EXAMPLES / "geometry--table2.1-unmodified-spur.json").read_text())
+    document = document["design"]
+    document["pinion"]["face_offset_mm"] = 1.5
+    design = GearPairDesign.model_validate(document)
+    again = _round_trip(design, "xml")
+    assert (again["pinion"]["face_offset_mm"], again["gear"]["face_offset_mm"]) == (1.5, 0.0)
