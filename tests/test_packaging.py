@@ -24,7 +24,8 @@ import httpx
 import pytest
 from support import REPO, free_port, service_env, wait_for, wait_for_job
 
-pytestmark = pytest.mark.browser
+# One worker builds, installs and serves once for the whole module (pytest -n: --dist loadgroup).
+pytestmark = [pytest.mark.browser, pytest.mark.xdist_group("packaging")]
 
 CHROMIUM = "/usr/bin/chromium"
 CHROMIUM_ARGS = ["--no-sandbox", "--headless=new", "--disable-gpu", "--no-first-run"]
