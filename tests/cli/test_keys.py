@@ -23,7 +23,7 @@ FIRST_CHARACTERS = string.ascii_letters + string.digits + "_"
 DRAWS = 4000
 """Keys drawn to see every first character: a character of 63 is missed with probability
 63·(62/63)^4000 ≈ 1e-26, and the generator before the fix (one key in 64 starting with ``-``)
-would pass with probability (63/64)^4000 ≈ 3e-28."""
+would pass with probability (63/64)^4000 ≈ 4e-28."""
 
 
 def _entry(key: str) -> str:
