@@ -114,4 +114,15 @@ def test_iso6336_default_stiffness_is_used_when_none_is_given() -> None:
     document["options"] = {"positions": 8}
     result = run_job_inline(document)
     assert result["stiffness_method"] == "iso6336"
-    assert 5 < result["summary"]["mean_k_m_N_per_m"] / 1e6 / 20 < 40  # c_γ level, N/(mm·µm)
+    # ISO 6336-1's approximate single stiffness for solid standard gears, c′ = 14 N/(mm·µm), and
+    # c_γα = c′ (0.75 ε_α + 0.25) = 18.45 N/(mm·µm) at ε_α = 1.424 (Table 2.1 geometry). The
+    # estimate (Method B factors for this pair) gives 18.26 per mm of the 20 mm face: 1 % off;
+    # 15 % allows for Method B's tooth-form factor q′ against the approximate c′.
+    c_gamma = 14.0 * (0.75 * result_ratio(document) + 0.25)
+    assert result["summary"]["mean_k_m_N_per_m"] / 1e6 / 20 == pytest.approx(c_gamma, rel=0.15)
+
+
+def result_ratio(document: dict) -> float:
+    """The transverse contact ratio of the document's design (geometry analysis)."""
+    geometry = {"analysis": "geometry", "design": document["design"]}
+    return float(run_job_inline(geometry)["contact_ratio_transverse"])

@@ -14,8 +14,6 @@ from support import load_example, wait_for, wait_for_job
 
 from gearvib.jobs.store import JobStore, chunks
 
-pytestmark = [pytest.mark.distributed, pytest.mark.postgres]
-
 SWEEP_POINTS = 24
 STOP_S = 15.0
 """Bound on how long a chunk computes after its job was cancelled: it stops at its next
