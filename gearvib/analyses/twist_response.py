@@ -13,7 +13,7 @@ from typing import Literal
 import numpy as np
 
 from gearvib.analyses.base import Analysis, JSONDict, Progress
-from gearvib.analyses.geometry import check_pair
+from gearvib.analyses.rules.gear_pair import check_pair
 from gearvib.analysis_catalogue import SUMMARIES
 from gearvib.schemas.gear_pair import GearPairDesign
 from gearvib.schemas.twist_response_analysis import (
