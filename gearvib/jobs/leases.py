@@ -11,8 +11,8 @@ whose whole node died simply runs out.
 
 Every node (and the API) sweeps the store every few seconds: each chunk whose lease expired is
 moved back to queued by one conditional UPDATE and dispatched again by the one sweeper that
-moved it, whatever the time limits; if it has not started one lease later (its message went to
-a node that stopped first), it is dispatched once more. A late finish of the earlier attempt is
+moved it, whatever the time limits; if it has not started some leases later (its message went
+to a node that stopped first), it is dispatched once more. A late finish of the earlier attempt is
 harmless: a finished chunk is never counted again, and a second start of a chunk held under a
 live lease is refused.
 """

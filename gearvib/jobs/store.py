@@ -120,6 +120,9 @@ workers = Table(
     Column("heartbeat_at", UTCDateTime(), nullable=False),
 )
 
+REDISPATCH_LEASES = 5
+"""Leases a chunk dispatched again after its lease expired has to start before the next try."""
+
 ChunkRef = tuple[str, int]
 """A chunk by job id and chunk index."""
 
@@ -454,9 +457,10 @@ class JobStore:
         was handed back; returns those chunks. Each is returned to exactly one caller, who
         dispatches it.
 
-        A chunk dispatched again this way must start within ``lease_s``, or it is dispatched
-        once more (its message may have gone to a node that stopped before running it);
-        chunks queued by their job's submission wait in the broker as long as it takes."""
+        A chunk dispatched again this way must start within ``REDISPATCH_LEASES`` leases of
+        ``lease_s``, or it is dispatched once more (its message may have gone to a node that
+        stopped before running it, or the broker was down); chunks queued by their job's
+        submission wait in the broker as long as it takes."""
         now = _now()
         was_held = and_(chunks.c.status == "running", chunks.c.lease_owner.is_not(None))
         with self.engine.begin() as connection:
@@ -466,7 +470,7 @@ class JobStore:
                 .values(
                     status="queued",
                     lease_owner=None,
-                    lease_expires_at=now + timedelta(seconds=lease_s),
+                    lease_expires_at=now + timedelta(seconds=REDISPATCH_LEASES * lease_s),
                     queued_at=now,
                     lost=chunks.c.lost + case((was_held, 1), else_=0),
                 )

@@ -16,7 +16,7 @@ from sqlalchemy import select
 from support import REPO, service_env, wait_for
 
 from gearvib.config import Settings, check_settings
-from gearvib.jobs.store import JobStore, chunks
+from gearvib.jobs.store import REDISPATCH_LEASES, JobStore, chunks
 
 OWNER_A, OWNER_B = "host-a:10/11", "host-b:20/21"
 
@@ -184,10 +184,10 @@ def test_a_chunk_dispatched_again_but_not_started_is_dispatched_once_more(store:
     job_id = two_chunk_job(store)
     store.start_chunk(job_id, 0, OWNER_A, 0.1)
     time.sleep(0.2)
-    assert store.requeue_expired(0.2) == [(job_id, 0)]
-    assert store.requeue_expired(0.2) == [], "it has one lease to start"
-    time.sleep(0.3)
-    assert store.requeue_expired(0.2) == [(job_id, 0)], "its message was lost: again"
+    assert store.requeue_expired(2.0 / REDISPATCH_LEASES) == [(job_id, 0)]
+    assert store.requeue_expired(2.0 / REDISPATCH_LEASES) == [], "it has a while to start"
+    time.sleep(2.2)
+    assert store.requeue_expired(60) == [(job_id, 0)], "its message was lost: again"
     assert store.requeue_expired(60) == [] and chunk_states(store, job_id) == ["queued", "queued"]
     with store.engine.connect() as connection:
         assert connection.execute(select(chunks.c.lost)).scalars().all() == [1, 0], "lost once"
