@@ -32,6 +32,8 @@ const GROUPS = {
 };
 
 const HIDDEN = ["kind", "name"];
+// The kind a fresh editor opens on, listed first in the kind menu.
+export const START_KIND = "gear-pair";
 
 /** The JSON Schema of each design kind, from the OpenAPI document's components. */
 export function designSchemas(openapi) {
@@ -72,7 +74,8 @@ export class DesignEditor {
       duplicate: document.getElementById("design-duplicate"),
       remove: document.getElementById("design-delete"),
     };
-    for (const kind of Object.keys(this.schemas)) {
+    const kinds = Object.keys(this.schemas).sort((a, b) => (b === START_KIND) - (a === START_KIND));
+    for (const kind of kinds) {
       const option = document.createElement("option");
       option.value = option.textContent = kind;
       this.el.kind.append(option);
@@ -84,7 +87,8 @@ export class DesignEditor {
       this.syncJson();
     });
     this.el.json.addEventListener("input", () => this.fromJson());
-    this.updateButtons();
+    if (this.schemas[START_KIND]) this.newOfKind(START_KIND);
+    else this.updateButtons();
   }
 
   get kind() {

@@ -270,8 +270,13 @@ export class JobsPanel {
   }
 
   open(id) {
-    for (const [rowId, row] of this.rows) row.tr.classList.toggle("selected", rowId === id);
+    this.highlight(id);
     this.onOpen(id);
+  }
+
+  /** Mark the row of job ``id`` as the one shown. */
+  highlight(id) {
+    for (const [rowId, row] of this.rows) row.tr.classList.toggle("selected", rowId === id);
   }
 
   selectedForComparison() {

@@ -1,4 +1,5 @@
-// Dashboard start-up: load analyses, examples, schemas and stored designs; wire the tabs.
+// Dashboard start-up: load analyses, examples, schemas and stored designs; wire the tabs and the
+// #job=<id> links.
 
 import { api } from "./api.js";
 import { compareJobs } from "./compare.js";
@@ -6,7 +7,7 @@ import { DesignEditor } from "./design_form.js";
 import { SavedDesigns, renderExamples } from "./designs.js";
 import { JobsPanel } from "./jobs.js";
 import { notify, showError } from "./notices.js";
-import { ResultPanel } from "./results.js";
+import { ResultPanel, jobInHash } from "./results.js";
 
 function showTab(name) {
   for (const button of document.querySelectorAll(".tabs button")) button.classList.toggle("active", button.dataset.tab === name);
@@ -83,9 +84,18 @@ async function start() {
   });
   saved.refresh();
   jobs.poll();
+  // A job link pasted into the tab, back and forward: show the job the hash names.
+  const route = () => {
+    const id = jobInHash();
+    if (!id) return;
+    jobs.highlight(id);
+    if (id === result.shownId) showTab("result");
+    else result.show(id);
+  };
+  window.addEventListener("hashchange", route);
+  window.addEventListener("popstate", route);
   document.body.dataset.ready = "true";
-  const match = /job=([\w-]+)/.exec(location.hash);
-  if (match) result.open(match[1]);
+  route();
 }
 
 window.addEventListener("unhandledrejection", (event) => showError("Unexpected error", event.reason));

@@ -1,4 +1,6 @@
-// The Result tab: open a job (also after a reload, from #job=<id>), render its view, downloads.
+// The Result tab: open a job, render its view with an index of its sections, downloads. The
+// shown job is the page's #job=<id>: opening one from the dashboard adds a history entry, and a
+// pasted link, back and forward show the job their #job= names.
 
 import { api } from "./api.js";
 import { download, findTables, toCsv } from "./csv.js";
@@ -10,6 +12,40 @@ export async function loadJob(id) {
   const [job, spec] = await Promise.all([api.job(id), api.jobSpec(id)]);
   const result = job.status === "succeeded" ? await api.jobResult(id) : null;
   return { job, spec, result };
+}
+
+/** The job id in ``hash`` (``#job=<id>``), or null. */
+export function jobInHash(hash = location.hash) {
+  return /job=([\w-]+)/.exec(hash)?.[1] ?? null;
+}
+
+// A result with fewer sections than this needs no index.
+const INDEX_MIN_SECTIONS = 3;
+
+/** Links to every panel heading in ``view``; a click scrolls to the panel below ``index``. */
+export function renderSectionIndex(index, view) {
+  const headings = [...view.querySelectorAll(":scope > .panel > h4")].filter((h) => h.textContent);
+  index.replaceChildren();
+  index.hidden = headings.length < INDEX_MIN_SECTIONS;
+  if (index.hidden) return;
+  const list = document.createElement("ol");
+  for (const heading of headings) {
+    const box = heading.parentElement;
+    box.id = `section-${box.dataset.panel}`;
+    const link = document.createElement("a");
+    link.href = `#${box.id}`;
+    link.textContent = link.title = heading.textContent;
+    link.dataset.section = box.dataset.panel;
+    link.addEventListener("click", (event) => {
+      event.preventDefault(); // the page's hash names the job, not the section
+      box.style.scrollMarginTop = `${index.offsetHeight + 8}px`;
+      box.scrollIntoView({ block: "start" });
+    });
+    const item = document.createElement("li");
+    item.append(link);
+    list.append(item);
+  }
+  index.append(list);
 }
 
 export function jobLabel(loaded) {
@@ -25,20 +61,33 @@ export class ResultPanel {
       json: document.getElementById("download-json"),
       csv: document.getElementById("download-csv"),
       table: document.getElementById("csv-table"),
+      index: document.getElementById("result-index"),
     };
     this.loaded = null;
+    this.shownId = null;
     this.el.json.addEventListener("click", () => this.downloadJson());
     this.el.csv.addEventListener("click", () => this.downloadCsv());
   }
 
-  async open(id) {
+  /** Open job ``id`` from the dashboard: a new history entry, so that back returns here. */
+  open(id) {
+    if (jobInHash() !== id) history.pushState(null, "", `#job=${id}`);
+    return this.show(id);
+  }
+
+  /** Show job ``id``; a job asked for while this one loads wins. */
+  async show(id) {
     this.showTab("result");
+    this.shownId = id;
     this.el.view.dataset.state = "loading";
     this.el.view.innerHTML = '<p class="muted">loading the result…</p>';
+    this.el.index.hidden = true;
     this.el.title.textContent = `Job ${id}`;
+    let loaded;
     try {
-      this.loaded = await loadJob(id);
+      loaded = await loadJob(id);
     } catch (error) {
+      if (this.shownId !== id) return;
       this.el.view.dataset.state = "error";
       this.el.view.innerHTML = "";
       const note = document.createElement("div");
@@ -48,10 +97,12 @@ export class ResultPanel {
       showError("Cannot open the job", error);
       return;
     }
-    history.replaceState(null, "", `#job=${id}`);
-    const { job, spec, result } = this.loaded;
-    this.el.title.textContent = jobLabel(this.loaded);
+    if (this.shownId !== id) return;
+    this.loaded = loaded;
+    const { job, spec, result } = loaded;
+    this.el.title.textContent = jobLabel(loaded);
     this.el.view.dataset.analysis = job.analysis;
+    this.el.view.dataset.jobId = job.id;
     if (!result) {
       this.el.view.dataset.state = "no-result";
       this.el.view.innerHTML = "";
@@ -71,6 +122,8 @@ export class ResultPanel {
       panels = [{ type: "missing", id: "view-error", title: "View error", message: `The view could not read this result: ${error.message}` }];
     }
     await renderPanels(this.el.view, panels);
+    if (this.shownId !== id) return;
+    renderSectionIndex(this.el.index, this.el.view);
     this.el.view.dataset.state = "rendered";
   }
 
