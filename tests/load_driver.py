@@ -135,6 +135,8 @@ class _Client:
         if response.status_code == 409 and not succeeded:
             self.part.results_refused_early += 1
         elif response.status_code == 200:
+            if not succeeded:
+                self._check_succeeded_since(job_id)
             try:
                 self.part.results[job_id] = json.loads(response.content)
             except ValueError as error:
@@ -143,6 +145,12 @@ class _Client:
             self.part.errors.append(
                 f"result of {job_id}: HTTP {response.status_code} {response.text[:200]}"
             )
+
+    def _check_succeeded_since(self, job_id: str) -> None:
+        """A 200 for a job last seen unfinished: an error unless it has succeeded since."""
+        status = self._status(job_id)
+        if status != "succeeded":
+            self.part.errors.append(f"result of {job_id} served while it was {status}")
 
     def run(self) -> None:
         ids: list[str] = []

@@ -1,7 +1,8 @@
 """Load held: 500 distinct jobs submitted and followed by 8 client threads against
 ``gearvib serve`` with 2 local workers (loopback, SQLite store). No errors, no job lost or
 duplicated, every result retrievable and equal to the same spec run in-process; result reads
-before success are refused (409), never partial. Latencies are printed, not asserted."""
+before success are refused (409), never partial: such reads are counted and must have happened,
+and a 200 for a job not yet seen succeeded is an error. Latencies are printed, not asserted."""
 
 import json
 from pathlib import Path
@@ -25,6 +26,7 @@ def test_500_jobs_from_8_clients_all_succeed_once(tmp_path: Path) -> None:
         report = run_load(service.url, specs, clients=8)
         print("\n" + "\n".join(report.lines()))
         assert report.errors == [], report.errors[:10]
+        assert report.results_refused_early > 0, "no result was read before its job succeeded"
         assert len(report.job_ids) == len(set(report.job_ids)) == JOB_COUNT
         assert set(report.results) == set(report.job_ids), "every result retrievable"
         assert len(report.status_s) >= JOB_COUNT

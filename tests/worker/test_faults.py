@@ -30,15 +30,24 @@ from gearvib.jobs.execution import execute_chunk
 from gearvib.jobs.spec import parse_spec, spec_hash
 from gearvib.jobs.store import JobStore
 
-VISIBILITY_S = 14
+VISIBILITY_S = 24
 """The broker's visibility timeout in these tests: a chunk lost with its node is handed out
-again after it (plus at most ``VISIBILITY_S // 4`` for the sweep); chunks stay well under the
-time limits, which stay under it."""
+again after it (plus at most ``VISIBILITY_S // 4`` for the sweep). The time limits stay under
+it, and the chunks run here (at most 6 frequencies, about 1.2 s on a free core) stay under the
+soft limit with the machine loaded tenfold."""
 LIMITS = {
     "GEARVIB_BROKER_VISIBILITY_TIMEOUT_S": str(VISIBILITY_S),
-    "GEARVIB_TASK_SOFT_TIME_LIMIT_S": "10",
-    "GEARVIB_TASK_HARD_TIME_LIMIT_S": "12",
+    "GEARVIB_TASK_SOFT_TIME_LIMIT_S": "18",
+    "GEARVIB_TASK_HARD_TIME_LIMIT_S": "21",
 }
+PICKUP_S = 30.0
+"""Bound on how long a worker takes to start a chunk handed to it again (a replacement pool
+process spawned and importing, the message read, the chunk's start written) with the machine
+loaded."""
+ANSWER_S = 5.0
+"""Bound on an API answer while the broker is down (it must not wait on the broker)."""
+OUTAGE_S = 3
+"""How long the broker stays down (the fault itself, not a wait for a condition)."""
 
 
 # embedded runner ---------------------------------------------------------------------------
@@ -134,9 +143,9 @@ def test_celery_pool_process_killed_mid_chunk_is_redelivered(cluster: Cluster) -
         kill(process)
         killed = time.monotonic()
         wait_for(lambda: attempts(cluster.store, job["id"])[lost] == 2, 30, cluster.log)
-        print(
-            f"pool process killed: chunk {lost} restarted after {time.monotonic() - killed:.2f} s"
-        )
+        delay = time.monotonic() - killed
+        print(f"pool process killed: chunk {lost} restarted after {delay:.2f} s")
+        assert delay <= PICKUP_S, "a chunk lost with its pool process is redelivered at once"
         final = wait_for_job(client, job["id"])
         assert final["status"] == "succeeded", final
         assert attempts(cluster.store, job["id"]) == [2 if i == lost else 1 for i in range(3)]
@@ -178,9 +187,10 @@ def test_celery_node_killed_mid_chunk_its_chunk_completes_on_the_other(cluster: 
         doomed.kill_node()
         killed = time.monotonic()
         wait_for(lambda: 2 in attempts(cluster.store, job["id"]), VISIBILITY_S + 40, cluster.log)
-        print(
-            "node killed: its chunk restarted on the other node after "
-            f"{time.monotonic() - killed:.2f} s"
+        delay = time.monotonic() - killed
+        print(f"node killed: its chunk restarted on the other node after {delay:.2f} s")
+        assert delay <= VISIBILITY_S + VISIBILITY_S // 4 + PICKUP_S, (
+            "the lost chunk is handed out again once the visibility timeout has passed"
         )
         final = wait_for_job(client, job["id"])
         assert final["status"] == "succeeded", final
@@ -201,27 +211,25 @@ def test_broker_stopped_and_restarted_under_queued_and_running_jobs(cluster: Clu
         cluster.redis.stop()
         start = time.monotonic()
         health = client.get("/health")
-        print(
-            f"broker down: /health answered {health.status_code} in "
-            f"{time.monotonic() - start:.2f} s"
-        )
+        answered = time.monotonic() - start
+        print(f"broker down: /health answered {health.status_code} in {answered:.2f} s")
+        assert answered <= ANSWER_S
         assert health.status_code == 503
         assert health.json()["status"] == "degraded" and health.json()["broker"]["ok"] is False
         start = time.monotonic()
         refused = client.post(
             "/api/v1/jobs", json=load_example("geometry--table2.1-unmodified-spur")
         )
-        print(
-            f"broker down: POST /jobs answered {refused.status_code} in "
-            f"{time.monotonic() - start:.2f} s"
-        )
+        answered = time.monotonic() - start
+        print(f"broker down: POST /jobs answered {refused.status_code} in {answered:.2f} s")
+        assert answered <= ANSWER_S
         assert refused.status_code == 503
         (entry,) = refused.json()["detail"]
         assert set(entry) == {"loc", "msg", "type"} and "broker is unavailable" in entry["msg"]
         stored = [j for j in client.get("/api/v1/jobs").json() if j["id"] in entry["msg"]]
         assert [j["status"] for j in stored] == ["failed"], "a refused job is not left queued"
         assert client.get(f"/api/v1/jobs/{done}/result").text == before
-        time.sleep(3)
+        time.sleep(OUTAGE_S)
         cluster.redis.start()
         final = wait_for_job(client, busy["id"], 120)
         assert final["status"] == "succeeded", final
