@@ -55,6 +55,15 @@ def _stop_heartbeat() -> None:
         log_event(log, "worker.stopped", worker=node.node, handed_back=len(handed))
 
 
+@signals.task_received.connect
+def _reserve(request: Any = None, **_: Any) -> None:
+    """A chunk's message reached this node: lease it to the node until a process starts it."""
+    if _heartbeat and request is not None and request.name == TASK_RUN_CHUNK:
+        job_id, idx = request.args
+        node = _heartbeat[0]
+        node.store.reserve_chunk(job_id, int(idx), f"{node.node}/reserved", node.lease_s)
+
+
 @signals.worker_shutting_down.connect
 def _cold_shutdown(how: str = "", **_: Any) -> None:
     """A cold shutdown hands the running chunks back at once."""

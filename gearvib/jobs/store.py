@@ -120,6 +120,9 @@ workers = Table(
     Column("heartbeat_at", UTCDateTime(), nullable=False),
 )
 
+_held = chunks.c.status.in_(["queued", "running"])
+"""Chunks a lease can hold: running, or queued with their message reserved by a node."""
+
 REDISPATCH_LEASES = 5
 """Leases a chunk dispatched again after its lease expired has to start before the next try."""
 
@@ -416,12 +419,28 @@ class JobStore:
                 )
             ).scalar()
 
+    def reserve_chunk(self, job_id: str, idx: int, owner: str, lease_s: float) -> None:
+        """Record that ``owner`` (a node) has taken a queued chunk's message from the broker:
+        a lease that, if its node dies before a process starts the chunk, expires and gets the
+        chunk dispatched again (a node's prefetched messages wait for the broker's visibility
+        timeout otherwise)."""
+        with self.engine.begin() as connection:
+            connection.execute(
+                update(chunks)
+                .where(
+                    chunks.c.job_id == job_id,
+                    chunks.c.idx == idx,
+                    chunks.c.status == "queued",
+                )
+                .values(lease_owner=owner, lease_expires_at=_now() + timedelta(seconds=lease_s))
+            )
+
     def lease_owners(self, node: str) -> list[str]:
-        """The owners of the leases of running chunks held by processes of ``node``."""
+        """The owners of the leases of chunks held (running or reserved) by ``node``."""
         with self.engine.connect() as connection:
             rows = connection.execute(
                 select(chunks.c.lease_owner)
-                .where(chunks.c.status == "running", chunks.c.lease_owner.startswith(node + "/"))
+                .where(_held, chunks.c.lease_owner.startswith(node + "/"))
                 .distinct()
             )
             return [str(row.lease_owner) for row in rows]
@@ -434,7 +453,7 @@ class JobStore:
             return int(
                 connection.execute(
                     update(chunks)
-                    .where(chunks.c.status == "running", chunks.c.lease_owner.in_(list(owners)))
+                    .where(_held, chunks.c.lease_owner.in_(list(owners)))
                     .values(lease_expires_at=_now() + timedelta(seconds=lease_s))
                 ).rowcount
             )
@@ -485,7 +504,7 @@ class JobStore:
         with self.engine.begin() as connection:
             rows = connection.execute(
                 update(chunks)
-                .where(chunks.c.status == "running", chunks.c.lease_owner.startswith(node + "/"))
+                .where(_held, chunks.c.lease_owner.startswith(node + "/"))
                 .values(lease_owner=None, lease_expires_at=_now())
                 .returning(chunks.c.job_id, chunks.c.idx)
             ).all()

@@ -192,3 +192,13 @@ def test_a_chunk_dispatched_again_but_not_started_is_dispatched_once_more(store:
     with store.engine.connect() as connection:
         assert connection.execute(select(chunks.c.lost)).scalars().all() == [1, 0], "lost once"
     assert store.start_chunk(job_id, 0, OWNER_B, 60) == 2
+
+
+def test_a_message_reserved_by_a_node_that_died_is_dispatched_again(store: JobStore) -> None:
+    job_id = two_chunk_job(store)
+    store.reserve_chunk(job_id, 0, "host-a:10/reserved", 0.2)
+    assert store.lease_owners("host-a:10") == ["host-a:10/reserved"]
+    assert store.requeue_expired(60) == [], "reserved and not yet expired"
+    time.sleep(0.3)
+    assert store.requeue_expired(60) == [(job_id, 0)], "the node died holding the message"
+    assert store.start_chunk(job_id, 0, OWNER_B, 60) == 1
