@@ -142,7 +142,7 @@ class Topography(Schema):
         max_length=MAX_TABLE_AXIS,
         description="Face nodes from mid face, increasing, mm.",
     )
-    amounts_um: list[list[float]] = Field(
+    amounts_um: list[Annotated[list[float], Field(max_length=MAX_TABLE_AXIS)]] = Field(
         min_length=2,
         max_length=MAX_TABLE_AXIS,
         description="Removal, µm: one row per profile node, one value per face node.",
