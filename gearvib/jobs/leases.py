@@ -121,7 +121,7 @@ class Sweeper:
                     since_beat = 0.0
                     self.beat()
                 self.sweep()
-            except Exception:  # noqa: BLE001 - a store or broker outage: try again next tick
+            except Exception:  # a store or broker outage: try again next tick
                 log.exception("lease thread of %s failed; retrying", self.node)
 
 

@@ -134,6 +134,7 @@ def test_processes_refuse_to_start_with_a_lease_shorter_than_the_heartbeat(
     )
     done = subprocess.run(
         [sys.executable, "-m", "gearvib", command],
+        check=False,
         env=env,
         cwd=REPO,
         capture_output=True,
@@ -142,8 +143,10 @@ def test_processes_refuse_to_start_with_a_lease_shorter_than_the_heartbeat(
     )
     assert done.returncode == 2
     assert done.stderr.strip().splitlines() == [
-        "gearvib: GEARVIB_CHUNK_HEARTBEAT_S (30) must be below GEARVIB_CHUNK_LEASE_S (20): "
-        "leases would run out between renewals"
+        (
+            "gearvib: GEARVIB_CHUNK_HEARTBEAT_S (30) must be below GEARVIB_CHUNK_LEASE_S (20): "
+            "leases would run out between renewals"
+        )
     ]
 
 

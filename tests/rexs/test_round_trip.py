@@ -24,9 +24,10 @@ def _examples(kind: str) -> list[str]:
     names = []
     for path in sorted(EXAMPLES.glob("*--*.json")):
         design = json.loads(path.read_text()).get("design")
-        if isinstance(design, dict) and design.get("kind") == kind and "sun_teeth" in design:
-            names.append(path.stem)
-        elif isinstance(design, dict) and kind == "gear-pair" and "pinion" in design:
+        if not isinstance(design, dict):
+            continue
+        planetary = design.get("kind") == kind and "sun_teeth" in design
+        if planetary or (kind == "gear-pair" and "pinion" in design):
             names.append(path.stem)
     return names
 

@@ -335,8 +335,10 @@ def _circle_violations(pair: IsoPairGeometry, table: IsoDerivedGeometry) -> list
             problems.append(
                 (
                     (name, _tip_field(body)),
-                    f"tip circle d_a = {row.tip_diameter_mm:.4f} mm must lie outside the base "
-                    f"circle d_b = {row.base_diameter_mm:.4f} mm",
+                    (
+                        f"tip circle d_a = {row.tip_diameter_mm:.4f} mm must lie outside the base "
+                        f"circle d_b = {row.base_diameter_mm:.4f} mm"
+                    ),
                 )
             )
     return problems
@@ -353,18 +355,22 @@ def _tooth_violations(pair: IsoPairGeometry, table: IsoDerivedGeometry) -> list[
             problems.append(
                 (
                     (name, "profile_shift"),
-                    f"generating profile shift x_E = {x_e:.4f} is below x_min = "
-                    f"{row.min_profile_shift:.4f} for z = {body.teeth}: the basic rack undercuts "
-                    "the root (undercut)",
+                    (
+                        f"generating profile shift x_E = {x_e:.4f} is below x_min = "
+                        f"{row.min_profile_shift:.4f} for z = {body.teeth}: the basic rack "
+                        "undercuts the root (undercut)"
+                    ),
                 )
             )
         if row.tip_normal_thickness_mm < s_min:
             problems.append(
                 (
                     (name, _tip_field(body)),
-                    f"normal tooth thickness at the tip s_an = {row.tip_normal_thickness_mm:.4f} mm"
-                    f" is below {pair.min_tip_thickness_coefficient:g} m_n = {s_min:.4f} mm "
-                    "(pointed tip)",
+                    (
+                        "normal tooth thickness at the tip s_an = "
+                        f"{row.tip_normal_thickness_mm:.4f} mm is below "
+                        f"{pair.min_tip_thickness_coefficient:g} m_n = {s_min:.4f} mm (pointed tip)"
+                    ),
                 )
             )
     return problems
@@ -397,8 +403,10 @@ def _center_distance_violations(
     return [
         (
             ("center_distance_mm",),
-            f"centre distance {pair.center_distance_mm:.4f} mm is inconsistent with the profile "
-            f"shifts: their backlash-free centre distance is {a_w:.4f} mm, so {reason}",
+            (
+                f"centre distance {pair.center_distance_mm:.4f} mm is inconsistent with the "
+                f"profile shifts: their backlash-free centre distance is {a_w:.4f} mm, so {reason}"
+            ),
         )
     ]
 
@@ -419,17 +427,21 @@ def _mesh_violations(pair: IsoPairGeometry, table: IsoDerivedGeometry) -> list[V
             problems.append(
                 (
                     tip,
-                    f"this tip circle reaches beyond the {mate}'s base-circle tangency point: the "
-                    f"{mate}'s SAP would lie below its base circle (involute interference)",
+                    (
+                        f"this tip circle reaches beyond the {mate}'s base-circle tangency point: "
+                        f"the {mate}'s SAP would lie below its base circle (involute interference)"
+                    ),
                 )
             )
         elif (beyond > 1e-9) if row.internal else (beyond < -1e-9):
             problems.append(
                 (
                     tip,
-                    f"this tip meets the {mate} at d_Nf = {row.start_of_active_profile_mm:.4f} mm,"
-                    f" beyond its root form diameter d_Ff = {row.root_form_diameter_mm:.4f} mm "
-                    "(involute interference)",
+                    (
+                        f"this tip meets the {mate} at d_Nf = "
+                        f"{row.start_of_active_profile_mm:.4f} mm, beyond its root form diameter "
+                        f"d_Ff = {row.root_form_diameter_mm:.4f} mm (involute interference)"
+                    ),
                 )
             )
     c_min = pair.min_tip_clearance_coefficient * pair.normal_module_mm
@@ -438,16 +450,21 @@ def _mesh_violations(pair: IsoPairGeometry, table: IsoDerivedGeometry) -> list[V
             problems.append(
                 (
                     tip,
-                    f"tip clearance c = {row.tip_clearance_mm:.4f} mm to the {mate}'s root circle "
-                    f"is below {pair.min_tip_clearance_coefficient:g} m_n = {c_min:.4f} mm",
+                    (
+                        f"tip clearance c = {row.tip_clearance_mm:.4f} mm to the "
+                        f"{mate}'s root circle is below "
+                        f"{pair.min_tip_clearance_coefficient:g} m_n = {c_min:.4f} mm"
+                    ),
                 )
             )
     if table.contact_ratio_total < 1:
         problems.append(
             (
                 pinion_tip,
-                f"total contact ratio ε_γ = {table.contact_ratio_total:.3f} is below 1: the gears "
-                "do not mesh continuously",
+                (
+                    f"total contact ratio ε_γ = {table.contact_ratio_total:.3f} is below 1: the "
+                    "gears do not mesh continuously"
+                ),
             )
         )
     return problems

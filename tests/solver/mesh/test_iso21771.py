@@ -313,7 +313,7 @@ def test_a_backlash_allowance_and_a_rounded_shift_are_accepted() -> None:
 
 
 def test_internal_pairs_give_geometry_but_no_gear_pair_design() -> None:
-    spec, iso = _table_2_1()
+    _spec, iso = _table_2_1()
     document = iso.model_dump()
     document["gear"].update(internal=True, teeth=60, root_diameter_mm=None, tip_diameter_mm=None)
     document.pop("center_distance_mm")
