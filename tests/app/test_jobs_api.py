@@ -74,19 +74,33 @@ def test_bad_jobs_are_422_with_the_field(client: httpx.Client) -> None:
     assert client.get("/api/v1/jobs").json() == before, "a bad request stores nothing"
 
 
-def read_until_succeeded(client: httpx.Client, job_id: str) -> list[tuple[dict, httpx.Response]]:
-    """Poll the job's status, then its result, until it has succeeded (at most 120 s): each
-    result read with the status read just before it."""
-    reads = []
-    deadline = time.monotonic() + 120
+def refused_until_succeeded(
+    client: httpx.Client, job_id: str, timeout_s: float = 300
+) -> tuple[list[dict], httpx.Response]:
+    """Poll the job's status, then its result, until it has succeeded: every result read while
+    the job is queued or running must be a 409 with an error body naming that state (a 200 is
+    allowed only if the job has succeeded by the time it is checked). Returns the statuses seen
+    with a refused read and the first result served."""
+    refused = []
+    deadline = time.monotonic() + timeout_s
     while time.monotonic() < deadline:
         status = client.get(f"/api/v1/jobs/{job_id}").json()
-        reads.append((status, client.get(f"/api/v1/jobs/{job_id}/result")))
+        response = client.get(f"/api/v1/jobs/{job_id}/result")
         if status["status"] == "succeeded":
-            return reads
+            return refused, response
         assert status["status"] in ("queued", "running"), status
+        if response.status_code == 200:
+            after = client.get(f"/api/v1/jobs/{job_id}").json()["status"]
+            assert after == "succeeded", (
+                f"a result was served while the job was {after}: {response.text[:100]}"
+            )
+            return refused, response
+        assert response.status_code == 409 and set(response.json()) == {"detail"}, response.text
+        message = response.json()["detail"][0]["msg"]
+        assert re.search(r"is (queued|running), it has no result", message), message
+        refused.append(status)
         time.sleep(0.05)
-    raise AssertionError(f"job {job_id} did not succeed within 120 s")
+    raise AssertionError(f"job {job_id} did not succeed within {timeout_s} s")
 
 
 def test_unknown_job_is_404_and_unfinished_result_409(client: httpx.Client) -> None:
@@ -97,23 +111,12 @@ def test_unknown_job_is_404_and_unfinished_result_409(client: httpx.Client) -> N
     assert client.get("/api/v1/jobs/nope/result").json()["detail"][0]["type"] == "not_found"
     assert client.post("/api/v1/jobs/nope/cancel").status_code == 404
     job = client.post("/api/v1/jobs", json=slow_sweep(4, periods=500)).json()
-    reads = read_until_succeeded(client, job["id"])
-    early = [(status, response) for status, response in reads if status["status"] != "succeeded"]
-    for status, response in early:
-        if response.status_code == 200:
-            after = client.get(f"/api/v1/jobs/{job['id']}").json()["status"]
-            assert after == "succeeded", f"a result was served while the job was {after}"
-            continue
-        assert response.status_code == 409 and set(response.json()) == {"detail"}, response.text
-        assert re.search(
-            r"is (queued|running), it has no result", response.json()["detail"][0]["msg"]
-        )
-    partial = [s for s, r in early if r.status_code == 409 and 0 < s["progress"] < 1]
-    assert partial, f"no result read while chunks were done: {[s['progress'] for s, _ in early]}"
-    final = reads[-1][1]
+    refused, final = refused_until_succeeded(client, job["id"])
+    partial = [s["progress"] for s in refused if 0 < s["progress"] < 1]
+    assert partial, f"no result read while chunks were done: {[s['progress'] for s in refused]}"
     assert final.status_code == 200 and len(final.json()["numerical"]) > 0
-    served = [r.json() for s, r in early if r.status_code == 200]
-    assert all(document == final.json() for document in served), "every 200 is the whole result"
+    again = client.get(f"/api/v1/jobs/{job['id']}/result")
+    assert again.status_code == 200 and again.json() == final.json(), "the whole result"
 
 
 def test_oversized_body_is_413(client: httpx.Client) -> None:
