@@ -6,7 +6,10 @@ import sys
 from pathlib import Path
 
 import pytest
-from support import EXAMPLES, REPO, service_env
+from example_regression import first_difference
+from support import EXAMPLES, REPO, load_example, service_env
+
+from gearvib.jobs.inline import run_job_inline
 
 
 def gearvib(
@@ -24,11 +27,15 @@ def gearvib(
     )
 
 
-@pytest.mark.parametrize("example", sorted(p.name for p in EXAMPLES.glob("*.json")))
-def test_every_example_runs(example: str) -> None:
-    done = gearvib("run", str(EXAMPLES / example), "--compact")
+@pytest.mark.parametrize("name", ["geometry--table5.1-p4", "planetary-response--table5.1-p5"])
+def test_run_prints_the_inline_result(name: str) -> None:
+    """``gearvib run`` plumbing on a one-chunk and a four-chunk example: stdout is the result of
+    the same spec run in-process (each example's claim: tests/examples/test_examples.py)."""
+    done = gearvib("run", str(EXAMPLES / f"{name}.json"), "--compact")
     assert done.returncode == 0, done.stderr
-    assert isinstance(json.loads(done.stdout), dict)
+    expected = json.loads(json.dumps(run_job_inline(load_example(name))))
+    assert first_difference(expected, json.loads(done.stdout), 1e-12) is None
+    assert done.stdout.count("\n") == 1 and done.stderr == ""
 
 
 def test_invalid_input_is_one_line_and_exit_2(tmp_path: Path) -> None:
