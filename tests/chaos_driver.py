@@ -80,13 +80,19 @@ class ChaosReport:
         p50, p95, top = percentiles(self.status_s)
         p99 = sorted(self.status_s)[int(0.99 * (len(self.status_s) - 1))] if self.status_s else 0
         out = [
-            f"jobs {len(self.ids)}, ended {len(self.finals)} "
-            f"({', '.join(f'{s} {list(self.finals.values()).count(s)}' for s in TERMINAL)}), "
-            f"wall {self.wall_s:.1f} s, throughput {len(self.finals) / self.wall_s:.2f} jobs/s",
-            f"requests refused (503) {self.refused}, retried after a connection error "
-            f"{self.retried}",
-            f"status polls {len(self.status_s)}: p50 {1e3 * p50:.1f} ms, p95 {1e3 * p95:.1f} ms, "
-            f"p99 {1e3 * p99:.1f} ms, max {1e3 * top:.1f} ms",
+            (
+                f"jobs {len(self.ids)}, ended {len(self.finals)} "
+                f"({', '.join(f'{s} {list(self.finals.values()).count(s)}' for s in TERMINAL)}), "
+                f"wall {self.wall_s:.1f} s, throughput {len(self.finals) / self.wall_s:.2f} jobs/s"
+            ),
+            (
+                f"requests refused (503) {self.refused}, retried after a connection error "
+                f"{self.retried}"
+            ),
+            (
+                f"status polls {len(self.status_s)}: p50 {1e3 * p50:.1f} ms, p95 {1e3 * p95:.1f} "
+                f"ms, p99 {1e3 * p99:.1f} ms, max {1e3 * top:.1f} ms"
+            ),
             f"faults injected: {len(self.faults)} ({', '.join(sorted(set(self.faults)))})",
         ]
         for name, times in sorted(self.recoveries.items()):

@@ -9,6 +9,7 @@ stated in each function.
 
 import math
 from collections.abc import Callable
+from itertools import pairwise
 from typing import Any
 
 import numpy as np
@@ -268,7 +269,7 @@ def linear_peak_at_mode(spec: Spec, result: Result, role: str, quantity: str) ->
     grid = [p["mesh_frequency_Hz"] for p in linear]
     inside = [p for p in linear if abs(p["mesh_frequency_Hz"] - frequency) < 0.1 * frequency]
     peak = max(inside, key=lambda p: p[quantity])["mesh_frequency_Hz"]
-    step = max(b - a for a, b in zip(grid, grid[1:], strict=False))
+    step = max(b - a for a, b in pairwise(grid))
     assert abs(peak - frequency) <= step, (peak, frequency, step)
     return float(frequency)
 
