@@ -46,11 +46,18 @@ MISSING = {
 
 
 def pytest_itemcollected(item: pytest.Item) -> None:
-    """Mark a test by the fixtures it uses (before ``-m`` selects)."""
+    """Mark a test by the fixtures it uses (before ``-m`` selects); a store fixture
+    parametrized "postgres" asks for ``postgres_url`` only when it runs, so that parameter
+    marks it too."""
     used = set(getattr(item, "fixturenames", ()))
     for marker, fixtures in MARKER_FIXTURES.items():
         if used.intersection(fixtures):
             item.add_marker(marker)
+    callspec = getattr(item, "callspec", None)
+    if callspec is not None and any(
+        isinstance(value, str) and value == "postgres" for value in callspec.params.values()
+    ):
+        item.add_marker("postgres")
 
 
 @pytest.hookimpl(trylast=True)
