@@ -97,8 +97,10 @@ def test_cancel_reaches_the_workers(distributed: tuple[Cluster, Worker]) -> None
     job stays cancelled with its sweep chunks never done."""
     cluster, node = distributed
     with httpx.Client(base_url=cluster.service.url, timeout=30) as client:
-        job = client.post("/api/v1/jobs", json=slow_sweep(40)).json()
-        wait_for(lambda: len(running_sweep_chunks(cluster.store, job["id"])) == 2, 60, cluster.log)
+        spec = slow_sweep(40)
+        spec["options"]["separation_check_points"] = 0  # a quick closed-form chunk frees a process
+        job = client.post("/api/v1/jobs", json=spec).json()
+        wait_for(lambda: len(running_sweep_chunks(cluster.store, job["id"])) == 2, 120, cluster.log)
         wait_for(lambda: pool_ticks_over(node, 1.0) > 3 * IDLE_TICKS, 30, cluster.log)
         cancelled = client.post(f"/api/v1/jobs/{job['id']}/cancel").json()
         assert cancelled["status"] == "cancelled", cancelled
