@@ -82,6 +82,23 @@ def pair_geometry(spec: Spec, result: Result) -> None:
     assert result["gear_ratio"] == _close(35 / 27, 1e-12)
 
 
+def iso_pair_geometry(spec: Spec, result: Result) -> None:
+    """Table 2.1 pair entered in ISO 21771 terms (converted by `gearvib iso convert`, which
+    gives the reference pressure angle, not the operating one): α_wt from the shifts equals
+    Table 2.1's 24.6° (to 1e-4°), the closed-form contact ratios at that angle hold (1e-9),
+    and Table 2.1's printed base radii 35.20 / 45.63 mm (to their 0.005 mm rounding) and
+    contact ratios 1.424 / 1.303 (to 5e-4) are met."""
+    assert result["operating_pressure_angle_deg"] == _close(24.6, 0.0, 1e-4)
+    design = {**spec["design"], "transverse_operating_pressure_angle_deg": 24.6}
+    profile, overlap = involute_contact_ratios(design)
+    assert result["contact_ratio_transverse"] == _close(profile, 1e-6)
+    assert result["contact_ratio_overlap"] == _close(overlap, 1e-6)
+    assert result["base_radius_pinion_mm"] == _close(35.20, 0.0, 0.005)
+    assert result["base_radius_gear_mm"] == _close(45.63, 0.0, 0.005)
+    assert result["contact_ratio_transverse"] == _close(1.424, 0.0, 5e-4)
+    assert result["contact_ratio_overlap"] == _close(1.303, 0.0, 5e-4)
+
+
 def planetary_geometry(spec: Spec, result: Result) -> None:
     """Table 5.1 set: ratio 1 + Z_r/Z_s (ring fixed), equal spacing assemblable because
     (Z_s + Z_r)/N is an integer, carrier radius r_s + r_p, tip clearance of neighbours
@@ -527,6 +544,7 @@ def _close(expected: Any, rel: float, abs_: float = 0.0) -> Any:
 CLAIMS: dict[str, Claim] = {
     "geometry--table2.1-modified-helical": pair_geometry,
     "geometry--table2.1-unmodified-spur": pair_geometry,
+    "geometry--iso21771-table2.1": iso_pair_geometry,
     "geometry--table5.1-p4": planetary_geometry,
     "geometry--table5.1-p5": planetary_geometry,
     "mesh--table2.1-modified-helical": mesh_modified,
