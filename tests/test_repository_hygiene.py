@@ -2,8 +2,9 @@
 particular machine, and the internal notes folder ``.notes/`` is neither tracked nor trackable.
 
 A machine path is an absolute path into a workspace, a home directory or a temporary directory
-(``/work/…``, ``/root``, ``/home/<user>/``, ``/Users/<user>/``, ``/tmp/<name>``, macOS's
-``/var/folders/``, ``C:\\Users\\``). Paths that are the same on every machine of their kind stay
+(the top-level folders ``work``, ``root``, ``home/<user>``, ``Users/<user>``, ``tmp``, macOS's
+``var/folders``, Windows' ``Users``). This file assembles every such path from its parts, so that
+it names none itself. Paths that are the same on every machine of their kind stay
 allowed: Debian's ``/usr/bin/chromium``, the image's ``/data``, ``/etc/postgresql``. A path is only
 matched where one starts (not inside ``tip/root`` or a URL); tests make their temporary files with
 ``tmp_path``, which names no path in the source.
@@ -17,12 +18,26 @@ from pathlib import Path
 import pytest
 from support import REPO
 
+SLASH = "/"
 MACHINE_PATH = re.compile(
-    r"(?<![\w.~/-])"
-    r"(/work/|/root\b|/home/[\w.-]+|/Users/[\w.-]+|/tmp/[\w.-]|/var/folders/|/private/var/)"
-    r"|\b[A-Za-z]:\\\\?Users\\"
+    r"(?<![\w.~/-])("
+    + "|".join(
+        SLASH + part
+        for part in (
+            "work/",
+            r"root\b",
+            r"home/[\w.-]+",
+            r"Users/[\w.-]+",
+            r"tmp/[\w.-]",
+            "var/folders/",
+            "private/var/",
+        )
+    )
+    + r")|\b[A-Za-z]:\\\\?Users\\"
 )
-ANCHORS = ("/work/", "/root", "/home/", "Users", "/tmp/", "/var/folders/", "/private/var/")
+ANCHORS = tuple(
+    SLASH + part for part in ("work/", "root", "home/", "tmp/", "var/folders/", "private/var/")
+) + ("Users",)
 """Literal parts of every machine path: files without any skip the (slower) expression."""
 THIS_FILE = Path(__file__).resolve().relative_to(REPO).as_posix()
 
@@ -50,12 +65,12 @@ def text_of(name: str) -> str | None:
 @pytest.mark.parametrize(
     "line",
     [
-        'SHARED = Path("/work/shared/reference")',
-        "log = open('/tmp/gearvib-run.log')",
-        "cd /root && make test",
-        "see /home/alice/gearvib/README.md",
-        "/Users/bob/src/gearvib",
-        "cache at /var/folders/xy/T/gearvib",
+        f'SHARED = Path("{SLASH}work/shared/reference")',
+        f"log = open('{SLASH}tmp/gearvib-run.log')",
+        f"cd {SLASH}root && make test",
+        f"see {SLASH}home/alice/gearvib/README.md",
+        f"{SLASH}Users/bob/src/gearvib",
+        f"cache at {SLASH}var/folders/xy/T/gearvib",
         r"C:\Users\carol\gearvib",
     ],
 )

@@ -7,6 +7,7 @@ only in how they carry a step (:mod:`gearvib.client.steps`).
 """
 
 import functools
+from abc import ABC, abstractmethod
 from collections.abc import Callable, Coroutine
 from typing import Any, Generic, ParamSpec, Self, TypeVar, overload
 
@@ -17,20 +18,20 @@ P = ParamSpec("P")
 T = TypeVar("T")
 
 
-class SyncDriver:
+class SyncDriver(ABC):
     """Runs an operation to its value, blocking."""
 
+    @abstractmethod
     def run(self, operation: Operation[T]) -> T:
         """Carry every step of ``operation``; its return value."""
-        raise NotImplementedError
 
 
-class AsyncDriver:
+class AsyncDriver(ABC):
     """Runs an operation to its value in an event loop."""
 
+    @abstractmethod
     async def run(self, operation: Operation[T]) -> T:
         """Carry every step of ``operation``; its return value."""
-        raise NotImplementedError
 
 
 class Endpoint(Generic[P, T]):

@@ -68,6 +68,7 @@ def unzip_model(data: bytes) -> bytes:
             limit = min(member.file_size, MAX_MODEL_BYTES)
             with archive.open(member) as stream:
                 content = stream.read(limit + 1)
+    # zipfile raises NotImplementedError for a compression method it cannot read.
     except (zipfile.BadZipFile, zipfile.LargeZipFile, EOFError, NotImplementedError) as error:
         raise RexsError("zip archive", f"is not a readable zip file: {error}") from None
     if len(content) > limit:
