@@ -12,6 +12,7 @@ service only serves on the loopback interface, and the scrape needs none.
 """
 
 import time
+from collections import Counter
 from collections.abc import Callable, Iterator
 from datetime import UTC, datetime
 from typing import Any
@@ -102,9 +103,12 @@ class StoreCollector(Collector):
                     jobs.c.analysis, jobs.c.status
                 )
             )
+            counts: Counter[tuple[str, str]] = Counter()
             for analysis, status, count in rows:
                 served = "running" if status == "assembling" else status
-                family.add_metric([analysis, served], int(count))
+                counts[(analysis, served)] += int(count)
+        for (analysis, served), count in sorted(counts.items()):
+            family.add_metric([analysis, served], count)
         return family
 
     @staticmethod
