@@ -2,10 +2,23 @@
 markers applied from the fixtures a test uses, and one clear line when a selected test needs a
 service this machine does not have."""
 
+import os
 import shutil
+import sys
 import uuid
 from collections.abc import Iterator
 from pathlib import Path
+
+BLAS_CORE = "Haswell"
+"""OpenBLAS kernel family the suite runs on. OpenBLAS picks its kernels by CPU at load time, and
+an AVX-512 kernel sums in another order than the AVX2 one: measured on two machines of this
+workplace, that round-off alone, amplified by contact on/off decisions and by nonlinear time
+integration, moved 17 stored example results far beyond round-off (an RMS DTE by 1e-3, a twist
+frequency by 0.13 %). Haswell (AVX2) kernels run on every x86-64 CPU since 2013, so pinning them
+makes the stored results reproducible across this workplace's machines."""
+if "numpy" in sys.modules and os.environ.get("OPENBLAS_CORETYPE") != BLAS_CORE:
+    raise RuntimeError(f"numpy loaded before conftest.py: export OPENBLAS_CORETYPE={BLAS_CORE}")
+os.environ["OPENBLAS_CORETYPE"] = BLAS_CORE
 
 import httpx
 import pytest

@@ -43,10 +43,11 @@ def stored_names() -> list[str]:
 
 REL = 1e-6
 """Relative agreement asked of a stored number. Results are stored on one machine and compared
-on others, whose CPUs take other vectorised paths through numpy, BLAS and LLVM: measured between
-two machines of this workplace, mode frequencies moved by up to 2.9e-7 (pair modes, whose mesh
-tangent is a central difference of a force with contact jumps) and 2e-8 (planetary modes), the
-closed-form growth rates by 2.5e-9, everything else by under 1e-11."""
+on others, whose CPUs take other vectorised paths through numpy and LLVM (the OpenBLAS kernels
+are pinned by ``tests/conftest.py``, :data:`conftest.BLAS_CORE`): measured between two machines
+of this workplace, mode frequencies moved by up to 2.9e-7 (pair modes, whose mesh tangent is a
+central difference of a force with contact jumps) and 2e-8 (planetary modes), the closed-form
+growth rates by 2.5e-9, everything else by under 1e-11."""
 ROUND_OFF = 1e-9
 """A number within this fraction of the largest entry of its array (or of its largest sibling
 field) is round-off residue, compared to that scale rather than to itself."""
