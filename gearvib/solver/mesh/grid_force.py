@@ -161,22 +161,56 @@ def _rigid_approach(constants: np.ndarray, q: np.ndarray) -> float:
 
 @njit(cache=True)
 def _deflections(
-    constants: np.ndarray,
     rows: np.ndarray,
     n: int,
-    q: np.ndarray,
+    rigid: float,
+    twist_p: float,
+    twist_g: float,
     x: float,
     delta: np.ndarray,
     sums: np.ndarray,
 ) -> None:
-    """Fill δ_i of Eq. (2.1) and, in the same pass, the contact sums at x ≥ 0."""
-    rigid = _rigid_approach(constants, q)
+    """Fill δ_i of Eq. (2.1) from the common approach and the twists θp, θg and, in the same
+    pass, the contact sums at x ≥ 0."""
     sums[:] = 0.0
     for i in range(n):
-        d = rigid + rows[OFFSET, i] - rows[ARM_P, i] * q[1] - rows[ARM_G, i] * q[7]
+        d = rigid + rows[OFFSET, i] - rows[ARM_P, i] * twist_p - rows[ARM_G, i] * twist_g
         delta[i] = d
         if d > x:
             _add_segment(sums, rows, i, d)
+
+
+@njit(cache=True)
+def grid_resultants(
+    constants: np.ndarray,
+    count: np.ndarray,
+    table: np.ndarray,
+    scratch: np.ndarray,
+    rigid: float,
+    twist_p: float,
+    twist_g: float,
+    position: float,
+) -> tuple[float, float, float]:
+    """F = Σ f_i (N), Σ f_i A_p,i and Σ f_i A_g,i (N·m) at the grid position nearest
+    ``position``: the mesh force depends on q only through the common approach ``rigid`` (m)
+    and the twists θp, θg (rad), Eq. (2.1)."""
+    p = int(constants[_P])
+    k = int(np.floor(position * p + 0.5)) % p
+    n, rows = count[k], table[k]
+    sums, delta = scratch[1:_SCRATCH], scratch[_SCRATCH : _SCRATCH + n]
+    x = max(scratch[0], 0.0)
+    _deflections(rows, n, rigid, twist_p, twist_g, x, delta, sums)
+    k_c, k_b = constants[_K_C], constants[_K_B]
+    d_b = _newton_from(delta, rows, n, k_c, k_b, x, sums)
+    scratch[0] = d_b
+    if int(constants[_LAW]) == SERIES:
+        return (
+            k_c * (sums[1] - d_b * sums[0]),
+            k_c * (sums[2] - d_b * sums[4]),
+            k_c * (sums[3] - d_b * sums[5]),
+        )
+    scale = k_b * k_c / (k_b + k_c * sums[0])
+    return scale * sums[1], scale * sums[2], scale * sums[3]
 
 
 # Not disk-cached: it calls generalized_from_resultants of force.py (see _tabulate).
@@ -190,21 +224,9 @@ def grid_force_kernel(
     position: float,
 ) -> np.ndarray:
     """g(q, position) (12,) at the grid position nearest ``position`` (N, N·m)."""
-    p = int(constants[_P])
-    k = int(np.floor(position * p + 0.5)) % p
-    n, rows = count[k], table[k]
-    sums, delta = scratch[1:_SCRATCH], scratch[_SCRATCH : _SCRATCH + n]
-    x = max(scratch[0], 0.0)
-    _deflections(constants, rows, n, q, x, delta, sums)
-    k_c, k_b = constants[_K_C], constants[_K_B]
-    d_b = _newton_from(delta, rows, n, k_c, k_b, x, sums)
-    scratch[0] = d_b
-    if int(constants[_LAW]) == SERIES:
-        total = k_c * (sums[1] - d_b * sums[0])
-        moment_p = k_c * (sums[2] - d_b * sums[4])
-        moment_g = k_c * (sums[3] - d_b * sums[5])
-    else:
-        scale = k_b * k_c / (k_b + k_c * sums[0])
-        total, moment_p, moment_g = scale * sums[1], scale * sums[2], scale * sums[3]
+    rigid = _rigid_approach(constants, q)
+    total, moment_p, moment_g = grid_resultants(
+        constants, count, table, scratch, rigid, q[1], q[7], position
+    )
     r_p, r_g, psi = constants[_R_P], constants[_R_G], constants[_PSI]
     return generalized_from_resultants(r_p, r_g, psi, total, moment_p, moment_g)

@@ -143,7 +143,7 @@ def _spectrum(signal: np.ndarray, cycles: int) -> np.ndarray:
     return amplitudes[(HALF_ORDERS * cycles).astype(int)]
 
 
-def _point(
+def point_metrics(
     setup: ResponseSetup, f: float, sweep: str, q: np.ndarray, force: np.ndarray, cycles: int
 ) -> dict[str, Any]:
     system = setup.system
@@ -206,7 +206,7 @@ def linear_point(setup: ResponseSetup, mesh_frequency_Hz: float) -> PointData:
     force = generalized @ system.force_row
     lost = force <= 0
     return PointData(
-        **_point(setup, mesh_frequency_Hz, "linear", q, force, cycles),
+        **point_metrics(setup, mesh_frequency_Hz, "linear", q, force, cycles),
         total_contact_loss=bool(lost.any()),
         contact_loss_fraction=float(lost.mean()),
         steady_state=True,
@@ -265,7 +265,7 @@ def nonlinear_point(setup: ResponseSetup, steady: SteadyState, f: float, sweep: 
     """Metrics of a steady (or flagged) nonlinear response."""
     record = setup.settings.record_cycles
     return PointData(
-        **_point(setup, f, sweep, steady.q, steady.force_N, record),
+        **point_metrics(setup, f, sweep, steady.q, steady.force_N, record),
         total_contact_loss=bool(steady.contact_loss_fraction > 0),
         contact_loss_fraction=steady.contact_loss_fraction,
         steady_state=steady.converged,

@@ -97,9 +97,14 @@ class HarmonicBalance:
         q = self.coordinates(x)
         z = q @ s.projection.T
         f = s.force(self.theta, z) @ s.projection
-        t = np.einsum("ai,tab,bj->tij", s.projection, s.tangent(self.theta, z), s.projection)
+        # E⁺ diag(∂f/∂z) E on the m few coordinates first, then Wᵀ · W (cheap for m ≪ n)
+        t = np.einsum(
+            "rt,tab,ts->rsab", self.e_inv, s.tangent(self.theta, z), self.e, optimize=True
+        )
         nonlinear = (self.e_inv @ f).reshape(-1)
-        jac_nl = np.einsum("rt,tij,ts->risj", self.e_inv, t, self.e).reshape(x.size, x.size)
+        jac_nl = np.einsum(
+            "rsab,ai,bj->risj", t, s.projection, s.projection, optimize=True
+        ).reshape(x.size, x.size)
         linear = w * w * self._d2 + w * self._d1 + self._k
         return Evaluation(
             residual=linear @ x + nonlinear - self._forcing,
