@@ -620,7 +620,11 @@ def planetary_response_nonlinear(spec: Spec, result: Result) -> None:
     within 3 % of the linear solution for the blocked mesh forces (what separates them is the
     mesh-stiffness fluctuation of this set, ε_β ≈ 2.1), up and down within 1 % (one branch);
     translational-tilting modes take no share (Z_s = 30, p = 4: no harmonic is sequential,
-    Table 6.1)."""
+    Table 6.1). Per harmonic 1 … 4 (odd counter-phase, even in-phase): the linear points leak
+    ≤ 1e-8 of their amplitude into the types Table 6.1 excludes and cancel its net loads to
+    ≤ 1e-8 of the surviving ones; the nonlinear points, steady to 1 %, keep the in-phase
+    harmonics' in-plane cancellation to ≤ 1e-8 (the remaining transient is rotational-axial)
+    and leak ≤ 0.1 of the counter-phase harmonics' amplitude into that transient."""
     sweep = spec["options"]["nonlinear"]
     grid = np.linspace(
         sweep["mesh_frequency_start_Hz"],
@@ -636,6 +640,12 @@ def planetary_response_nonlinear(spec: Spec, result: Result) -> None:
         assert len(p["rms_dte_um"]) == len(p["contact_loss_fraction"]) == meshes
         assert p["steady_state"] and max(p["contact_loss_fraction"]) == 0.0
         assert p["mode_type_participation"]["translational-tilting"] <= 1e-12
+        categories = [h["category"] for h in p["harmonics"]]
+        assert categories == ["counter-phase", "in-phase"] * 2
+        for h in p["harmonics"]:
+            linear_or_in_phase = p["sweep"] == "linear" or h["category"] == "in-phase"
+            assert h["cancellation_ratio"] <= (1e-8 if linear_or_in_phase else 1e-1)
+            assert h["leak_amplitude_ratio"] <= (1e-8 if p["sweep"] == "linear" else 1e-1)
     linear = {p["mesh_frequency_Hz"]: p["rms_dte_um"] for p in by_sweep["linear"]}
     up = {p["mesh_frequency_Hz"]: p["rms_dte_um"] for p in by_sweep["up"]}
     for p in by_sweep["up"] + by_sweep["down"]:

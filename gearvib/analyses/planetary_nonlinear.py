@@ -3,7 +3,18 @@
 Two chunks, speed-up and speed-down, each sweeping its direction from the state the previous
 point ended in (:mod:`gearvib.solver.planetary.nonlinear_sweep`); the speed-up chunk also returns
 the linear points. Only a set given by its gears has contact-line meshes to integrate.
+
+Every point carries, per harmonic 1 … 4, the net loads on sun, ring and carrier with what the
+Chapter 6 rules cancel, and the mode-type shares with their leak
+(:func:`gearvib.solver.phasing.nonlinear_rules.harmonic_checks`) on the set's own modes or, for a
+mistuned or unequally spaced set, on those of its tuned, equally spaced counterpart. A planet
+override's sun-planet or ring-planet mesh mistunes that mesh's contact-line model: its k_c and
+k_b are scaled by the override's k over the derived k (:mod:`gearvib.solver.planetary.mistuning`),
+and its κ and c are the scaled model's mesh-cycle means.
 """
+
+from functools import partial
+from typing import Any
 
 import numpy as np
 
@@ -16,8 +27,12 @@ from gearvib.schemas.planetary_response_analysis import (
     NonlinearSweepOptions,
     PlanetaryResponseOptions,
 )
-from gearvib.solver.phasing.nonlinear_rules import cancellation_of_window, set_mesh_phases
+from gearvib.solver.phasing.nonlinear_rules import harmonic_checks, set_mesh_phases
+from gearvib.solver.planetary.gear_design import GearSet
+from gearvib.solver.planetary.gear_meshes import MESH_NAMES
+from gearvib.solver.planetary.mistuning import mistuned_set, reference_basis
 from gearvib.solver.planetary.nonlinear import NonlinearSetup, prepare_nonlinear
+from gearvib.solver.planetary.nonlinear_loads import ModeBasis
 from gearvib.solver.planetary.nonlinear_sweep import linear_points, sweep
 
 DIRECTIONS = ("up", "down")
@@ -60,7 +75,7 @@ def run_nonlinear_chunk(
 ) -> JSONDict:
     """The points of one sweep direction (and the linear ones with the speed-up sweep)."""
     assert options.nonlinear is not None
-    gears = derived_set(given)
+    gears = nonlinear_set(given)
     setup = prepare_nonlinear(
         gears,
         set_mesh_phases(gears),
@@ -72,13 +87,50 @@ def run_nonlinear_chunk(
     direction = chunk["sweep"]
     frequencies = _frequencies(options.nonlinear, direction)
     progress(0.05, f"{direction} sweep prepared")
-    points = linear_points(setup, frequencies) if direction == "up" else []
-    points += sweep(setup, frequencies, direction, _rule_check, progress)
+    check = partial(_rule_check, reference_basis(given, setup.system))
+    points = linear_points(setup, frequencies, check) if direction == "up" else []
+    points += sweep(setup, frequencies, direction, check, progress)
     return {"index": chunk["index"], "sweep": direction, "points": points}
 
 
-def _rule_check(setup: NonlinearSetup, q: np.ndarray, steps: int, cycles: int) -> float:
-    return cancellation_of_window(setup, q, steps, cycles, RULE_HARMONICS)
+def _override_field(name: str) -> str:
+    return f"{name.replace('-', '_')}_mesh"
+
+
+def nonlinear_set(given: PlanetaryGearsDesign) -> GearSet:
+    """The derived set; a planet override's mesh is a scaled contact-line mesh (module doc)."""
+    overridden = [
+        (name, o.planet, getattr(o, _override_field(name)).k_N_per_m)
+        for o in given.planet_overrides
+        for name in MESH_NAMES
+        if getattr(o, _override_field(name)) is not None
+    ]
+    if not overridden:
+        return derived_set(given)
+    cleared = {_override_field(name): None for name in MESH_NAMES}
+    plain = given.model_copy(
+        update={"planet_overrides": [o.model_copy(update=cleared) for o in given.planet_overrides]}
+    )
+    derived = derived_set(plain)
+    stiffness = given.mesh_model.stiffness
+    factors = {
+        (name, planet): k / getattr(derived.mesh(name, planet).springs, stiffness).k_N_per_m
+        for name, planet, k in overridden
+    }
+    return mistuned_set(plain, factors)
+
+
+def _rule_check(
+    basis: ModeBasis, setup: NonlinearSetup, q: np.ndarray, steps: int, cycles: int, linear: bool
+) -> dict[str, Any]:
+    harmonics = harmonic_checks(setup, q, steps, cycles, RULE_HARMONICS, basis)
+    return {
+        "max_cancellation_ratio": None
+        if linear
+        else max(h["cancellation_ratio"] for h in harmonics),
+        "harmonics": harmonics,
+        "mode_basis": basis.source,
+    }
 
 
 def nonlinear_points(chunk_results: list[JSONDict]) -> list[NonlinearPoint] | None:

@@ -227,6 +227,45 @@ class ResponseMode(ResultSchema):
     type: ResponseModeType
 
 
+LoadGroup = Literal["radial_force_N", "tilting_moment_Nm", "axial_thrust_N", "torque_Nm"]
+
+
+class NetLoads(ResultSchema):
+    """Net load on a central member at one harmonic: Σ over the planets of their loads on it
+    (meshes; planet bearings for the carrier), amplitudes."""
+
+    radial_force_N: float = Field(description="√(|F_x|² + |F_y|²), N.")
+    tilting_moment_Nm: float = Field(description="√(|M_φ|² + |M_θ|²), N·m.")
+    axial_thrust_N: float = Field(description="|F_z|, N.")
+    torque_Nm: float = Field(description="|M_β| about the gear axis, N·m.")
+
+
+class NonlinearHarmonic(ResultSchema):
+    """Harmonic p of the mesh frequency in a steady window of the nonlinear sweep (7.2.4)."""
+
+    harmonic: int
+    category: Category
+    excitable_mode_types: list[ResponseModeType] = Field(
+        description="Mode types the Chapter 6 rules say this harmonic excites."
+    )
+    mode_type_share: dict[str, float] = Field(
+        description="Σ|η_p,r|² of each mode type over all modes, η_p = Φᵀ M Q_p (mode_basis)."
+    )
+    leak_share: float = Field(description="Share of the types the rules say are not excited.")
+    leak_amplitude_ratio: float | None = Field(
+        description="√(leak_share / share of the excited types) (null: nothing excited)."
+    )
+    net_loads: dict[Member, NetLoads]
+    cancelled: dict[Member, list[LoadGroup]] = Field(
+        description="The net loads the Chapter 6 rules cancel at this harmonic."
+    )
+    cancellation_ratio: float = Field(
+        description="Largest cancelled relative level over the largest surviving one (bearing "
+        "and planet loads; relative to Σ_i of each planet's own load amplitude), 0 when the "
+        "rules cancel nothing."
+    )
+
+
 class NonlinearPoint(ResultSchema):
     """One point of the nonlinear sweep or of its linear counterpart (blocked mesh forces)."""
 
@@ -247,6 +286,15 @@ class NonlinearPoint(ResultSchema):
     max_cancellation_ratio: float | None = Field(
         description="Largest net load the Chapter 6 rules cancel over the largest surviving one, "
         "harmonics 1 … 4 (null for linear points)."
+    )
+    harmonics: list[NonlinearHarmonic] | None = Field(
+        default=None, description="Harmonics 1 … 4: net loads, cancellation, mode-type shares."
+    )
+    mode_basis: Literal["own", "tuned equally spaced counterpart"] | None = Field(
+        default=None,
+        description="Modes of the per-harmonic shares: the set's own, or where those are "
+        "unclassified (mistuned, unequally spaced) those of its tuned, equally spaced "
+        "counterpart.",
     )
 
 

@@ -190,7 +190,16 @@ def parameter_document(
 def gear_set(design: PlanetaryGearsDesign) -> GearSet:
     """The derived set of ``design``: tables, meshes and the parameter-level design."""
     tables = set_tables(design)
-    meshes = set_meshes(design, tables)
+    return set_of_meshes(design, tables, set_meshes(design, tables))
+
+
+def set_of_meshes(
+    design: PlanetaryGearsDesign,
+    tables: dict[MeshName, IsoDerivedGeometry],
+    meshes: tuple[SetMesh, ...],
+) -> GearSet:
+    """The set of ``design`` with the given meshes (planets whose springs differ from planet 1's
+    become overrides of the parameter-level design)."""
     document = parameter_document(design, tables, meshes)
     return GearSet(
         carrier_radius_mm=tables["sun-planet"].center_distance_mm,

@@ -9,15 +9,48 @@ bin cycles·p) feed ``relative_levels``/``cancellation_ratio`` of the linear ana
 cancelled components are measured as there (Chapter 6 rules, ``phasing_rules``).
 
 Mode-type shares: η = Φᵀ M (q − q̄) over the classified modes of the linear model; the share of
-a type is Σ|η_r|² over its modes over the total (time-averaged over the window).
+a type is Σ|η_r|² over its modes over the total (time-averaged over the window). Per harmonic p
+of the mesh frequency the same with the window's harmonic Q_p: η_p = Φᵀ M Q_p over a
+:class:`ModeBasis`, the set's own classified modes or, where those are unclassified (mistuned or
+unequally spaced sets), the modes of its tuned, equally spaced counterpart. Φ is M-orthonormal
+and complete, so the shares of a basis add up to 1 whatever the set.
 """
+
+from dataclasses import dataclass
 
 import numpy as np
 
 from gearvib.solver.mesh.grid_force import grid_force_kernel
 from gearvib.solver.planetary.model import BODY_NAMES_CENTRAL
 from gearvib.solver.planetary.nonlinear import NonlinearSetup, mesh_force_vector
-from gearvib.solver.planetary.response import MemberLoads
+from gearvib.solver.planetary.response import MemberLoads, ResponseSystem
+
+
+@dataclass(frozen=True)
+class ModeBasis:
+    """Mode shapes (n, modes), M-orthonormal for ``mass_diagonal`` (kg, kg·m²), their Chapter 5
+    types and where they come from (``own`` or ``tuned equally spaced counterpart``)."""
+
+    shapes: np.ndarray
+    types: tuple[str, ...]
+    mass_diagonal: np.ndarray
+    source: str
+
+
+def mode_basis(system: ResponseSystem, source: str = "own") -> ModeBasis:
+    """The classified modes of ``system`` as a :class:`ModeBasis`."""
+    classified = system.classified
+    return ModeBasis(
+        shapes=classified.shapes,
+        types=tuple(classified.types),
+        mass_diagonal=system.mass_diagonal,
+        source=source,
+    )
+
+
+def is_classified(basis: ModeBasis) -> bool:
+    """Every mode of ``basis`` has a Chapter 5 type."""
+    return "unclassified" not in basis.types
 
 
 def _spring_load(setup: NonlinearSetup, q: np.ndarray, prefix: str, member: int) -> np.ndarray:
@@ -101,3 +134,21 @@ def mode_type_shares(setup: NonlinearSetup, q: np.ndarray) -> dict[str, float]:
         str(t): float(energy[types == t].sum() / total) if total > 0 else 0.0
         for t in dict.fromkeys(classified.types)
     }
+
+
+def harmonic_type_shares(
+    basis: ModeBasis, q: np.ndarray, cycles: int, harmonics: int
+) -> list[dict[str, float]]:
+    """Per harmonic p = 1 … ``harmonics`` of the window ``q`` (``cycles`` mesh cycles): the share
+    of Σ_r |η_p,r|² of each mode type of ``basis``, η_p = Φᵀ M Q_p (module docstring)."""
+    response = _harmonics(q, cycles, harmonics)
+    energy = np.abs(response @ (basis.shapes * basis.mass_diagonal[:, None])) ** 2
+    types = np.array(basis.types)
+    total = energy.sum(axis=1)
+    return [
+        {
+            str(t): float(row[types == t].sum() / whole) if whole > 0 else 0.0
+            for t in dict.fromkeys(basis.types)
+        }
+        for row, whole in zip(energy, total)
+    ]

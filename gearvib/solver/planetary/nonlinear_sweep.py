@@ -9,8 +9,10 @@ contact-loss fraction is that of the contact meshes evaluated along the linear m
 
 Per point: RMS DTE (approach at each mesh's centre of stiffness, mean removed) and total
 contact-loss fraction per mesh, sun-planet meshes first; steady-state flag, residual and cycles;
-the mode-type shares of the response (:func:`nonlinear_loads.mode_type_shares`) and, from the
-caller's rule check, the largest cancelled net load relative to the surviving ones.
+the mode-type shares of the response (:func:`nonlinear_loads.mode_type_shares`) and the fields
+of the caller's rule check (the largest cancelled net load relative to the surviving ones, the
+per-harmonic net loads and mode-type shares), given the steady window (one cycle of the linear
+solution for the linear points).
 """
 
 from collections.abc import Callable, Sequence
@@ -29,8 +31,10 @@ from gearvib.solver.planetary.nonlinear import (
 from gearvib.solver.planetary.nonlinear_loads import mesh_load_histories, mode_type_shares
 
 LINEAR_HARMONICS = 31
-RuleCheck = Callable[[NonlinearSetup, np.ndarray, int, int], float]
-"""(setup, steady q window, steps per cycle, cycles in the window) → cancellation ratio."""
+RuleCheck = Callable[[NonlinearSetup, np.ndarray, int, int, bool], dict[str, Any]]
+"""(setup, steady q window, steps per cycle, cycles in the window, linear point) → the point's
+rule-check fields."""
+UNCHECKED = {"max_cancellation_ratio": None}
 
 
 def _linear(
@@ -45,7 +49,9 @@ def _linear(
     return linear_solution(setup, *blocked[steps], f)
 
 
-def linear_points(setup: NonlinearSetup, frequencies_Hz: Sequence[float]) -> list[dict[str, Any]]:
+def linear_points(
+    setup: NonlinearSetup, frequencies_Hz: Sequence[float], rule_check: RuleCheck | None = None
+) -> list[dict[str, Any]]:
     """The linear frequency-domain points (sweep ``linear``)."""
     samples = setup.settings.samples_per_cycle
     positions = np.arange(samples) / samples
@@ -53,7 +59,8 @@ def linear_points(setup: NonlinearSetup, frequencies_Hz: Sequence[float]) -> lis
     blocked: dict[int, tuple[np.ndarray, np.ndarray]] = {}
     for f in frequencies_Hz:
         q = _linear(setup, f, blocked).history(positions)
-        force = mesh_load_histories(setup, q, setup.steps_per_cycle(f))[:, 0, :]
+        steps = setup.steps_per_cycle(f)
+        force = mesh_load_histories(setup, q, steps)[:, 0, :]
         points.append(
             {
                 "mesh_frequency_Hz": float(f),
@@ -64,7 +71,7 @@ def linear_points(setup: NonlinearSetup, frequencies_Hz: Sequence[float]) -> lis
                 "periodicity_residual": 0.0,
                 "cycles": 0,
                 "mode_type_participation": mode_type_shares(setup, q),
-                "max_cancellation_ratio": None,
+                **(UNCHECKED if rule_check is None else rule_check(setup, q, steps, 1, True)),
             }
         )
     return points
@@ -78,7 +85,7 @@ def sweep(
     progress: Callable[[float, str], None] | None = None,
 ) -> list[dict[str, Any]]:
     """Nonlinear points over ``frequencies_Hz`` in the given order, carrying the state;
-    ``rule_check`` gives each point's ``max_cancellation_ratio`` (None: null)."""
+    ``rule_check`` gives each point's rule-check fields (None: ``max_cancellation_ratio`` null)."""
     start = np.zeros(1)
     first = _linear(setup, frequencies_Hz[0], {})
     q, v = first.history(start)[0], first.velocity(start, frequencies_Hz[0])[0]
@@ -98,9 +105,11 @@ def sweep(
                 "periodicity_residual": steady.residual,
                 "cycles": steady.cycles,
                 "mode_type_participation": mode_type_shares(setup, steady.q),
-                "max_cancellation_ratio": None
-                if rule_check is None
-                else rule_check(setup, steady.q, steps, cycles),
+                **(
+                    UNCHECKED
+                    if rule_check is None
+                    else rule_check(setup, steady.q, steps, cycles, False)
+                ),
             }
         )
         if progress is not None:

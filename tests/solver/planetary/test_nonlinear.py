@@ -5,26 +5,21 @@ frequency-domain solution (``response.harmonic_response``) and the Chapter 6 can
 (``phasing_rules``).
 """
 
-import json
-import math
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pytest
+from planetary_nonlinear_cases import nonlinear_design, steady_from_linear
 
 from gearvib.schemas.planetary_gears import PlanetaryGearsDesign
 from gearvib.solver.mesh.grid_force import grid_force_kernel
-from gearvib.solver.phasing.nonlinear_rules import cancellation_of_window, set_mesh_phases
+from gearvib.solver.phasing.nonlinear_rules import set_mesh_phases
 from gearvib.solver.planetary.gear_design import gear_set
 from gearvib.solver.planetary.nonlinear import (
     NonlinearSetup,
-    blocked_force_harmonics,
-    linear_solution,
     mesh_force_vector,
     prepare_nonlinear,
     rms_dte_m,
-    run_to_steady_state,
     static_state,
 )
 from gearvib.solver.planetary.nonlinear_integration import (
@@ -33,37 +28,16 @@ from gearvib.solver.planetary.nonlinear_integration import (
     work_buffers,
 )
 
-HARMONICS = 31
-DESIGN = Path(__file__).resolve().parents[2] / "data" / "planetary_nonlinear_p4.json"
-
-
-def _design(nearly_constant: bool) -> dict[str, Any]:
-    """tests/data/planetary_nonlinear_p4.json: the geometry-p4 example with the linear model on
-    tangent means, a ring and carrier held by finite rotation springs and a ring of realistic
-    inertia (highest mode about 75 kHz).
-
-    ``nearly_constant``: face width 1.01 axial pitches (ε_β = 1.01: the contact length varies by
-    about 1 %, so the parametric term k_m(τ) (q − q̄) the linear model leaves out is small) and a
-    0.5 µm tip relief the only modification (every segment stays in contact).
-    """
-    design: dict[str, Any] = json.loads(DESIGN.read_text())
-    if nearly_constant:
-        width = 1.01 * math.pi * design["normal_module_mm"] / math.sin(math.radians(30.0))
-        for gear in ("sun", "planet"):
-            design[gear]["face_width_mm"] = width
-            design[gear]["micro_geometry"] = {"tip_relief": {"amount_um": 0.5, "length_mm": 1.0}}
-    return design
-
 
 @pytest.fixture(scope="module")
 def helical() -> NonlinearSetup:
-    gears = gear_set(PlanetaryGearsDesign.model_validate(_design(False)))
+    gears = gear_set(PlanetaryGearsDesign.model_validate(nonlinear_design(False)))
     return prepare_nonlinear(gears, set_mesh_phases(gears), 0.05)
 
 
 @pytest.fixture(scope="module")
 def constant() -> NonlinearSetup:
-    gears = gear_set(PlanetaryGearsDesign.model_validate(_design(True)))
+    gears = gear_set(PlanetaryGearsDesign.model_validate(nonlinear_design(True)))
     return prepare_nonlinear(gears, set_mesh_phases(gears), 0.05, tolerance=1e-10, max_cycles=200)
 
 
@@ -147,16 +121,6 @@ def test_frozen_matrix_is_the_cycle_mean_tangent_of_the_contact_meshes(
     assert np.abs(weighted).max() <= 1e-4 * reference
 
 
-def _steady(setup: NonlinearSetup, f: float) -> tuple[Any, Any, int]:
-    steps = setup.steps_per_cycle(f)
-    q_static = static_state(setup, steps)
-    forces = blocked_force_harmonics(setup, q_static, steps, HARMONICS)
-    linear = linear_solution(setup, q_static, forces, f)
-    start = np.zeros(1)
-    steady = run_to_steady_state(setup, linear.history(start)[0], linear.velocity(start, f)[0], f)
-    return steady, linear, steps
-
-
 @pytest.mark.parametrize("f", [800.0, 2000.0])
 def test_small_excitation_steady_state_is_the_linear_solution(
     constant: NonlinearSetup, f: float
@@ -164,19 +128,10 @@ def test_small_excitation_steady_state_is_the_linear_solution(
     """Contact kept (no mesh loses contact), contact length within about 1 % of constant: the RMS
     DTE of every mesh equals that of the linear frequency-domain solution for the blocked mesh
     forces (31 harmonics) within 1 % (measured: 0.16–0.38 % at 300–2000 Hz)."""
-    steady, linear, _ = _steady(constant, f)
+    steady, linear, _ = steady_from_linear(constant, f)
     assert steady.converged
     assert steady.contact_loss_fraction.max() == 0.0
     samples = constant.settings.samples_per_cycle
     nonlinear = rms_dte_m(constant, steady.q)
     expected = rms_dte_m(constant, linear.history(np.arange(steady.q.shape[0]) / samples))
     assert nonlinear == pytest.approx(expected, rel=1e-2)
-
-
-def test_cancelled_net_loads_of_a_tuned_equally_spaced_set(constant: NonlinearSetup) -> None:
-    """Equally spaced tuned set, linear regime: at every harmonic 1 … 8 the net loads on sun,
-    ring and carrier that the Chapter 6 rules cancel stay ≤ 1e-8 of the surviving ones."""
-    f = 1000.0
-    steady, _, steps = _steady(constant, f)
-    cycles = steady.q.shape[0] // constant.settings.samples_per_cycle
-    assert cancellation_of_window(constant, steady.q, steps, cycles, 8) <= 1e-8
