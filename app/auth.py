@@ -91,7 +91,7 @@ def unauthorized(msg: str) -> HTTPException:
 def key_dependency(digests: tuple[bytes, ...]) -> params.Depends:
     """A router dependency accepting exactly the keys whose digests are ``digests``."""
 
-    def require_key(
+    async def require_key(  # a coroutine: no thread hop for a hash and a compare
         bearer: Annotated[HTTPAuthorizationCredentials | None, Security(_bearer)],
         header: Annotated[str | None, Security(_header)],
     ) -> None:

@@ -10,11 +10,12 @@ from gearvib.jobs.store import JobStore
 from gearvib.jobs.submission import Runner
 
 
-def _store(request: Request) -> JobStore:
+# Coroutines, so that FastAPI does not send these attribute reads to a thread of its pool.
+async def _store(request: Request) -> JobStore:
     return request.app.state.store  # type: ignore[no-any-return]
 
 
-def _runner(request: Request) -> Runner:
+async def _runner(request: Request) -> Runner:
     return request.app.state.runner  # type: ignore[no-any-return]
 
 

@@ -13,14 +13,12 @@ import json
 import signal
 import sys
 import tempfile
-import uuid
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
 
 from chaos_driver import chaos_specs, run_chaos
-from sqlalchemy import create_engine, text
-from support import POSTGRES_ADMIN_URL
+from support import fresh_database
 
 from gearvib.jobs.inline import run_job_inline
 from gearvib.jobs.store import finite_json
@@ -36,25 +34,19 @@ def main() -> None:
     parser.add_argument("--timeout", type=float, default=3600)
     args = parser.parse_args()
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(1))  # stop the cluster on the way out
-    name = f"gearvib_chaos_{uuid.uuid4().hex[:12]}"
-    admin = create_engine(POSTGRES_ADMIN_URL, isolation_level="AUTOCOMMIT")
-    with admin.connect() as connection:
-        connection.execute(text(f'CREATE DATABASE "{name}"'))
     specs = chaos_specs(args.jobs)
-    try:
-        with tempfile.TemporaryDirectory(prefix="gearvib-chaos-") as data:
-            report = run_chaos(
-                Path(data),
-                f"postgresql+psycopg://postgres@127.0.0.1:5432/{name}",
-                specs,
-                clients=args.clients,
-                schedule=SCHEDULE,
-                timeout_s=args.timeout,
-            )
-    finally:
-        with admin.connect() as connection:
-            connection.execute(text(f'DROP DATABASE IF EXISTS "{name}" WITH (FORCE)'))
-        admin.dispose()
+    with (
+        fresh_database("gearvib_chaos") as url,
+        tempfile.TemporaryDirectory(prefix="gearvib-chaos-") as data,
+    ):
+        report = run_chaos(
+            Path(data),
+            url,
+            specs,
+            clients=args.clients,
+            schedule=SCHEDULE,
+            timeout_s=args.timeout,
+        )
     print(f"{args.jobs} jobs, {args.clients} clients, 2 Celery nodes x 2 processes, PostgreSQL")
     print("\n".join(report.lines()))
     wrong = [

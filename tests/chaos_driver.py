@@ -77,8 +77,7 @@ class ChaosReport:
 
     def lines(self) -> list[str]:
         """The figures, one per line."""
-        p50, p95, top = percentiles(self.status_s)
-        p99 = sorted(self.status_s)[int(0.99 * (len(self.status_s) - 1))] if self.status_s else 0
+        p50, p95, p99, top = percentiles(self.status_s)
         out = [
             (
                 f"jobs {len(self.ids)}, ended {len(self.finals)} "

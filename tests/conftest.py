@@ -5,7 +5,6 @@ service this machine does not have."""
 import os
 import shutil
 import sys
-import uuid
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -22,7 +21,7 @@ os.environ["OPENBLAS_CORETYPE"] = BLAS_CORE
 
 import httpx
 import pytest
-from support import POSTGRES_ADMIN_URL, Service, service_env
+from support import POSTGRES_ADMIN_URL, Service, fresh_database, service_env
 
 CHROMIUM = Path("/usr/bin/chromium")
 MARKER_FIXTURES = {
@@ -87,18 +86,8 @@ def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item
 @pytest.fixture
 def postgres_url() -> Iterator[str]:
     """A fresh PostgreSQL database on the machine's server, dropped afterwards."""
-    from sqlalchemy import create_engine, text
-
-    name = f"gearvib_test_{uuid.uuid4().hex[:12]}"
-    admin = create_engine(POSTGRES_ADMIN_URL, isolation_level="AUTOCOMMIT")
-    with admin.connect() as connection:
-        connection.execute(text(f'CREATE DATABASE "{name}"'))
-    try:
-        yield f"postgresql+psycopg://postgres@127.0.0.1:5432/{name}"
-    finally:
-        with admin.connect() as connection:
-            connection.execute(text(f'DROP DATABASE IF EXISTS "{name}" WITH (FORCE)'))
-        admin.dispose()
+    with fresh_database() as url:
+        yield url
 
 
 @pytest.fixture(scope="session")

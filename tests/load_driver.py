@@ -29,12 +29,12 @@ def distinct_specs(count: int) -> list[dict[str, Any]]:
     return specs
 
 
-def percentiles(values: list[float]) -> tuple[float, float, float]:
-    """(p50, p95, max) of ``values``."""
+def percentiles(values: list[float]) -> tuple[float, float, float, float]:
+    """(p50, p95, p99, max) of ``values``."""
     if len(values) < 2:
-        return (values[0],) * 3 if values else (0.0, 0.0, 0.0)
+        return (values[0],) * 4 if values else (0.0, 0.0, 0.0, 0.0)
     cuts = statistics.quantiles(values, n=100, method="inclusive")
-    return cuts[49], cuts[94], max(values)
+    return cuts[49], cuts[94], cuts[98], max(values)
 
 
 @dataclass
@@ -81,10 +81,10 @@ class LoadReport:
             ("status", self.status_s),
             ("result", self.result_s),
         ):
-            p50, p95, top = percentiles(values)
+            p50, p95, p99, top = percentiles(values)
             out.append(
                 f"{name:<6} n={len(values):>5}  p50 {1e3 * p50:6.1f} ms  p95 {1e3 * p95:6.1f} "
-                f"ms  max {1e3 * top:6.1f} ms"
+                f"ms  p99 {1e3 * p99:6.1f} ms  max {1e3 * top:6.1f} ms"
             )
         return out
 

@@ -6,6 +6,9 @@ import socket
 import subprocess
 import sys
 import time
+import uuid
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -113,3 +116,35 @@ def wait_for_job(http: httpx.Client, job_id: str, timeout_s: float = 120) -> dic
             return job
         time.sleep(0.2)
     raise AssertionError(f"job {job_id} did not end within {timeout_s} s")
+
+
+@contextmanager
+def fresh_database(prefix: str = "gearvib_test") -> Iterator[str]:
+    """The URL of a new PostgreSQL database on the machine's server, dropped on exit."""
+    from sqlalchemy import create_engine, text
+
+    name = f"{prefix}_{uuid.uuid4().hex[:12]}"
+    admin = create_engine(POSTGRES_ADMIN_URL, isolation_level="AUTOCOMMIT")
+    with admin.connect() as connection:
+        connection.execute(text(f'CREATE DATABASE "{name}"'))
+    try:
+        yield f"postgresql+psycopg://postgres@127.0.0.1:5432/{name}"
+    finally:
+        with admin.connect() as connection:
+            connection.execute(text(f'DROP DATABASE IF EXISTS "{name}" WITH (FORCE)'))
+        admin.dispose()
+
+
+def refusal(command: str, env: dict[str, str]) -> list[str]:
+    """The stderr lines of ``gearvib <command>``, which must refuse to start (exit 2)."""
+    done = subprocess.run(
+        [sys.executable, "-m", "gearvib", command],
+        check=False,
+        env=env,
+        cwd=REPO,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert done.returncode == 2, done.stderr
+    return done.stderr.strip().splitlines()

@@ -4,6 +4,7 @@ import logging
 from typing import Annotated, Any
 
 from fastapi import APIRouter, HTTPException, Query, Response
+from starlette.concurrency import run_in_threadpool
 
 from app.deps import JobDep, RunnerDep, StoreDep
 from app.errors import error_response, not_found
@@ -60,9 +61,13 @@ def list_jobs(
 
 
 @router.get("/{job_id}", response_model=JobStatus)
-def get_job(job: JobDep) -> JobStatus:
+async def get_job(job_id: str, store: StoreDep) -> Response:
     """Status, progress 0..1, message and timestamps of one job."""
-    return job.to_status()
+    # The most frequent request: one thread hop for its one statement, serialised once.
+    status = await run_in_threadpool(store.job_status, job_id)
+    if status is None:
+        raise not_found("job", job_id)
+    return Response(status.model_dump_json(), media_type="application/json")
 
 
 @router.get("/{job_id}/spec")

@@ -27,6 +27,30 @@ class JobStatus(BaseModel):
     finished_at: datetime | None = None
 
 
+def public_state(status: str) -> JobState:
+    """The served state of a stored one: ``assembling`` is served as ``running``."""
+    return "running" if status == "assembling" else status  # type: ignore[return-value]
+
+
+def served_status(row: Mapping[str, Any]) -> JobStatus:
+    """The served form of a ``jobs`` row with ``progress``, the sum of its chunks' progress
+    shares: 1 once succeeded, at most 0.99 before."""
+    status = row["status"]
+    return JobStatus(
+        id=row["id"],
+        analysis=row["analysis"],
+        status=public_state(status),
+        progress=1.0 if status == "succeeded" else min(row["progress"], 0.99),
+        message=row["message"],
+        error=row["error"],
+        chunk_count=row["chunk_count"],
+        spec_hash=row["spec_hash"],
+        created_at=row["created_at"],
+        started_at=row["started_at"],
+        finished_at=row["finished_at"],
+    )
+
+
 @dataclass
 class JobRecord:
     """A job row with its aggregated progress."""
@@ -45,29 +69,16 @@ class JobRecord:
     finished_at: datetime | None
 
     @classmethod
-    def from_row(cls, row: Mapping[str, Any], progress: float) -> "JobRecord":
-        """Build from a ``jobs`` row and the sum of its chunks' progress shares."""
-        fields = {name: row[name] for name in cls.__dataclass_fields__ if name != "progress"}
-        return cls(**fields, progress=progress)
+    def from_row(cls, row: Mapping[str, Any]) -> "JobRecord":
+        """Build from a ``jobs`` row with ``progress``, the sum of its chunks' progress shares."""
+        fields = {name: row[name] for name in cls.__dataclass_fields__}
+        return cls(**{**fields, "progress": float(fields["progress"])})
 
     @property
     def public_status(self) -> JobState:
         """``assembling`` is served as ``running``."""
-        return "running" if self.status == "assembling" else self.status  # type: ignore[return-value]
+        return public_state(self.status)
 
     def to_status(self) -> JobStatus:
         """The served form."""
-        progress = 1.0 if self.status == "succeeded" else min(self.progress, 0.99)
-        return JobStatus(
-            id=self.id,
-            analysis=self.analysis,
-            status=self.public_status,
-            progress=progress,
-            message=self.message,
-            error=self.error,
-            chunk_count=self.chunk_count,
-            spec_hash=self.spec_hash,
-            created_at=self.created_at,
-            started_at=self.started_at,
-            finished_at=self.finished_at,
-        )
+        return served_status(vars(self))

@@ -42,7 +42,7 @@ from sqlalchemy.engine import Engine
 from sqlalchemy.pool import NullPool
 
 from gearvib.jobs.migrations import migrate
-from gearvib.jobs.status import TERMINAL, JobRecord
+from gearvib.jobs.status import TERMINAL, JobRecord, JobStatus, served_status
 
 # The head schema; gearvib.jobs.migrations builds it revision by revision (a test compares them).
 
@@ -120,8 +120,17 @@ workers = Table(
     Column("heartbeat_at", UTCDateTime(), nullable=False),
 )
 
-_RECORD_COLUMNS = [column for column in jobs.c if column.name != "result"]
+_PROGRESS = (
+    select(func.coalesce(func.sum(chunks.c.progress), 0.0))
+    .where(chunks.c.job_id == jobs.c.id)
+    .scalar_subquery()
+    .label("progress")
+)
+"""A job's progress: the sum of its chunks' progress shares, read in the job's own statement."""
+_RECORD_COLUMNS = [column for column in jobs.c if column.name != "result"] + [_PROGRESS]
 """A job's columns but its result document, which a status read has no use for."""
+_STATUS_COLUMNS = [column for column in _RECORD_COLUMNS if column.name != "spec"]
+"""What a status poll serves: no spec either."""
 
 _held = chunks.c.status.in_(["queued", "running"])
 """Chunks a lease can hold: running, or queued with their message reserved by a node."""
@@ -160,10 +169,17 @@ def _new_id() -> str:
     return uuid.uuid4().hex
 
 
+POOL_SIZE = 40
+"""Connections a server store keeps open per process: one for each thread the API runs
+blocking requests in (anyio's default limit, 40); SQLAlchemy's default of 5 (plus 10 opened
+and closed again each time) made 16 polling clients open about 50 PostgreSQL sessions a
+second, each a new server process. A Celery pool process, single-threaded, opens one or two."""
+
+
 def make_engine(url: str) -> Engine:
     """An engine for ``url``; SQLite gets WAL, a busy timeout and no cross-process pooling."""
     if not url.startswith("sqlite"):
-        return create_engine(url, pool_pre_ping=True, future=True)
+        return create_engine(url, pool_pre_ping=True, pool_size=POOL_SIZE, future=True)
     path = url.split("///", 1)[-1]
     if path and path != ":memory:":
         Path(path).parent.mkdir(parents=True, exist_ok=True)
@@ -315,27 +331,26 @@ class JobStore:
         self.finish_job(job.id, result)
         return job.id
 
+    def _read(self, statement: Any) -> list[Any]:
+        """The rows of one read-only statement, outside any transaction: no BEGIN and no
+        ROLLBACK round trips (one statement reads one consistent snapshot by itself)."""
+        with self.engine.connect().execution_options(isolation_level="AUTOCOMMIT") as connection:
+            return list(connection.execute(statement))
+
     def get_job(self, job_id: str) -> JobRecord | None:
         """The job ``job_id`` with its aggregated progress, or None."""
-        with self.engine.connect() as connection:
-            row = connection.execute(select(*_RECORD_COLUMNS).where(jobs.c.id == job_id)).first()
-            if row is None:
-                return None
-            progress = connection.execute(
-                select(func.coalesce(func.sum(chunks.c.progress), 0.0)).where(
-                    chunks.c.job_id == job_id
-                )
-            ).scalar_one()
-        return JobRecord.from_row(dict(row._mapping), float(progress))
+        rows = self._read(select(*_RECORD_COLUMNS).where(jobs.c.id == job_id))
+        return JobRecord.from_row(rows[0]._mapping) if rows else None
+
+    def job_status(self, job_id: str) -> JobStatus | None:
+        """What a status poll of ``job_id`` serves (one statement, no spec), or None."""
+        rows = self._read(select(*_STATUS_COLUMNS).where(jobs.c.id == job_id))
+        return served_status(rows[0]._mapping) if rows else None
 
     def list_jobs(self, limit: int = 200) -> list[JobRecord]:
         """The newest jobs first."""
-        with self.engine.connect() as connection:
-            ids = connection.execute(
-                select(jobs.c.id).order_by(jobs.c.created_at.desc()).limit(limit)
-            ).scalars()
-            job_ids = list(ids)
-        return [record for job_id in job_ids if (record := self.get_job(job_id)) is not None]
+        statement = select(*_RECORD_COLUMNS).order_by(jobs.c.created_at.desc()).limit(limit)
+        return [JobRecord.from_row(row._mapping) for row in self._read(statement)]
 
     def job_result(self, job_id: str) -> dict[str, Any] | None:
         """The result document of a succeeded job."""

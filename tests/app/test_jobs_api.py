@@ -25,7 +25,10 @@ def test_submit_poll_result_and_dedup(client: httpx.Client) -> None:
     assert again.status_code == 200 and again.json()["id"] == job["id"]
     forced = client.post("/api/v1/jobs", json={**spec, "force": True})
     assert forced.status_code == 202 and forced.json()["id"] != job["id"]
-    assert job["id"] in {j["id"] for j in client.get("/api/v1/jobs").json()}
+    listed = {j["id"]: j for j in client.get("/api/v1/jobs").json()}
+    polled = client.get(f"/api/v1/jobs/{job['id']}")
+    assert polled.headers["content-type"] == "application/json"
+    assert polled.json() == listed[job["id"]] == final, "a poll serves what the list serves"
     assert client.get(f"/api/v1/jobs/{job['id']}/spec").json()["design"]["pinion"]["teeth"] == 27
 
 
@@ -107,7 +110,8 @@ def test_unknown_job_is_404_and_unfinished_result_409(client: httpx.Client) -> N
     """Reads of the result of a multi-chunk job while it is queued or running, with some chunks
     done (progress between 0 and 1), are all 409 with an error body, never a partial document;
     the first read after success is the complete result."""
-    assert client.get("/api/v1/jobs/nope").status_code == 404
+    unknown = client.get("/api/v1/jobs/nope")
+    assert unknown.status_code == 404 and unknown.json()["detail"][0]["type"] == "not_found"
     assert client.get("/api/v1/jobs/nope/result").json()["detail"][0]["type"] == "not_found"
     assert client.post("/api/v1/jobs/nope/cancel").status_code == 404
     job = client.post("/api/v1/jobs", json=slow_sweep(4, periods=500)).json()

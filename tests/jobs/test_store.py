@@ -83,3 +83,31 @@ def test_a_cancel_during_assembly_is_not_overwritten(store: JobStore) -> None:
     ended = store.get_job(job.id)
     assert ended is not None and ended.status == "cancelled"
     assert store.job_result_text(job.id) is None
+
+
+def test_status_reads_agree_with_the_job_record(store: JobStore) -> None:
+    """A status poll's one statement (no spec) serves what the full record does, through a
+    job's life; the list reads every job's progress in one statement too. Progress shares:
+    0.5 of chunk 0 of 2 is 0.25; a share summing above 0.99 before success is served as 0.99."""
+    job = store.create_job("geometry", {"analysis": "geometry"}, "s" * 64, [{}, {}])
+    other = store.create_job("geometry", {"analysis": "geometry"}, "t" * 64, [{}])
+    assert store.job_status("missing") is None and store.get_job("missing") is None
+    store.start_chunk(job.id, 0)
+    store.report_progress(job.id, 0, 0.5, "half")
+    assert store.job_status(job.id).progress == pytest.approx(0.25)
+    assert store.job_status(job.id) == store.get_job(job.id).to_status()
+    store.complete_chunk(job.id, 0, {})
+    store.complete_chunk(job.id, 1, {})
+    store.claim_assembly(job.id)
+    assembling = store.job_status(job.id)
+    assert (assembling.status, assembling.progress) == ("running", 0.99)
+    assert assembling == store.get_job(job.id).to_status()
+    store.finish_job(job.id, {})
+    assert store.job_status(job.id).progress == 1.0
+    listed = store.list_jobs()
+    assert [record.id for record in listed] == [other.id, job.id]
+    assert [record.to_status() for record in listed] == [
+        store.job_status(other.id),
+        store.job_status(job.id),
+    ]
+    assert listed[1].spec == {"analysis": "geometry"}
