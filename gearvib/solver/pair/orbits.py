@@ -33,9 +33,9 @@ from gearvib.solver.periodic.newton import solve_fixed
 from gearvib.solver.periodic.period_doubling import trace_period_doubled
 from gearvib.solver.periodic.shooting import Measures, shooting_residual
 
-SHOOTING_TOLERANCE = 5e-3
+SHOOTING_TOLERANCE = 1e-2
 """Residual (µm of base-circle arc, and µm per radian of mesh phase) accepted by shooting."""
-STEP_TOLERANCE = 3e-3
+STEP_TOLERANCE = 5e-3
 """Newton step below which the non-smooth floor of the residual is reached."""
 HB_STEP_TOLERANCE = 1e-6
 """Newton step (µm) at which harmonic balance has reached its non-smooth floor."""
@@ -178,14 +178,15 @@ def continuation_settings(
         start_Hz / FREQUENCY_SCALE_HZ,
         stop_Hz / FREQUENCY_SCALE_HZ,
         step=min(1.0, step_max),
-        step_min=1e-3,
+        step_min=1e-4,
         step_max=step_max,
         max_points=max_points,
         tolerance=SHOOTING_TOLERANCE,
         step_tolerance=STEP_TOLERANCE,
-        max_iterations=8,
+        max_iterations=12,
         fast_iterations=3,
         bisections=12,
+        min_tangent_cosine=0.8,
     )
 
 

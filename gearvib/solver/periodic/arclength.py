@@ -41,6 +41,11 @@ class ContinuationSettings:
     max_iterations: int = 8
     fast_iterations: int = 3
     bisections: int = 20
+    min_tangent_cosine: float = -1.0
+    """A step whose new tangent makes a larger angle with the old one, or whose corrected point
+    lies behind the old one along it, is retried at half the step (−1: never; sharply bending
+    branches with a noisy corrector need e.g. 0.9, else the corrector can land on the part of
+    the branch already traced)."""
 
 
 def continue_branch(
@@ -85,6 +90,12 @@ def continue_branch(
             continue
         z_new, new, iterations = corrected
         t_new = tangent(new, t)
+        if _turned_back(z_new - z, t, t_new, settings.min_tangent_cosine):
+            step *= 0.5
+            if step < settings.step_min:
+                branch.reason = REASON_STALLED
+                return branch
+            continue
         # a switched branch starts on the bifurcation itself: nothing to detect on its first step
         if initial_tangent is None or len(branch.parameter) > 1:
             _detect(residual, branch, (z, evaluation, t), (z_new, new, t_new), settings)
@@ -97,6 +108,13 @@ def continue_branch(
             step = min(step * 1.5, settings.step_max)
         elif iterations >= settings.max_iterations - 1:
             step = max(step * 0.5, settings.step_min)
+
+
+def _turned_back(chord: np.ndarray, t: np.ndarray, t_new: np.ndarray, cosine: float) -> bool:
+    """The step turned by more than ``cosine`` allows, or went backwards along t."""
+    if cosine <= -1.0:
+        return False
+    return bool(t_new @ t < cosine or chord @ t <= 0.0)
 
 
 def _correct(
