@@ -1,7 +1,8 @@
 """The nonlinear planetary sweep in the browser: the planetary-response view draws the RMS DTE and
 the contact-loss fraction of every mesh, the mode-type participation and the cancellation ratio
-against mesh frequency, each trace exactly the API's numbers (linear points dashed, up solid, down
-dotted)."""
+against mesh frequency, and per harmonic the mode-type shares, the leaked amplitude and the net
+loads on sun, ring and carrier, each trace exactly the API's numbers (linear points dashed, up
+solid, down dotted)."""
 
 from typing import Any
 
@@ -10,6 +11,13 @@ from frontend.browser_support import missing_panels, plot, run_view_with_plots
 
 EXAMPLE = "planetary-response--nonlinear-p4"
 DASHES = {"linear": "dash", "up": "solid", "down": "dot"}
+SWEEPS = ("linear", "up", "down")
+LOAD_LABELS = {
+    "radial_force_N": "radial force",
+    "tilting_moment_Nm": "tilting moment",
+    "axial_thrust_N": "axial thrust",
+    "torque_Nm": "torque",
+}
 
 
 def mesh_names(count: int) -> list[str]:
@@ -46,16 +54,15 @@ def test_the_nonlinear_sweep_panels_plot_the_api_numbers(dashboard) -> None:
     result = httpx.get(f"{dashboard.url}/api/v1/jobs/{job_id}/result").json()
     points = result["nonlinear_points"]
     assert {p["sweep"] for p in points} == {"linear", "up", "down"}
-    sweeps = ("linear", "up", "down")
     meshes = mesh_names(len(points[0]["rms_dte_um"]))
     assert len(meshes) == 8
-    dte = expected_traces(points, meshes, lambda p, i: p["rms_dte_um"][i], sweeps)
+    dte = expected_traces(points, meshes, lambda p, i: p["rms_dte_um"][i], SWEEPS)
     assert drawn_traces(page, "nonlinear-dte") == dte
-    loss = expected_traces(points, meshes, lambda p, i: p["contact_loss_fraction"][i], sweeps)
+    loss = expected_traces(points, meshes, lambda p, i: p["contact_loss_fraction"][i], SWEEPS)
     assert drawn_traces(page, "nonlinear-contact-loss") == loss
     types = list(points[0]["mode_type_participation"])
     share = expected_traces(
-        points, types, lambda p, i: p["mode_type_participation"][types[i]], sweeps
+        points, types, lambda p, i: p["mode_type_participation"][types[i]], SWEEPS
     )
     assert drawn_traces(page, "nonlinear-participation") == share
     ratio = expected_traces(
@@ -69,6 +76,47 @@ def test_the_nonlinear_sweep_panels_plot_the_api_numbers(dashboard) -> None:
         "#result-view .plot[data-plot-id='nonlinear-cancellation']", "gd => gd.layout.yaxis.type"
     )
     assert log_axis == "log"
+    _assert_harmonic_panels(page, points)
     assert page.locator("#result-view .plot[data-plot-id='motion-p1']").count() == 1
     assert not missing_panels(page), missing_panels(page)
     dashboard.screenshot("view-planetary-response-nonlinear")
+
+
+def _share_traces(points: list[dict[str, Any]], row: int) -> list[Any]:
+    types = list(points[0]["harmonics"][row]["mode_type_share"])
+    return expected_traces(
+        points, types, lambda q, i: q["harmonics"][row]["mode_type_share"][types[i]], SWEEPS
+    )
+
+
+def _load_traces(points: list[dict[str, Any]], row: int) -> list[Any]:
+    cancelled = points[0]["harmonics"][row]["cancelled"]
+    series = [(m, f) for m in ("sun", "ring", "carrier") for f in LOAD_LABELS]
+    names = [
+        f"{m} {LOAD_LABELS[f]}" + (" (cancelled)" if f in cancelled[m] else "") for m, f in series
+    ]
+    return expected_traces(
+        points,
+        names,
+        lambda q, i: q["harmonics"][row]["net_loads"][series[i][0]][series[i][1]],
+        SWEEPS,
+    )
+
+
+def _assert_harmonic_panels(page: Any, points: list[dict[str, Any]]) -> None:
+    """Per harmonic: mode-type shares, leaked amplitude, net loads (cancelled ones named)."""
+    harmonics = points[0]["harmonics"]
+    assert [h["harmonic"] for h in harmonics] == [1, 2, 3, 4]
+    for row, first in enumerate(harmonics):
+        p = first["harmonic"]
+        assert drawn_traces(page, f"nonlinear-harmonic-shares-p{p}") == _share_traces(points, row)
+        assert drawn_traces(page, f"nonlinear-net-loads-p{p}") == _load_traces(points, row)
+    leak = expected_traces(
+        points,
+        [f"p = {h['harmonic']}" for h in harmonics],
+        lambda q, i: q["harmonics"][i]["leak_amplitude_ratio"],
+        SWEEPS,
+    )
+    assert drawn_traces(page, "nonlinear-leak") == leak
+    counter = [n for n, *_ in drawn_traces(page, "nonlinear-net-loads-p1") if "(cancelled)" in n]
+    assert len(counter) == 3 * 4 * len(SWEEPS)

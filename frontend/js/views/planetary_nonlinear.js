@@ -2,7 +2,10 @@
 // mesh the RMS dynamic transmission error and the contact-loss fraction against mesh frequency
 // (linear points dashed, up sweep solid, down sweep dotted; points that did not reach a steady
 // state drawn as crosses), the participation of each linear mode type and the largest ratio of a
-// cancelled to a surviving net load (log scale: the Chapter 6 rules hold at round-off).
+// cancelled to a surviving net load (log scale: the Chapter 6 rules hold at round-off). Per
+// harmonic p of the mesh frequency (``harmonics`` of each point): the share of each linear mode
+// type at that harmonic, the amplitude leaking into the types the rules exclude, and the net
+// loads on sun, ring and carrier (those the rules cancel marked in the legend).
 
 import { COLORS, axis } from "../plot_helpers.js";
 
@@ -76,6 +79,78 @@ function cancellationPanel(result) {
   };
 }
 
+const LOAD_GROUPS = [
+  ["radial_force_N", "radial force"],
+  ["tilting_moment_Nm", "tilting moment"],
+  ["axial_thrust_N", "axial thrust"],
+  ["torque_Nm", "torque"],
+];
+const MEMBERS = ["sun", "ring", "carrier"];
+
+/** Traces of ``series`` ([name, value(point)]) for every sweep, one colour per series. */
+function seriesTraces(result, series) {
+  const data = [];
+  for (const [sweep, mode, dash] of SWEEPS) {
+    const points = pointsOf(result, sweep).filter((p) => p.harmonics);
+    if (!points.length) continue;
+    series.forEach(([name, value], i) => {
+      data.push(sweepTrace(points, sweep, mode, dash, name, COLORS.series[i % COLORS.series.length], value));
+    });
+  }
+  return data;
+}
+
+const logAxis = (title) => axis(title, { type: "log", exponentformat: "power" });
+
+function harmonicSharePanel(result, row, basis) {
+  const first = result.nonlinear_points[0].harmonics[row];
+  const series = Object.keys(first.mode_type_share).map((type) => [type, (p) => p.harmonics[row].mode_type_share[type]]);
+  return {
+    type: "plot", id: `nonlinear-harmonic-shares-p${first.harmonic}`,
+    title: `Nonlinear sweep, harmonic ${first.harmonic} (${first.category}: the rules excite ${first.excitable_mode_types.join(", ")}): share of each mode type (${basis})`,
+    data: seriesTraces(result, series),
+    layout: { xaxis: axis("mesh frequency [Hz]"), yaxis: logAxis("participation share [–]") },
+  };
+}
+
+function leakPanel(result) {
+  const series = result.nonlinear_points[0].harmonics.map((h, row) => [`p = ${h.harmonic}`, (p) => p.harmonics[row].leak_amplitude_ratio]);
+  return {
+    type: "plot", id: "nonlinear-leak",
+    title: "Nonlinear sweep: amplitude in the mode types the Chapter 6 rules exclude over that in the excited ones, per harmonic (√ of the share ratio)",
+    data: seriesTraces(result, series),
+    layout: { xaxis: axis("mesh frequency [Hz]"), yaxis: logAxis("leaked / excited amplitude [–]") },
+  };
+}
+
+function netLoadPanel(result, row) {
+  const first = result.nonlinear_points[0].harmonics[row];
+  const series = MEMBERS.flatMap((member) => LOAD_GROUPS.map(([field, label]) => [
+    `${member} ${label}${first.cancelled[member].includes(field) ? " (cancelled)" : ""}`,
+    (p) => p.harmonics[row].net_loads[member][field],
+  ]));
+  return {
+    type: "plot", id: `nonlinear-net-loads-p${first.harmonic}`,
+    title: `Nonlinear sweep, harmonic ${first.harmonic} (${first.category}): net loads of the planets on sun, ring and carrier; “cancelled”: Table 6.1/6.2 cancels it`,
+    data: seriesTraces(result, series),
+    layout: {
+      xaxis: axis("mesh frequency [Hz]"), yaxis: logAxis("net load [N, N·m]"),
+      legend: { orientation: "h", y: -0.3, font: { size: 10 } },
+    },
+  };
+}
+
+function harmonicPanels(result) {
+  const harmonics = result.nonlinear_points[0].harmonics;
+  if (!harmonics) return [];
+  const basis = result.nonlinear_points[0].mode_basis === "own" ? "the set's own modes" : "modes of the tuned, equally spaced counterpart";
+  return [
+    ...harmonics.map((_, row) => harmonicSharePanel(result, row, basis)),
+    leakPanel(result),
+    ...harmonics.map((_, row) => netLoadPanel(result, row)),
+  ];
+}
+
 export function nonlinearPanels(result) {
   const points = result.nonlinear_points;
   const unsteady = points.filter((p) => !p.steady_state).length;
@@ -87,5 +162,5 @@ export function nonlinearPanels(result) {
   ];
   const cancellation = cancellationPanel(result);
   if (cancellation.data.length) out.push(cancellation);
-  return out;
+  return [...out, ...harmonicPanels(result)];
 }
