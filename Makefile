@@ -19,8 +19,7 @@ serve: $(STAMP)
 
 test: $(STAMP) lint
 	bash scripts/ensure-test-services.sh
-	$(VENV)/bin/pytest -q -ra --durations=25 -n 2 --dist loadgroup -m "not distributed and not postgres"
-	$(VENV)/bin/pytest -q -ra --durations=10 -m "distributed or postgres"
+	$(VENV)/bin/pytest -q -ra --durations=30 -n 2 --dist loadgroup
 
 bench: $(STAMP)
 	for script in bench/bench_*.py; do $(VENV)/bin/python $$script || exit 1; done

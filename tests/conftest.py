@@ -31,6 +31,11 @@ MARKER_FIXTURES = {
 }
 """Marker → the fixtures whose use applies it (``cluster`` and ``distributed`` start Celery
 workers on a private redis-server)."""
+SERVICE_MARKERS = ("distributed", "postgres")
+SERVICE_GROUP = "services"
+"""The xdist group of every test with a :data:`SERVICE_MARKERS` marker: they run one after the
+other on one xdist worker (their timing margins and fault injection assume no sibling service
+test beside them), alongside the rest of the suite on the other."""
 REMEDY = "run scripts/ensure-test-services.sh as root, or deselect with -m 'not {marker}'"
 
 
@@ -70,12 +75,18 @@ def pytest_itemcollected(item: pytest.Item) -> None:
         isinstance(value, str) and value == "postgres" for value in callspec.params.values()
     ):
         item.add_marker("postgres")
+    if any(item.get_closest_marker(marker) for marker in SERVICE_MARKERS):
+        item.add_marker(pytest.mark.xdist_group(SERVICE_GROUP))
 
 
 @pytest.hookimpl(trylast=True)
 def pytest_collection_modifyitems(config: pytest.Config, items: list[pytest.Item]) -> None:
     """Stop at once, in one line, if a selected test needs a service that is missing (after
-    ``-m`` has deselected what it deselects)."""
+    ``-m`` has deselected what it deselects); put the service tests first, so that under
+    ``pytest -n 2 --dist loadgroup`` their group (mostly waiting on workers, brokers and
+    restarts) starts at once on one xdist worker while the other works through the CPU-bound
+    tests, instead of running last and alone."""
+    items.sort(key=lambda item: not any(item.get_closest_marker(m) for m in SERVICE_MARKERS))
     needed = {m for item in items for m in MISSING if item.get_closest_marker(m)}
     for marker in sorted(needed):
         missing = MISSING[marker]()
