@@ -104,7 +104,9 @@ class PlanetaryResponseOptions(Schema):
     nonlinear: NonlinearSweepOptions | None = Field(
         default=None,
         description="Also sweep the nonlinear model (a set given by its gears only): one chunk "
-        "per direction, each keeping its branch.",
+        "per direction, each keeping its branch. A planet override's sun-planet or ring-planet "
+        "mesh mistunes that planet's contact-line mesh: k_c and k_b scaled by the override's k "
+        "over the derived k, κ and c those of the scaled mesh.",
     )
 
     @model_validator(mode="after")

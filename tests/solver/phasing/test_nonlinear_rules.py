@@ -62,8 +62,8 @@ def tuned(design: PlanetaryGearsDesign) -> NonlinearSetup:
 def test_tuned_equally_spaced_set_keeps_table_6_1_per_harmonic(tuned: NonlinearSetup) -> None:
     """Linear regime (ε_β = 1.01, contact kept, steady to a 1e-10 residual), harmonics 1 … 8:
     category, cancelled net loads and excited mode types are those of Table 6.1; the cancelled
-    net loads stay ≤ 1e-8 of the surviving ones (measured ≤ 5.8e-11 at p ≤ 4) and the amplitude
-    leaked into the types the rules exclude ≤ 1e-8 of the excited ones (measured ≤ 1.1e-9)."""
+    net loads stay ≤ 1e-8 of the surviving ones (measured ≤ 5.7e-11) and the amplitude leaked
+    into the types the rules exclude ≤ 1e-8 of the excited ones (measured ≤ 1.04e-9, p = 1)."""
     checks = _checks(tuned, 8, mode_basis(tuned.system))
     for check in checks:
         category, cancelled, excited = TABLE_6_1[check["harmonic"] * 30 % 4]
