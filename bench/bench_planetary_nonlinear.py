@@ -9,16 +9,30 @@ loaded to the same contact (the pair coordinates of the planetary static state),
 The pair's 12 × 12 matrices are those of the planet's bearings and inertias; a step's cost does
 not depend on their values. CPU time, best of three runs of 20 mesh cycles each.
 
-    .venv/bin/python bench/bench_planetary_nonlinear.py
+With ``--sweep N``: the nonlinear sweep of examples/planetary-response--nonlinear-p4.json (the
+same set, 800–2000 Hz) at N mesh frequencies up and down, every point run to its steady state
+(the analysis' speed-up chunk, with its linear points, and speed-down chunk): wall time of both
+chunks on one worker, then on two workers at once (target: one worker ≤ 5 min at N = 100, two
+≥ 1.7 × faster). The kernels are compiled before the workers fork; the load average before and
+after says what else ran.
+
+    .venv/bin/python bench/bench_planetary_nonlinear.py [--sweep 100]
 """
 
+import argparse
 import json
+import multiprocessing
+import os
 import time
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
+from gearvib.analyses.base import no_progress
+from gearvib.analyses.planetary_nonlinear import run_nonlinear_chunk
 from gearvib.schemas.planetary_gears import PlanetaryGearsDesign
+from gearvib.schemas.planetary_response_analysis import PlanetaryResponseOptions
 from gearvib.solver.mesh.grid_force import grid_force_kernel
 from gearvib.solver.pair.integration import integrate_cycles as pair_cycles
 from gearvib.solver.phasing.nonlinear_rules import set_mesh_phases
@@ -116,5 +130,53 @@ def main() -> None:
     )
 
 
+EXAMPLE = ROOT / "examples" / "planetary-response--nonlinear-p4.json"
+_SWEEP: dict[str, Any] = {}
+
+
+def _sweep_job(points: int) -> tuple[PlanetaryGearsDesign, PlanetaryResponseOptions]:
+    spec = json.loads(EXAMPLE.read_text())
+    spec["options"]["nonlinear"]["mesh_frequency_points"] = points
+    design = PlanetaryGearsDesign.model_validate(spec["design"])
+    return design, PlanetaryResponseOptions.model_validate(spec["options"])
+
+
+def _chunk(direction: str) -> tuple[float, int, int]:
+    """Wall time, points and steady points of one sweep direction (the forked job)."""
+    design, options = _SWEEP["job"]
+    start = time.perf_counter()
+    result = run_nonlinear_chunk(design, options, {"index": 0, "sweep": direction}, no_progress)
+    points = result["points"]
+    steady = sum(p["steady_state"] for p in points if p["sweep"] != "linear")
+    return time.perf_counter() - start, len(points), steady
+
+
+def _pool_wall(workers: int) -> tuple[float, list[tuple[float, int, int]]]:
+    start = time.perf_counter()
+    with multiprocessing.get_context("fork").Pool(workers) as pool:
+        chunks = pool.map(_chunk, ["up", "down"], chunksize=1)
+    return time.perf_counter() - start, chunks
+
+
+def sweep_benchmark(points: int) -> None:
+    """Up and down sweeps of ``points`` frequencies on one worker, then on two."""
+    _SWEEP["job"] = _sweep_job(points)
+    design, options = _sweep_job(2)
+    run_nonlinear_chunk(design, options, {"index": 0, "sweep": "up"}, no_progress)
+    print(f"load average before: {os.getloadavg()[0]:.2f} (1 min), {os.cpu_count()} cores")
+    one, chunks = _pool_wall(1)
+    for direction, (wall, count, steady) in zip(("up", "down"), chunks):
+        print(f"  {direction}: {count} points ({steady} nonlinear steady) in {wall:.1f} s")
+    two, _ = _pool_wall(2)
+    print(f"one worker {one:.1f} s (target ≤ 300 s at 100 points), two workers {two:.1f} s")
+    print(f"speed-up two / one = {one / two:.2f} (target ≥ 1.7)")
+    print(f"load average after: {os.getloadavg()[0]:.2f} (1 min)")
+
+
 if __name__ == "__main__":
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--sweep", type=int, default=0, help="mesh frequencies per direction")
+    sweep_points = parser.parse_args().sweep
     main()
+    if sweep_points:
+        sweep_benchmark(sweep_points)
