@@ -95,3 +95,31 @@ def test_one_mistuned_planet_leaks_in_proportion_to_its_stiffness_deviation(
         for field in ("leak_amplitude_ratio", "cancellation_ratio"):
             assert large[field] / small[field] == pytest.approx(2.0, rel=0.05)
         assert large["leak_share"] / small["leak_share"] == pytest.approx(4.0, rel=0.1)
+
+
+@pytest.mark.parametrize(
+    ("angles_deg", "pattern"),
+    [([0.0, 93.6, 180.0, 270.0], "general"), ([0.0, 93.6, 180.0, 273.6], "opposed")],
+)
+def test_unequal_spacing_on_the_modes_of_the_equally_spaced_counterpart(
+    design: PlanetaryGearsDesign, tuned: NonlinearSetup, angles_deg: list[float], pattern: str
+) -> None:
+    """Planet 2 one assembly step (3.6°) off its equal position: no harmonic cancels anything
+    (Eq. 6.15, mesh phases 0, 0.8, 0, 0.5 cycles), and the response is measured on the tuned set's
+    modes with a finite share in the types the rules exclude (planet modes; measured 0.65 %–52 %).
+    Planets 2 and 4 both moved (diametrically opposed, Table 6.2, in-phase at every harmonic:
+    phases 0, 0.8, 0, 0.8): radial force and tilting moment cancel to ≤ 1e-8 of the surviving
+    loads (measured ≤ 1.3e-12), the 2-fold symmetry keeping them."""
+    spaced = design.model_copy(update={"planet_spacing": "custom", "planet_angles_deg": angles_deg})
+    setup = _setup(gear_set(spaced))
+    basis = reference_basis(spaced, setup.system)
+    assert basis.source == "tuned equally spaced counterpart"
+    assert basis.shapes == pytest.approx(tuned.system.classified.shapes, abs=1e-12)
+    for check in _checks(setup, 4, basis):
+        if pattern == "general":
+            assert check["cancelled"] == {member: [] for member in MEMBERS}
+            assert check["mode_type_share"]["planet"] >= 1e-3
+        else:
+            assert check["category"] == "in-phase"
+            assert check["cancelled"] == {member: TABLE_6_1[0][1] for member in MEMBERS}
+            assert check["cancellation_ratio"] <= 1e-8
