@@ -1,9 +1,13 @@
-"""The nonlinear option of ``planetary-response``: which set it integrates."""
+"""The nonlinear option of ``planetary-response``: which set it integrates, and a mistuned set's
+per-harmonic checks through a whole job."""
+
+from typing import Any
 
 import pytest
 from planetary_nonlinear_cases import nonlinear_design
 
 from gearvib.analyses.planetary_nonlinear import nonlinear_set
+from gearvib.jobs.inline import run_job_inline
 from gearvib.schemas.gear_pair import GivenStiffness
 from gearvib.schemas.planetary_gears import PlanetaryGearsDesign
 from gearvib.solver.planetary.gear_design import gear_set
@@ -12,18 +16,21 @@ K_C, K_B = 256.0, 4494.0
 """k_c (N/(mm·µm)) and k_b (N/µm) of tests/data/planetary_nonlinear_p4.json, both meshes."""
 
 
+def _mistuned_document() -> dict[str, Any]:
+    """The helical test set with planet 2's sun-planet mesh k 5 % above the derived one."""
+    document = nonlinear_design(False)
+    tuned = gear_set(PlanetaryGearsDesign.model_validate(document)).design.sun_planet_mesh
+    stiffer = tuned.model_dump() | {"k_N_per_m": 1.05 * tuned.k_N_per_m}
+    return document | {"planet_overrides": [{"planet": 2, "sun_planet_mesh": stiffer}]}
+
+
 def test_a_planet_override_mesh_mistunes_its_contact_line_mesh() -> None:
     """Planet 2's sun-planet mesh overridden with k 5 % above the derived one: that planet's
     contact-line mesh gets k_c, k_b 5 % above the design's (256 N/(mm·µm), 4494 N/µm), every
     other mesh keeps them, and the linear model's k of the mesh is the scaled mesh's tangent mean
     (above planet 1's, below 1.05 times it: less deflection at the same load, less contact)."""
-    document = nonlinear_design(False)
-    tuned = gear_set(PlanetaryGearsDesign.model_validate(document)).design.sun_planet_mesh
-    stiffer = tuned.model_dump() | {"k_N_per_m": 1.05 * tuned.k_N_per_m}
-    given = PlanetaryGearsDesign.model_validate(
-        document | {"planet_overrides": [{"planet": 2, "sun_planet_mesh": stiffer}]}
-    )
-    gears = nonlinear_set(given)
+    tuned = gear_set(PlanetaryGearsDesign.model_validate(nonlinear_design(False))).design
+    gears = nonlinear_set(PlanetaryGearsDesign.model_validate(_mistuned_document()))
     for mesh in gears.meshes:
         factor = 1.05 if (mesh.mesh, mesh.planet) == ("sun-planet", 2) else 1.0
         spec = mesh.pair.mesh_stiffness
@@ -32,4 +39,37 @@ def test_a_planet_override_mesh_mistunes_its_contact_line_mesh() -> None:
         assert spec.k_b_N_per_um == pytest.approx(factor * K_B, rel=1e-12)
     (override,) = gears.design.planet_overrides
     assert override.planet == 2 and override.sun_planet_mesh is not None
-    assert tuned.k_N_per_m < override.sun_planet_mesh.k_N_per_m < 1.05 * tuned.k_N_per_m
+    k = tuned.sun_planet_mesh.k_N_per_m
+    assert k < override.sun_planet_mesh.k_N_per_m < 1.05 * k
+
+
+def test_a_mistuned_job_reports_its_harmonics_on_the_counterpart_modes() -> None:
+    """The mistuned set through a whole job (2 points each way): every point's harmonics 1 … 4
+    are measured on the tuned counterpart's modes, with Table 6.1's cancelled loads (Z_s = 30,
+    N = 4: odd p everything, even p radial force and tilting moment) and finite leaks."""
+    job = {
+        "analysis": "planetary-response",
+        "design": _mistuned_document(),
+        "options": {
+            "mesh_frequency_start_Hz": 800.0,
+            "mesh_frequency_stop_Hz": 1000.0,
+            "mesh_frequency_points": 3,
+            "harmonics": 1,
+            "damping_ratio": 0.05,
+            "nonlinear": {
+                "mesh_frequency_start_Hz": 800.0,
+                "mesh_frequency_stop_Hz": 1000.0,
+                "mesh_frequency_points": 2,
+                "max_cycles": 6,
+            },
+        },
+    }
+    points = run_job_inline(job)["nonlinear_points"]
+    assert [p["sweep"] for p in points] == ["linear"] * 2 + ["up"] * 2 + ["down"] * 2
+    every = ["radial_force_N", "tilting_moment_Nm", "axial_thrust_N", "torque_Nm"]
+    for point in points:
+        assert point["mode_basis"] == "tuned equally spaced counterpart"
+        for h in point["harmonics"]:
+            cancelled = every if h["harmonic"] % 2 else every[:2]
+            assert h["cancelled"] == {m: cancelled for m in ("sun", "ring", "carrier")}
+            assert h["leak_amplitude_ratio"] > 1e-4 and h["cancellation_ratio"] > 1e-5
