@@ -1,21 +1,23 @@
 """What a forced motion does where no stable periodic orbit exists: periodic, quasi-periodic or
 irregular, with the evidence.
 
-The motion is sampled once per forcing period on the Poincaré section θ = 0 (mod 2π), and the
-per-period Jacobians of the period map (the monodromies of successive periods, from the
-variational equations) are composed into the Lyapunov exponents by repeated QR factorisation
-(Benettin et al. 1980): λ_i = (1/N) Σ_k ln |R_k[i, i]| per forcing period. The label:
+The motion is given by a response signal sampled a fixed number of times per forcing period and
+by the per-period Jacobians of the period map (the monodromies of successive periods, from the
+variational equations), which are composed into the Lyapunov exponents by repeated QR
+factorisation (Benettin et al. 1980): λ_i = (1/N) Σ_k ln |R_k[i, i]| per forcing period. The
+label:
 
-- ``periodic``: the section points fall on ν distinct points (ν ≤ :data:`MAX_PERIOD`), the
-  motion repeats after ν forcing periods (a subharmonic of order 1/ν);
-- ``irregular``: the largest exponent exceeds :data:`CHAOS_THRESHOLD` per period, neighbouring
-  motions separate exponentially (sensitive dependence, a strange attractor);
-- ``quasi-periodic``: neither: the largest exponent is zero within the threshold, the section
-  points fill a closed curve (an invariant torus with an incommensurate second frequency).
+- ``periodic``: the signal repeats after ν ≤ :data:`MAX_PERIOD` forcing periods to within
+  :data:`REPEAT_TOLERANCE` of its peak-to-peak value (a subharmonic of order 1/ν when ν > 1);
+  the residual is kept, so a small non-periodic floor (a piecewise force's jumps exciting
+  lightly damped modes) is visible without hiding the orbit;
+- ``irregular``: no repeat, and the largest exponent exceeds :data:`CHAOS_THRESHOLD` per
+  period: neighbouring motions separate exponentially (sensitive dependence);
+- ``quasi-periodic``: no repeat, and the largest exponent is zero within the threshold (an
+  invariant torus with an incommensurate second frequency, seen in the spectral lines).
 
-The evidence is returned with the label: the exponents, the number of distinct section points
-and the spectral lines of a response signal with their frequencies as multiples of the forcing
-frequency.
+The evidence is returned with the label: the exponents, the repeat residual and the spectral
+lines of the signal with their frequencies as multiples of the forcing frequency.
 """
 
 from dataclasses import dataclass
@@ -28,8 +30,9 @@ CHAOS_THRESHOLD = 0.01
 """Largest Lyapunov exponent (per forcing period) above which a motion is ``irregular``: a
 finite sample of N periods estimates a zero exponent to about ±1/N, so N ≥ 500 periods keeps a
 torus below this."""
-REPEAT_TOLERANCE = 1e-6
-"""Section points within this fraction of the section's spread count as the same point."""
+REPEAT_TOLERANCE = 0.005
+"""A signal that repeats after ν periods to within this fraction of its peak-to-peak value is
+periodic with period ν."""
 
 
 @dataclass(frozen=True)
@@ -47,8 +50,9 @@ class MotionCharacter:
 
     label: str
     period_cycles: int | None
+    repeat_residual: float
+    """max |s(t + νT) − s(t)| / peak-to-peak of s at the ν of :func:`repeat_period`."""
     lyapunov_exponents: np.ndarray
-    distinct_section_points: int
     lines: list[SpectralLine]
 
 
@@ -64,18 +68,21 @@ def lyapunov_exponents(jacobians: np.ndarray) -> np.ndarray:
     return np.sort(sums / count)[::-1]
 
 
-def distinct_points(points: np.ndarray, tolerance: float = REPEAT_TOLERANCE) -> int:
-    """Number of distinct points among the section points (N × n), up to ``MAX_PERIOD`` + 1:
-    points within ``tolerance`` × the largest spread of a coordinate are one point."""
-    spread = float(np.max(np.ptp(points, axis=0))) if len(points) > 1 else 0.0
-    scale = max(spread, float(np.max(np.abs(points))), np.finfo(float).tiny)
-    distinct: list[np.ndarray] = []
-    for point in points:
-        if not any(np.max(np.abs(point - seen)) <= tolerance * scale for seen in distinct):
-            distinct.append(point)
-            if len(distinct) > MAX_PERIOD:
-                break
-    return len(distinct)
+def repeat_period(signal: np.ndarray, samples_per_period: int) -> tuple[int, float]:
+    """The ν ≤ :data:`MAX_PERIOD` whose shift s(t + νT) − s(t) is smallest relative to the
+    peak-to-peak value of ``signal``, and that residual (the shortest ν within
+    :data:`REPEAT_TOLERANCE` wins, so that 2ν never displaces ν)."""
+    span = max(float(np.ptp(signal)), np.finfo(float).tiny)
+    residuals = [
+        float(
+            np.max(np.abs(signal[nu * samples_per_period :] - signal[: -nu * samples_per_period]))
+        )
+        / span
+        for nu in range(1, MAX_PERIOD + 1)
+    ]
+    within = [nu for nu, residual in enumerate(residuals, 1) if residual <= REPEAT_TOLERANCE]
+    nu = within[0] if within else int(np.argmin(residuals)) + 1
+    return nu, residuals[nu - 1]
 
 
 def spectral_lines(
@@ -105,20 +112,17 @@ def _line(magnitude: np.ndarray, index: int, periods: float) -> SpectralLine:
 
 
 def characterise(
-    section: np.ndarray,
-    jacobians: np.ndarray,
-    signal: np.ndarray,
-    samples_per_period: int,
+    signal: np.ndarray, samples_per_period: int, jacobians: np.ndarray
 ) -> MotionCharacter:
-    """Label the motion from its section points (N × n), the per-period Jacobians of the same
-    N periods (N × n × n) and a response signal sampled ``samples_per_period`` times a period."""
+    """Label the motion from a response signal sampled ``samples_per_period`` times a forcing
+    period over N periods and the per-period Jacobians of the same N periods (N × n × n)."""
     exponents = lyapunov_exponents(jacobians)
-    distinct = distinct_points(section)
+    nu, residual = repeat_period(signal, samples_per_period)
     lines = spectral_lines(signal, samples_per_period)
-    if distinct <= MAX_PERIOD:
-        label, period = "periodic", distinct
+    if residual <= REPEAT_TOLERANCE:
+        label, period = "periodic", nu
     elif exponents[0] > CHAOS_THRESHOLD:
         label, period = "irregular", None
     else:
         label, period = "quasi-periodic", None
-    return MotionCharacter(label, period, exponents, distinct, lines)
+    return MotionCharacter(label, period, residual, exponents, lines)

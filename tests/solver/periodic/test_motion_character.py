@@ -4,12 +4,13 @@ systems whose exponents, periods and lines are known in closed form."""
 import math
 
 import numpy as np
+import pytest
 from scipy.linalg import expm
 
 from gearvib.solver.periodic.motion_character import (
     characterise,
-    distinct_points,
     lyapunov_exponents,
+    repeat_period,
     spectral_lines,
 )
 
@@ -60,28 +61,38 @@ def test_henon_attractor_is_irregular_with_its_known_exponents() -> None:
     exponents = lyapunov_exponents(jacobians)
     assert abs(exponents[0] - 0.4192) <= 0.02 * 0.4192
     assert abs(exponents.sum() - math.log(0.3)) <= 1e-9
-    signal = np.repeat(points[:, 0], 4)
-    character = characterise(points[:2000], jacobians[:2000], signal, 4)
+    character = characterise(np.repeat(points[:2000, 0], 4), 4, jacobians[:2000])
     assert character.label == "irregular" and character.period_cycles is None
 
 
 def test_golden_rotation_is_quasi_periodic_with_zero_exponents() -> None:
     """A rotation by 2π × golden ratio never repeats; its exponents are 0 exactly."""
-    points, jacobians = rotation_orbit(1000, 2.0 * math.pi * GOLDEN)
+    _, jacobians = rotation_orbit(1000, 2.0 * math.pi * GOLDEN)
     t = np.arange(1000 * 32) / 32
     signal = np.cos(2.0 * math.pi * t) + 0.3 * np.cos(2.0 * math.pi * GOLDEN * t)
-    character = characterise(points, jacobians, signal, 32)
-    assert character.label == "quasi-periodic"
+    character = characterise(signal, 32, jacobians)
+    assert character.label == "quasi-periodic" and character.repeat_residual > 0.005
     assert np.max(np.abs(character.lyapunov_exponents)) <= 1e-12
-    assert character.distinct_section_points > 16
 
 
 def test_rotation_by_a_third_is_periodic_3() -> None:
-    """A rotation by 2π/3 returns after three iterates: three distinct section points."""
-    points, jacobians = rotation_orbit(300, 2.0 * math.pi / 3.0)
-    character = characterise(points, jacobians, np.cos(np.arange(300 * 8) / 8), 8)
+    """A rotation by 2π/3 returns after three iterates, and so does a signal of a third of the
+    forcing frequency: period 3 (not 6 or 9), residual at round-off."""
+    _, jacobians = rotation_orbit(300, 2.0 * math.pi / 3.0)
+    signal = np.cos(2.0 * math.pi * np.arange(300 * 8) / 24)
+    character = characterise(signal, 8, jacobians)
     assert character.label == "periodic" and character.period_cycles == 3
-    assert distinct_points(points) == 3
+    assert character.repeat_residual <= 1e-12
+
+
+def test_a_small_non_periodic_floor_keeps_the_orbit_periodic() -> None:
+    """A period-1 signal with a 0.5 % line at an incommensurate order g repeats after one
+    period to within max |0.005 (cos 2πg(t + 1) − cos 2πgt)| = 0.01 sin πg of its
+    peak-to-peak value 2 × 1.005: periodic, with that floor as residual (within 1 %)."""
+    t = np.arange(600 * 32) / 32
+    signal = np.cos(2.0 * math.pi * t) + 0.005 * np.cos(2.0 * math.pi * GOLDEN * t)
+    floor = 0.01 * math.sin(math.pi * GOLDEN) / (2.0 * 1.005)
+    assert repeat_period(signal, 32) == (1, pytest.approx(floor, rel=0.01))
 
 
 def test_damped_oscillator_exponents_equal_the_decay_over_a_period() -> None:
