@@ -15,6 +15,7 @@ import numpy as np
 
 from gearvib.analyses.base import Analysis, InputRuleError, JSONDict, Progress, whole_analysis
 from gearvib.analyses.mesh_surrogate import surrogate_ranges
+from gearvib.analyses.pair_continuation import continuation_chunk
 from gearvib.analyses.rules.gear_pair import check_constrained, check_pair
 from gearvib.analysis_catalogue import SUMMARIES
 from gearvib.schemas.gear_pair import GearPairDesign
@@ -154,6 +155,15 @@ def sweep_frequencies(options: PairResponseOptions) -> np.ndarray:
 def check_response(design: GearPairDesign, options: PairResponseOptions) -> None:
     """Dynamics rules plus detail frequencies inside the sweep."""
     check_dynamics(design, options)
+    if options.method == "continuation":
+        for field, value, allowed in (
+            ("include_speed_terms", options.include_speed_terms, False),
+            ("mesh_model", options.mesh_model, "contact"),
+        ):
+            if value != allowed:
+                raise InputRuleError(
+                    ("options", field), f"method continuation needs {field} = {allowed}"
+                )
     low, high = options.mesh_frequency_start_Hz, options.mesh_frequency_stop_Hz
     for index, f in enumerate(options.detail_frequencies_Hz):
         if not low <= f <= max(low, high):
@@ -163,7 +173,10 @@ def check_response(design: GearPairDesign, options: PairResponseOptions) -> None
 
 
 def plan_response(design: GearPairDesign, options: PairResponseOptions) -> list[JSONDict]:
-    """One chunk per sweep: linear, speed-up, speed-down (each nonlinear sweep whole)."""
+    """One chunk per sweep: linear, speed-up, speed-down (each nonlinear sweep whole); one
+    chunk for the continuation method."""
+    if options.method == "continuation":
+        return [{"sweep": "continuation"}]
     return [{"sweep": s} for s in ("linear", "up", "down") if s in options.sweeps]
 
 
@@ -176,7 +189,7 @@ def run_response_chunk(
 ) -> JSONDict:
     """The linear chunk or one whole nonlinear sweep."""
     frequencies = sweep_frequencies(options)
-    fast = response_surrogate(design, options) if chunk["sweep"] != "linear" else None
+    fast = response_surrogate(design, options) if chunk["sweep"] in ("up", "down") else None
     setup = prepare_response(
         pair_system(design, options),
         options.stiffness,
@@ -188,6 +201,8 @@ def run_response_chunk(
         max_cycles=options.max_cycles,
     )
     fit = None if fast is None else fast.fit.rms_error
+    if chunk["sweep"] == "continuation":
+        return {**continuation_chunk(setup, options, progress), "modes": _summary(setup)}
     if chunk["sweep"] == "linear":
         points: list[JSONDict] = []
         for index, f in enumerate(frequencies):
@@ -225,7 +240,10 @@ def _summary(setup: Any) -> JSONDict:
 def assemble_response(
     design: GearPairDesign, options: PairResponseOptions, results: list[JSONDict]
 ) -> PairResponseResult:
-    """All points, linear first, then speed-up ascending and speed-down descending."""
+    """All points, linear first, then speed-up ascending and speed-down descending (or the
+    continued branches)."""
+    if options.method == "continuation":
+        return _assemble_continuation(options, results[0])
     rank = {"linear": 0, "up": 1, "down": 2}
     points = [p for r in results for p in r["points"]]
     points.sort(
@@ -253,6 +271,28 @@ def assemble_response(
         surrogate_fit_rms_relative_error=next(
             (r["surrogate_fit"] for r in results if r.get("surrogate_fit")), None
         ),
+    )
+
+
+def _assemble_continuation(options: PairResponseOptions, traced: JSONDict) -> PairResponseResult:
+    return PairResponseResult(
+        points=[],
+        details=[],
+        modes=traced["modes"],
+        damping_ratio=options.damping_ratio,
+        stiffness=options.stiffness,
+        integration=(
+            "periodic orbits by shooting (RK4 with the time sweeps' steps, monodromy from the "
+            "variational equations) and pseudo-arc-length continuation in mesh frequency "
+            f"(largest step {options.continuation.step_max:g}: 10 Hz or 1 µm per unit); Floquet "
+            "multipliers at every point"
+        ),
+        unsteady_points=0,
+        mesh_model=options.mesh_model,
+        branches=traced["branches"],
+        bifurcations=traced["bifurcations"],
+        converged=traced["converged"],
+        reason=traced["reason"],
     )
 
 

@@ -13,10 +13,18 @@ MAX_POINTS = 1000
 MAX_MESH_FREQUENCY_HZ = 100_000.0
 """Cap on the mesh frequency, Hz."""
 MAX_DETAILS = 8
+MAX_CONTINUATION_POINTS = 3000
+"""Cap on the points of one continued branch."""
+MAX_CONTINUATION_STEP = 20.0
+"""Cap on the arc-length step (1 = 10 Hz of mesh frequency or 1 µm of state)."""
+MAX_HARMONICS = 40
+"""Cap on the harmonic count of the harmonic-balance start orbit."""
 
 StiffnessKind = Literal["secant", "tangent"]
 Role = Literal["mesh-deflection", "mesh-twist"]
 SweepKind = Literal["linear", "up", "down"]
+ResponseMethod = Literal["time", "continuation"]
+OrbitBifurcationType = Literal["fold", "period-doubling", "neimark-sacker", "branch-point"]
 ALL_SWEEPS: tuple[SweepKind, ...] = ("linear", "up", "down")
 
 
@@ -125,6 +133,34 @@ class PairModesResult(ResultSchema):
     bodies: PairBodies
 
 
+class PairContinuationOptions(Schema):
+    """Numerical settings of `method: continuation` (periodic orbits by shooting)."""
+
+    step_max: float = Field(
+        default=3.0,
+        gt=0,
+        le=MAX_CONTINUATION_STEP,
+        description="Largest pseudo-arc-length step; 1 is 10 Hz of mesh frequency or 1 µm of "
+        f"state (base-circle arc) (≤ {MAX_CONTINUATION_STEP:g}).",
+    )
+    max_points: int = Field(
+        default=800,
+        ge=2,
+        le=MAX_CONTINUATION_POINTS,
+        description=f"Point budget of each branch (≤ {MAX_CONTINUATION_POINTS}).",
+    )
+    start_harmonics: int = Field(
+        default=8,
+        ge=1,
+        le=MAX_HARMONICS,
+        description="Harmonics of the harmonic-balance orbit that starts the branch at "
+        f"mesh_frequency_start_Hz (≤ {MAX_HARMONICS}).",
+    )
+    period_doubled_branches: bool = Field(
+        default=True, description="Trace the period-2 branch born at each period doubling."
+    )
+
+
 class PairResponseOptions(_MeshModelOptions):
     """Options of `pair-response`: a sweep of mesh frequencies, linear and nonlinear."""
 
@@ -205,6 +241,15 @@ class PairResponseOptions(_MeshModelOptions):
         "'surrogate'; null: the SurrogateSettings defaults); the ranges should cover the "
         "deflections and twists the response reaches.",
     )
+
+    method: ResponseMethod = Field(
+        default="time",
+        description="time: sweeps of time integrations (the sweeps option); continuation: the "
+        "periodic orbits traced in mesh frequency by shooting and pseudo-arc-length "
+        "continuation over [mesh_frequency_start_Hz, mesh_frequency_stop_Hz], with Floquet "
+        "stability, folds and bifurcations (points, sweeps and spacing unused).",
+    )
+    continuation: PairContinuationOptions = Field(default_factory=PairContinuationOptions)
 
     @model_validator(mode="after")
     def _range(self) -> Self:
@@ -306,6 +351,42 @@ class ResonanceSummary(ResultSchema):
     highest_Hz: float
 
 
+class OrbitPoint(ResultSchema):
+    """One periodic orbit of a continued branch: the time sweeps' quantities over the orbit,
+    with its Floquet stability."""
+
+    mesh_frequency_Hz: float
+    rms_dte_um: float
+    stable: bool
+    max_multiplier_abs: float = Field(description="Largest Floquet multiplier modulus.")
+    rms_twist_deg: float
+    rms_mesh_force_N: float
+    mean_mesh_force_N: float
+    min_mesh_force_N: float
+    contact_loss_fraction: float = Field(
+        description="Fraction of the period in total contact loss."
+    )
+    subharmonic_twist_deg: float = Field(description="Largest twist amplitude at a half order.")
+
+
+class OrbitBranch(ResultSchema):
+    """A branch of periodic orbits in arc-length order."""
+
+    period_cycles: int = Field(description="Period in mesh cycles (2: born at a period doubling).")
+    converged: bool = Field(description="The branch reached the end of the frequency range.")
+    reason: str = Field(description="Why the branch stopped.")
+    points: list[OrbitPoint]
+
+
+class OrbitBifurcation(ResultSchema):
+    """A located fold or bifurcation on a branch."""
+
+    mesh_frequency_Hz: float
+    type: OrbitBifurcationType
+    branch: int = Field(description="Index into branches.")
+    rms_dte_um: float
+
+
 class PairResponseResult(ResultSchema):
     """Linear and nonlinear frequency response of the gear pair."""
 
@@ -322,4 +403,16 @@ class PairResponseResult(ResultSchema):
     surrogate_fit_rms_relative_error: dict[str, float] | None = Field(
         default=None,
         description="RMS relative fit error per fitted quantity when mesh_model is 'surrogate'.",
+    )
+    branches: list[OrbitBranch] | None = Field(
+        default=None, description="method continuation: the traced branches (primary first)."
+    )
+    bifurcations: list[OrbitBifurcation] | None = Field(
+        default=None, description="method continuation: folds and bifurcations located."
+    )
+    converged: bool | None = Field(
+        default=None, description="method continuation: every branch reached its end."
+    )
+    reason: str | None = Field(
+        default=None, description="method continuation: why the first unfinished branch stopped."
     )

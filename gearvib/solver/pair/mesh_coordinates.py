@@ -6,11 +6,12 @@ twists (rad). The generalized force is then g(q, t) = Wᵀ f(z, t) with f = (F, 
 −Σ f_i A_g,i) (N, N·m), which is what periodic-orbit solvers need: the force and its 3 × 3 tangent
 ∂f/∂z per sample instead of 12 × 12.
 
-The tangent is taken by central differences in z with the steps of
+The tangent is taken by central differences in z, by default with the steps of
 :meth:`~gearvib.solver.mesh.force.PairMesh.tangent_stiffness` (1 µm of approach, 1 µm over the
 face half-width for the twists): the Eq. (2.30) force jumps by a segment's share when the segment
 enters or leaves contact, so the derivative of the sampled contact set (Eq. 2.9) misses the
-moving contact boundary, which the 1 µm step spans (the tangent of the continuous contact model).
+moving contact boundary, which the step spans (the orbit solvers use 0.1 µm, see
+:data:`.orbit_system.TANGENT_STEP_M`).
 The force is the grid-tabulated kernel of :mod:`~gearvib.solver.mesh.grid_force`. SI units.
 """
 
@@ -38,11 +39,12 @@ def coordinate_rows(mesh: PairMesh) -> np.ndarray:
     return rows
 
 
-def difference_steps(mesh: PairMesh) -> np.ndarray:
-    """Central-difference steps of (ρ, θp, θg): m, rad, rad."""
+def difference_steps(mesh: PairMesh, approach_m: float = APPROACH_STEP_M) -> np.ndarray:
+    """Central-difference steps of (ρ, θp, θg): m, rad, rad (the twists by ``approach_m``
+    over the face half-width)."""
     half_face = 0.5 * (mesh.field.c_hi_m - mesh.field.c_lo_m)
-    twist = APPROACH_STEP_M / half_face
-    return np.array([APPROACH_STEP_M, twist, twist])
+    twist = approach_m / half_face
+    return np.array([approach_m, twist, twist])
 
 
 @njit(cache=True)

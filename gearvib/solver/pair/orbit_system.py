@@ -33,6 +33,12 @@ from gearvib.solver.periodic.harmonic_balance import SecondOrderSystem
 FREQUENCY_SCALE_HZ = 10.0
 """λ = f_mesh / this: steps of the arc length weigh 10 Hz like 1 µm of state."""
 LENGTH_SCALE_M = 1e-6
+TANGENT_STEP_M = 1e-7
+"""Approach step of the mesh tangent the orbit solvers use (0.1 µm, about one segment event).
+On orbits with total contact loss the multipliers depend on it: at 6600 Hz the largest |μ| is
+0.9966 with 1 µm (which smooths over the grazing of the last contact) and 1.009 with 0.1 µm,
+as central differences of the period map itself give (1.015 with 0.1 µm perturbations, 1.006
+with 0.3 µm), and a time integration started on that orbit leaves it."""
 HB_POSITIONS = 256
 """Mesh positions per mesh cycle of the harmonic-balance samples."""
 
@@ -129,6 +135,6 @@ def orbit_system(setup: ResponseSetup) -> OrbitSystem:
         excitation=basis.T @ system.torque_vector / energy,
         basis=basis,
         energy_scale=energy,
-        steps=difference_steps(system.mesh),
+        steps=difference_steps(system.mesh, TANGENT_STEP_M),
         grids={},
     )

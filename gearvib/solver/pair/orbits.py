@@ -186,7 +186,8 @@ def continuation_settings(
         max_iterations=12,
         fast_iterations=3,
         bisections=12,
-        min_tangent_cosine=0.8,
+        min_tangent_cosine=0.5,
+        max_correction=0.5,
     )
 
 

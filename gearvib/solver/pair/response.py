@@ -261,6 +261,15 @@ def initial_state(
     return q, setup.free_projector @ v
 
 
+def steady_state_from(
+    setup: ResponseSetup, mesh_frequency_Hz: float, q: np.ndarray, v: np.ndarray
+) -> SteadyState:
+    """The nonlinear integration at one mesh frequency from (q, q̇) at mesh phase 0."""
+    return run_to_steady_state(
+        _loaded(setup, mesh_frequency_Hz), q, v, mesh_frequency_Hz, setup.settings
+    )
+
+
 def nonlinear_point(setup: ResponseSetup, steady: SteadyState, f: float, sweep: str) -> PointData:
     """Metrics of a steady (or flagged) nonlinear response."""
     record = setup.settings.record_cycles
@@ -292,7 +301,7 @@ def sweep_band(
     q, v = initial_state(setup, frequencies_Hz[0], start)
     points, details = [], []
     for index, f in enumerate(frequencies_Hz):
-        steady = run_to_steady_state(_loaded(setup, f), q, v, f, setup.settings)
+        steady = steady_state_from(setup, f, q, v)
         q, v = steady.q_end, steady.v_end
         points.append(nonlinear_point(setup, steady, f, sweep))
         if index in detail_indices:

@@ -46,6 +46,10 @@ class ContinuationSettings:
     lies behind the old one along it, is retried at half the step (−1: never; sharply bending
     branches with a noisy corrector need e.g. 0.9, else the corrector can land on the part of
     the branch already traced)."""
+    max_correction: float = np.inf
+    """A step whose corrector moved the predicted point by more than this times the step (plus
+    ten times ``tolerance``, the corrector's own noise) is retried at half the step (a large
+    correction is the mark of a jump to another branch)."""
 
 
 def continue_branch(
@@ -81,7 +85,10 @@ def continue_branch(
         if len(branch.parameter) >= settings.max_points:
             branch.reason = REASON_BUDGET
             return branch
-        corrected = _correct(residual, z + step * t, t, settings)
+        predicted = z + step * t
+        corrected = _correct(residual, predicted, t, settings)
+        if corrected is not None and _far(corrected[0], predicted, step, settings):
+            corrected = None
         if corrected is None:
             step *= 0.5
             if step < settings.step_min:
@@ -108,6 +115,11 @@ def continue_branch(
             step = min(step * 1.5, settings.step_max)
         elif iterations >= settings.max_iterations - 1:
             step = max(step * 0.5, settings.step_min)
+
+
+def _far(z: np.ndarray, predicted: np.ndarray, step: float, settings: ContinuationSettings) -> bool:
+    limit = settings.max_correction * step + 10.0 * settings.tolerance
+    return bool(np.linalg.norm(z - predicted) > limit)
 
 
 def _turned_back(chord: np.ndarray, t: np.ndarray, t_new: np.ndarray, cosine: float) -> bool:
