@@ -323,6 +323,28 @@ def pair_response_modified(spec: Spec, result: Result) -> None:
     _mean_force(spec, points)
 
 
+def pair_response_continuation(spec: Spec, result: Result) -> None:
+    """Table 2.1/2.2 pair, 200 N·m, ζ = 0.02, periodic orbits continued over 5600–6800 Hz: the
+    two folds bound the mesh-resonance hysteresis where the time sweeps jump
+    (docs/validation.md: the speed-up sweep leaves the lower branch between 6300 and 6350 Hz,
+    the 50 Hz speed-down sweep stays on the resonant branch down to 5800 Hz and then drops);
+    the orbits between the folds are unstable (a multiplier above 1), those before the first
+    fold stable; the resonant branch at 5800 Hz has the speed-down sweep's 5.02 µm within 2 %."""
+    assert result["points"] == [] and result["branches"][0]["period_cycles"] == 1
+    folds = [b for b in result["bifurcations"] if b["type"] == "fold" and b["branch"] == 0]
+    assert 6300 < folds[0]["mesh_frequency_Hz"] < 6350
+    assert 5750 < folds[1]["mesh_frequency_Hz"] < 5800
+    points = result["branches"][0]["points"]
+    f = np.array([p["mesh_frequency_Hz"] for p in points])
+    stable = np.array([p["stable"] for p in points])
+    turns = np.flatnonzero(np.diff(np.sign(np.diff(f))) != 0) + 1
+    first, second = int(turns[0]), int(turns[1])
+    assert stable[:first].all() and not stable[first + 1 : second].any()
+    upper = slice(second + 1, None)
+    dte = np.interp(5800.0, f[upper], [p["rms_dte_um"] for p in points][upper])
+    assert dte == pytest.approx(5.02, rel=0.02)
+
+
 def pair_response_unmodified_helical(spec: Spec, result: Result) -> None:
     """Section 3.3.5, unmodified helical pair: the linear DTE peaks at pair-modes'
     mesh-deflection mode (one log-grid step); the mean mesh force is T / (r_b1 cos ψ_b)."""
@@ -761,6 +783,7 @@ CLAIMS: dict[str, Claim] = {
     "multiple-scales--table4.2-fig4.11": table_4_2("fig4.11", total_loss=True),
     "multiple-scales--table4.2-fig4.12": table_4_2("fig4.12", total_loss=True),
     "pair-modes--table2.1-modified-helical": pair_modes,
+    "pair-response--continuation-table2.1": pair_response_continuation,
     "pair-response--table2.1-modified-helical": pair_response_modified,
     "pair-response--table2.1-unmodified-helical": pair_response_unmodified_helical,
     "pair-response--table2.1-unmodified-spur": pair_response_spur,
