@@ -150,11 +150,12 @@ class PairContinuationOptions(Schema):
         description=f"Point budget of each branch (≤ {MAX_CONTINUATION_POINTS}).",
     )
     start_harmonics: int = Field(
-        default=8,
+        default=16,
         ge=1,
         le=MAX_HARMONICS,
         description="Harmonics of the harmonic-balance orbit that starts the branch at "
-        f"mesh_frequency_start_Hz (≤ {MAX_HARMONICS}).",
+        f"mesh_frequency_start_Hz (≤ {MAX_HARMONICS}; with total contact loss 8 can be too few "
+        "for shooting to converge from it).",
     )
     period_doubled_branches: bool = Field(
         default=True, description="Trace the period-2 branch born at each period doubling."

@@ -37,6 +37,9 @@ SHOOTING_TOLERANCE = 1e-2
 """Residual (µm of base-circle arc, and µm per radian of mesh phase) accepted by shooting."""
 STEP_TOLERANCE = 5e-3
 """Newton step below which the non-smooth floor of the residual is reached."""
+START_ITERATIONS = 40
+"""Newton iterations of shooting from the harmonic-balance start (its orbit can be far from the
+period map's where the contact is lost: more than a corrector gets)."""
 HB_STEP_TOLERANCE = 1e-6
 """Newton step (µm) at which harmonic balance has reached its non-smooth floor."""
 MEASURES = (
@@ -185,7 +188,7 @@ def continuation_settings(
         step_tolerance=STEP_TOLERANCE,
         max_iterations=12,
         fast_iterations=3,
-        bisections=12,
+        bisections=8,
         min_tangent_cosine=0.5,
         max_correction=0.5,
     )
@@ -195,7 +198,7 @@ def trace_pair_orbits(
     orbit: OrbitSystem,
     settings: ContinuationSettings,
     *,
-    start_harmonics: int = 8,
+    start_harmonics: int = 16,
     switch_branches: bool = True,
 ) -> ContinuationResult:
     """The period-1 branch from the HB orbit at ``settings.parameter_min`` (refined by shooting)
@@ -204,9 +207,16 @@ def trace_pair_orbits(
     measures = _measures(orbit, period_map)
     start = settings.parameter_min
     seed = balance(orbit, start * FREQUENCY_SCALE_HZ, harmonics=start_harmonics)
-    primary = continue_branch(
-        shooting_residual(period_map, 1, measures), balanced_state(orbit, seed), start, settings
+    residual = shooting_residual(period_map, 1, measures)
+    y, _, _ = solve_fixed(
+        residual,
+        balanced_state(orbit, seed),
+        start,
+        settings.tolerance,
+        START_ITERATIONS,
+        settings.step_tolerance,
     )
+    primary = continue_branch(residual, y, start, settings)
     branches = [primary]
     if switch_branches:
         for bifurcation in primary.bifurcations:
