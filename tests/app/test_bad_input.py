@@ -16,7 +16,7 @@ from internal_cases import ring_planet
 from support import REPO, Service, load_example, service_env
 
 from gearvib.schemas.common import MAX_LIST_ITEMS, MAX_SWEEP_POINTS, MAX_TABLE_AXIS
-from gearvib.schemas.pair_dynamics_analysis import MAX_POINTS
+from gearvib.schemas.pair_dynamics_analysis import MAX_CONTINUATION_STEP, MAX_POINTS
 from gearvib.schemas.phasing_analysis import MAX_HARMONICS
 
 BAD = "__BAD__"
@@ -441,6 +441,30 @@ CASES: list[tuple[str, Spec, list[str | int], str | None]] = [
             ),
         ),
         ["body", "options", "nonlinear"],
+        None,
+    ),
+    (
+        "pair continuation step over its cap",
+        spec_from(
+            RESPONSE,
+            both(
+                setter("options.method", "continuation"),
+                setter("options.continuation", {"step_max": MAX_CONTINUATION_STEP * 2}),
+            ),
+        ),
+        ["body", "options", "continuation", "step_max"],
+        None,
+    ),
+    (
+        "pair continuation with speed terms",
+        spec_from(
+            RESPONSE,
+            both(
+                setter("options.method", "continuation"),
+                setter("options.include_speed_terms", True),
+            ),
+        ),
+        ["body", "options", "include_speed_terms"],
         None,
     ),
     ("unknown analysis", spec_from(PAIR, setter("analysis", "stress")), ["body"], None),
