@@ -2,8 +2,12 @@
 ``execute_chunk`` (claim under a lease, progress, completion) with no heartbeat, and with a
 heartbeat thread renewing and sweeping every 0.25 s in the computing process itself — harsher
 than production, where the node's heartbeat (every lease / 4 = 15 s) runs in another process.
-Also prints the longest gap of that in-process heartbeat during the chunk's compiled calls: the
-reason leases are renewed by the node, not by the computing process.
+Wall-clock and CPU time (of the computing process, its heartbeat thread included) are both
+reported with every run: on a machine whose cores other work shares, identical runs differ by
+far more than 2 % in either clock, and only the spread of the runs tells whether an overhead
+was measured. Also prints the longest gap of that in-process heartbeat
+during the chunk's compiled calls: the reason leases are renewed by the node, not by the
+computing process.
 
     .venv/bin/python bench/bench_leases.py [--repeats 3] [--points 3] [--periods 3000]
 """
@@ -47,8 +51,11 @@ class GapMeter(Heartbeat):
         return max((b - a for a, b in zip(self.ticks, self.ticks[1:])), default=0.0)
 
 
-def run_band(store: JobStore, document: dict[str, object], heartbeat: bool) -> tuple[float, float]:
-    """Seconds to run the band of a fresh job, and the longest heartbeat gap (0 without)."""
+def run_band(
+    store: JobStore, document: dict[str, object], heartbeat: bool
+) -> tuple[float, float, float]:
+    """Seconds to run the band of a fresh job, wall clock and CPU of this process (the
+    heartbeat thread's included), and the longest heartbeat gap (0 without)."""
     spec = parse_spec(document)
     analysis = REGISTRY[spec.analysis]
     descriptors = analysis.plan(spec.design, spec.options)
@@ -56,15 +63,15 @@ def run_band(store: JobStore, document: dict[str, object], heartbeat: bool) -> t
         spec.analysis, spec.model_dump(mode="json"), spec_hash(spec), descriptors
     )
     meter = GapMeter(store).start() if heartbeat else None
-    start = time.perf_counter()
+    start, cpu_start = time.perf_counter(), time.process_time()
     execute_chunk(store, job.id, BAND)
-    elapsed = time.perf_counter() - start
+    elapsed, cpu = time.perf_counter() - start, time.process_time() - cpu_start
     gap = 0.0
     if meter is not None:
         meter.stop()
         gap = meter.longest_gap_s()
     assert store.pending_chunks(job.id) == [i for i in range(len(descriptors)) if i != BAND]
-    return elapsed, gap
+    return elapsed, cpu, gap
 
 
 def main() -> None:
@@ -79,17 +86,19 @@ def main() -> None:
         run_band(store, document, heartbeat=False)  # compile and warm up
         plain, beating, gaps = [], [], []
         for _ in range(args.repeats):
-            plain.append(run_band(store, document, heartbeat=False)[0])
-            elapsed, gap = run_band(store, document, heartbeat=True)
-            beating.append(elapsed)
+            plain.append(run_band(store, document, heartbeat=False)[:2])
+            elapsed, cpu, gap = run_band(store, document, heartbeat=True)
+            beating.append((elapsed, cpu))
             gaps.append(gap)
         threads = threading.active_count()
-    base, with_beat = statistics.median(plain), statistics.median(beating)
     print(f"band of {args.points} frequencies x {args.periods} periods, {args.repeats} repeats")
-    for label, median, runs in (("without", base, plain), ("with", with_beat, beating)):
-        listed = ", ".join(f"{t:.3f}" for t in runs)
-        print(f"{label:>7} heartbeat: median {median:.3f} s  (runs {listed})")
-    print(f"overhead: {100 * (with_beat - base) / base:+.2f} % (target < 2 %)")
+    for clock, column in (("wall", 0), ("CPU", 1)):
+        base = statistics.median(run[column] for run in plain)
+        with_beat = statistics.median(run[column] for run in beating)
+        for label, median, runs in (("without", base, plain), ("with", with_beat, beating)):
+            listed = ", ".join(f"{run[column]:.3f}" for run in runs)
+            print(f"{clock:>4} {label:>7} heartbeat: median {median:.3f} s  (runs {listed})")
+        print(f"{clock:>4} overhead: {100 * (with_beat - base) / base:+.2f} % (target < 2 %)")
     print(
         f"in-process heartbeat (0.25 s period): longest gap {max(gaps):.2f} s during the compiled "
         f"calls; threads at the end: {threads}"

@@ -15,6 +15,10 @@ def default_data_dir() -> Path:
     return Path(base) / "gearvib"
 
 
+MAX_NICE = 19
+"""The largest niceness Linux gives a process (the lowest CPU priority)."""
+
+
 class Settings(BaseSettings):
     """Service settings.
 
@@ -52,6 +56,12 @@ class Settings(BaseSettings):
     chunk_heartbeat_s: float | None = Field(
         default=None, gt=0, description="Seconds between lease renewals (default: lease / 4)."
     )
+    worker_nice: int = Field(
+        default=0,
+        description="Niceness added to every computing process (embedded pool and Celery pool "
+        "processes), 0..19: on a machine they share with the API, the node's heartbeat or the "
+        "store, those get the CPU first; alone on a machine the chunks lose no speed.",
+    )
     log_level: Literal["DEBUG", "INFO", "WARNING", "ERROR"] = "INFO"
     log_format: Literal["json", "text"] = Field(
         default="json", description="`json`: one JSON object per line; `text`: for a terminal."
@@ -82,7 +92,13 @@ class Settings(BaseSettings):
 
 
 def check_settings(settings: Settings) -> None:
-    """Refuse settings that contradict each other: ValueError, one line naming both."""
+    """Refuse settings out of range or contradicting each other: ValueError, one line naming
+    them."""
+    if not 0 <= settings.worker_nice <= MAX_NICE:
+        raise ValueError(
+            f"GEARVIB_WORKER_NICE ({settings.worker_nice}) must be 0..{MAX_NICE}: "
+            "a niceness added to the computing processes"
+        )
     soft, hard = settings.task_soft_time_limit_s, settings.task_hard_time_limit_s
     visibility, lease = settings.visibility_timeout_s, settings.chunk_lease_s
     if settings.heartbeat_s >= lease:

@@ -94,6 +94,11 @@ def cpu_ticks(pid: int) -> int:
     return int(fields[11]) + int(fields[12])
 
 
+def niceness(pid: int) -> int:
+    """The niceness of ``pid``."""
+    return os.getpriority(os.PRIO_PROCESS, pid)
+
+
 def busiest(pids: list[int], window_s: float = 0.5) -> int:
     """The process of ``pids`` that used the most CPU over ``window_s``."""
     before = {pid: cpu_ticks(pid) for pid in pids}

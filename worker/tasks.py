@@ -8,7 +8,7 @@ from billiard.exceptions import SoftTimeLimitExceeded, TimeLimitExceeded
 from celery import signals
 
 from gearvib.config import get_settings
-from gearvib.jobs.execution import execute_chunk, hard_limit_error
+from gearvib.jobs.execution import execute_chunk, hard_limit_error, lower_priority
 from gearvib.jobs.store import JobStore
 from worker.celery_app import TASK_RUN_CHUNK, celery_app
 
@@ -27,6 +27,12 @@ def _store() -> JobStore:
 def run_chunk(job_id: str, idx: int) -> None:
     """Run chunk ``idx`` of job ``job_id``; state and result go to the job store."""
     execute_chunk(_store(), job_id, idx, time_limit_errors=(SoftTimeLimitExceeded,))
+
+
+@signals.worker_process_init.connect
+def _pool_process_start(**_: Any) -> None:
+    """A pool process computes below the node (whose heartbeat renews its leases) in priority."""
+    lower_priority()
 
 
 @signals.task_failure.connect

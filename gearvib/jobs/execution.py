@@ -14,6 +14,7 @@ event (:mod:`gearvib.logs`).
 """
 
 import logging
+import os
 import time
 from dataclasses import dataclass
 from typing import Any
@@ -44,6 +45,16 @@ def soft_limit_error(idx: int) -> str:
     """Why a job failed whose chunk ``idx`` ran past the soft time limit."""
     seconds = get_settings().task_soft_time_limit_s
     return f"chunk {idx} exceeded the time limit of {seconds} s (GEARVIB_TASK_SOFT_TIME_LIMIT_S)"
+
+
+def lower_priority() -> None:
+    """Add ``GEARVIB_WORKER_NICE`` to the niceness of this computing process (a pool process of
+    either runner, at its start), so that what shares its machine — the API, the node's lease
+    heartbeat, the store — gets the CPU first; when nothing else asks for the CPU the chunk
+    runs as fast."""
+    increment = get_settings().worker_nice
+    if increment:
+        os.nice(increment)
 
 
 def hard_limit_error(idx: int) -> str:

@@ -23,7 +23,12 @@ from billiard.exceptions import SoftTimeLimitExceeded, TimeLimitExceeded, Worker
 from billiard.pool import Pool
 
 from gearvib.config import get_settings
-from gearvib.jobs.execution import RunnerUnavailable, execute_chunk, hard_limit_error
+from gearvib.jobs.execution import (
+    RunnerUnavailable,
+    execute_chunk,
+    hard_limit_error,
+    lower_priority,
+)
 from gearvib.jobs.leases import Heartbeat
 from gearvib.jobs.store import JobStore
 from gearvib.logs import configure_logging
@@ -39,6 +44,7 @@ def _start_process(store_url: str) -> None:
     global _process_store
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C stops the service, which stops us
     configure_logging()
+    lower_priority()
     _process_store = JobStore(store_url)
 
 

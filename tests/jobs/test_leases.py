@@ -2,8 +2,6 @@
 finish), contradicting settings refused in one line, and the node's heartbeat renewing a lease
 while its pool process sits in one long numba call (which holds that process's GIL)."""
 
-import subprocess
-import sys
 import time
 from datetime import UTC, datetime
 from pathlib import Path
@@ -13,7 +11,7 @@ import httpx
 import pytest
 from fault_injection import chunk_states, embedded_service, running_sweep_chunks, slow_sweep
 from sqlalchemy import select
-from support import REPO, service_env, wait_for
+from support import refusal, service_env, wait_for
 
 from gearvib.config import Settings, check_settings
 from gearvib.jobs.leases import Heartbeat
@@ -133,17 +131,7 @@ def test_processes_refuse_to_start_with_a_lease_shorter_than_the_heartbeat(
         GEARVIB_CHUNK_LEASE_S="20",
         GEARVIB_CHUNK_HEARTBEAT_S="30",
     )
-    done = subprocess.run(
-        [sys.executable, "-m", "gearvib", command],
-        check=False,
-        env=env,
-        cwd=REPO,
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
-    assert done.returncode == 2
-    assert done.stderr.strip().splitlines() == [
+    assert refusal(command, env) == [
         (
             "gearvib: GEARVIB_CHUNK_HEARTBEAT_S (30) must be below GEARVIB_CHUNK_LEASE_S (20): "
             "leases would run out between renewals"

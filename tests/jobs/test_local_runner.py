@@ -4,7 +4,7 @@ import os
 import time
 from pathlib import Path
 
-from fault_injection import chunk_processes, kill
+from fault_injection import chunk_processes, embedded_service, kill, niceness
 from support import load_example, wait_for
 
 from gearvib.jobs.local_runner import LocalRunner
@@ -55,3 +55,19 @@ def test_a_killed_worker_process_is_replaced(tmp_path: Path) -> None:
         assert first not in chunk_processes(os.getpid())
     finally:
         runner.shutdown()
+
+
+def test_pool_processes_run_at_the_configured_niceness(tmp_path: Path) -> None:
+    """``GEARVIB_WORKER_NICE=7``: each pool process, and the one replacing a killed process,
+    runs 7 niceness levels below the service, which keeps its own."""
+    base = os.getpriority(os.PRIO_PROCESS, 0)
+    with embedded_service(tmp_path, 2, GEARVIB_WORKER_NICE="7") as (service, _):
+        assert service.process is not None
+        pid = service.process.pid
+        assert niceness(pid) == base
+        first = chunk_processes(pid)
+        wait_for(lambda: all(niceness(p) == min(base + 7, 19) for p in first), 30, service.log)
+        kill(first[0])
+        wait_for(lambda: len(set(chunk_processes(pid)) - set(first)) == 1, 60, service.log)
+        (fresh,) = set(chunk_processes(pid)) - set(first)
+        wait_for(lambda: niceness(fresh) == min(base + 7, 19), 30, service.log)
