@@ -12,9 +12,11 @@ from gearvib.schemas.pair_dynamics_analysis import (
     PairResponseOptions,
 )
 from gearvib.solver.pair.orbit_system import FREQUENCY_SCALE_HZ, orbit_system
-from gearvib.solver.pair.orbits import continuation_settings, trace_pair_orbits
+from gearvib.solver.pair.orbits import MEASURES, continuation_settings, trace_pair_orbits
 from gearvib.solver.pair.response import ResponseSetup
 from gearvib.solver.periodic.branch import Branch, ContinuationResult
+
+POINT_MEASURES = (*MEASURES, "contact_loss_fraction")
 
 
 def continuation_chunk(
@@ -63,7 +65,7 @@ def _branch(branch: Branch) -> JSONDict:
             mesh_frequency_Hz=lam * FREQUENCY_SCALE_HZ,
             stable=stable,
             max_multiplier_abs=largest,
-            **measures,
+            **{name: measures[name] for name in POINT_MEASURES},
         )
         for lam, measures, stable, largest in zip(
             branch.parameter, branch.measures, branch.stable, branch.max_multiplier_abs

@@ -26,7 +26,7 @@ from gearvib.solver.pair.orbit_system import FREQUENCY_SCALE_HZ, HB_POSITIONS, O
 from gearvib.solver.pair.period_map import PairPeriodMap
 from gearvib.solver.pair.response import point_metrics
 from gearvib.solver.periodic.arclength import ContinuationSettings, continue_branch
-from gearvib.solver.periodic.branch import ContinuationResult
+from gearvib.solver.periodic.branch import Branch, ContinuationResult
 from gearvib.solver.periodic.harmonic_balance import HarmonicBalance, derivative_matrix
 from gearvib.solver.periodic.harmonic_count import adapt_harmonics
 from gearvib.solver.periodic.newton import solve_fixed
@@ -40,6 +40,9 @@ STEP_TOLERANCE = 5e-3
 START_ITERATIONS = 40
 """Newton iterations of shooting from the harmonic-balance start (its orbit can be far from the
 period map's where the contact is lost: more than a corrector gets)."""
+PERIOD_ONE_DIFFERENCE = 1e-2
+"""A period-2 orbit whose two cycles differ by less than this (relative) is a period-1 orbit."""
+REASON_REJOINED = "rejoined the period-1 branch (at the other period doubling)"
 HB_STEP_TOLERANCE = 1e-6
 """Newton step (µm) at which harmonic balance has reached its non-smooth floor."""
 MEASURES = (
@@ -167,9 +170,46 @@ def _measures(orbit: OrbitSystem, period_map: PairPeriodMap) -> Measures:
         frequency = period_map.last_parameter * FREQUENCY_SCALE_HZ
         values = orbit_measures(orbit, record.r, record.force_N, frequency)
         values["contact_loss_fraction"] = record.contact_loss_fraction
+        values["period_one_difference"] = _period_one_difference(record.r)
         return values
 
     return read
+
+
+def _period_one_difference(r: np.ndarray) -> float:
+    """max |r(θ + 2π) − r(θ)| / max |r − mean| over a two-cycle record (0 for one cycle)."""
+    half = r.shape[0] // 2
+    if r.shape[0] < 2 or r.shape[0] % 2:
+        return 0.0
+    spread = max(float(np.abs(r - r.mean(axis=0)).max()), 1e-300)
+    return float(np.abs(r[half:] - r[:half]).max()) / spread
+
+
+def rejoined_period_one(branch: Branch) -> Branch:
+    """A period-2 branch cut where its orbits repeat every cycle again: once their two cycles
+    have differed by 10 × :data:`PERIOD_ONE_DIFFERENCE` (relative), the first point below it
+    is the other period doubling, past which the doubled map's continuation would go on along
+    period-1 orbits."""
+    difference = branch.measure("period_one_difference") if branch.measures else np.zeros(0)
+    left = np.flatnonzero(difference > 10 * PERIOD_ONE_DIFFERENCE)
+    if not left.size:
+        return branch
+    back = np.flatnonzero(difference[left[0] :] < PERIOD_ONE_DIFFERENCE)
+    if not back.size:
+        return branch
+    cut = int(left[0] + back[0]) + 1
+    return Branch(
+        period_multiple=branch.period_multiple,
+        parameter=branch.parameter[:cut],
+        y=branch.y[:cut],
+        stable=branch.stable[:cut],
+        max_multiplier_abs=branch.max_multiplier_abs[:cut],
+        multipliers=branch.multipliers[:cut],
+        measures=branch.measures[:cut],
+        bifurcations=[f for f in branch.bifurcations if f.index < cut],
+        converged=True,
+        reason=REASON_REJOINED,
+    )
 
 
 def continuation_settings(
@@ -221,7 +261,6 @@ def trace_pair_orbits(
     if switch_branches:
         for bifurcation in primary.bifurcations:
             if bifurcation.type == "period-doubling":
-                branches.append(
-                    trace_period_doubled(period_map, bifurcation, settings, measures=measures)
-                )
+                doubled = trace_period_doubled(period_map, bifurcation, settings, measures=measures)
+                branches.append(rejoined_period_one(doubled))
     return ContinuationResult(branches=branches)
