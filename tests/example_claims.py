@@ -329,7 +329,11 @@ def pair_response_continuation(spec: Spec, result: Result) -> None:
     (docs/validation.md: the speed-up sweep leaves the lower branch between 6300 and 6350 Hz,
     the 50 Hz speed-down sweep stays on the resonant branch down to 5800 Hz and then drops);
     the orbits between the folds are unstable (a multiplier above 1), those before the first
-    fold stable; the resonant branch at 5800 Hz has the speed-down sweep's 5.02 µm within 2 %."""
+    fold stable; the resonant branch at 5800 Hz has the speed-down sweep's 5.02 µm within 2 %.
+    At 6600 Hz the resonant branch's orbit is unstable through a complex pair (Neimark–Sacker)
+    and the motion surveyed from it is a torus: quasi-periodic, largest Lyapunov exponent zero
+    within 0.01 per cycle, DTE sidebands at orders 1 ± δ (combination tones of the mesh
+    frequency and the torus frequency: their orders sum to 2 within 1e-3)."""
     assert result["points"] == [] and result["branches"][0]["period_cycles"] == 1
     folds = [b for b in result["bifurcations"] if b["type"] == "fold" and b["branch"] == 0]
     assert 6300 < folds[0]["mesh_frequency_Hz"] < 6350
@@ -343,6 +347,18 @@ def pair_response_continuation(spec: Spec, result: Result) -> None:
     upper = slice(second + 1, None)
     dte = np.interp(5800.0, f[upper], [p["rms_dte_um"] for p in points][upper])
     assert dte == pytest.approx(5.02, rel=0.02)
+    (motion,) = result["motions"]
+    assert motion["mesh_frequency_Hz"] == 6600.0 and not motion["orbit_stable"]
+    assert motion["label"] == "quasi-periodic"
+    assert abs(motion["lyapunov_exponents_per_cycle"][0]) <= 0.01
+    sidebands = [
+        line["order"]
+        for line in motion["lines"]
+        if abs(line["order"] - round(line["order"])) > 1e-2 and 0.5 < line["order"] < 1.5
+    ]
+    below = max((order for order in sidebands if order < 1.0), default=0.0)
+    above = min((order for order in sidebands if order > 1.0), default=0.0)
+    assert below + above == pytest.approx(2.0, abs=1e-3)
 
 
 def pair_response_unmodified_helical(spec: Spec, result: Result) -> None:

@@ -5,6 +5,7 @@ One chunk; a branch that stalls or runs out of points is returned as far as it w
 ``converged`` false and the reason."""
 
 from gearvib.analyses.base import JSONDict, Progress
+from gearvib.analyses.pair_motions import motion_payloads
 from gearvib.schemas.pair_dynamics_analysis import (
     OrbitBifurcation,
     OrbitBranch,
@@ -30,14 +31,17 @@ def continuation_chunk(
         step_max=options.continuation.step_max,
         max_points=options.continuation.max_points,
     )
+    orbit = orbit_system(setup)
     traced = trace_pair_orbits(
-        orbit_system(setup),
+        orbit,
         settings,
         start_harmonics=options.continuation.start_harmonics,
         switch_branches=options.continuation.period_doubled_branches,
     )
+    survey, primary = options.continuation.motion_survey, traced.branches[0]
+    motions = motion_payloads(orbit, primary, survey, progress) if primary.parameter else []
     progress(1.0, "continuation done")
-    return _payload(traced)
+    return {**_payload(traced), "motions": motions}
 
 
 def _payload(traced: ContinuationResult) -> JSONDict:

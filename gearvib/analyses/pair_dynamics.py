@@ -170,6 +170,12 @@ def check_response(design: GearPairDesign, options: PairResponseOptions) -> None
             raise InputRuleError(
                 ("options", "detail_frequencies_Hz", index), f"{f} Hz is outside the sweep"
             )
+    surveyed = ("options", "continuation", "motion_survey", "mesh_frequencies_Hz")
+    for index, f in enumerate(options.continuation.motion_survey.mesh_frequencies_Hz):
+        if options.method != "continuation":
+            raise InputRuleError(surveyed, "a motion survey needs method continuation")
+        if not low <= f <= max(low, high):
+            raise InputRuleError((*surveyed, index), f"{f} Hz is outside the continuation range")
 
 
 def plan_response(design: GearPairDesign, options: PairResponseOptions) -> list[JSONDict]:
@@ -293,6 +299,7 @@ def _assemble_continuation(options: PairResponseOptions, traced: JSONDict) -> Pa
         bifurcations=traced["bifurcations"],
         converged=traced["converged"],
         reason=traced["reason"],
+        motions=traced["motions"],
     )
 
 

@@ -7,6 +7,7 @@ from pydantic import Field, model_validator
 
 from gearvib.schemas.common import ResultSchema, Schema
 from gearvib.schemas.mesh_surrogate_analysis import MeshModelChoice, SurrogateSettings
+from gearvib.schemas.pair_motion import MotionSurveyOptions, PairMotion
 
 MAX_POINTS = 1000
 """Cap on mesh frequencies per sweep: more is absurd for one job (split it into several)."""
@@ -159,6 +160,12 @@ class PairContinuationOptions(Schema):
     )
     period_doubled_branches: bool = Field(
         default=True, description="Trace the period-2 branch born at each period doubling."
+    )
+    motion_survey: MotionSurveyOptions = Field(
+        default_factory=MotionSurveyOptions,
+        description="Long integrations at chosen mesh frequencies, started from the primary "
+        "branch's orbit and labelled periodic, quasi-periodic or irregular (where no stable "
+        "orbit exists).",
     )
 
 
@@ -416,4 +423,7 @@ class PairResponseResult(ResultSchema):
     )
     reason: str | None = Field(
         default=None, description="method continuation: why the first unfinished branch stopped."
+    )
+    motions: list[PairMotion] | None = Field(
+        default=None, description="method continuation: the motion survey, in the order asked."
     )

@@ -15,6 +15,7 @@ from gearvib.schemas.pair_dynamics_analysis import (
     MAX_HARMONICS,
     PairResponseOptions,
 )
+from gearvib.schemas.pair_motion import MAX_SURVEY_CYCLES, MAX_SURVEYS
 
 EXAMPLE = "pair-response--continuation-table2.1"
 
@@ -46,9 +47,40 @@ def test_options_the_continuation_does_not_model_are_refused(field: str, value: 
     assert error.value.loc == ("options", field)
 
 
+@pytest.mark.parametrize(
+    ("field", "value"),
+    [("mesh_frequencies_Hz", [6000.0] * (MAX_SURVEYS + 1)), ("cycles", MAX_SURVEY_CYCLES + 1)],
+)
+def test_motion_survey_caps_name_the_field(field: str, value: object) -> None:
+    options = load_example(EXAMPLE)["options"]
+    options["continuation"]["motion_survey"][field] = value
+    with pytest.raises(ValidationError) as error:
+        PairResponseOptions.model_validate(options)
+    assert ("continuation", "motion_survey", field) in [e["loc"] for e in error.value.errors()]
+
+
+@pytest.mark.parametrize(
+    ("change", "loc"),
+    [
+        ({"continuation": {"motion_survey": {"mesh_frequencies_Hz": [6000.0, 7000.0]}}}, (1,)),
+        ({"method": "time"}, ()),
+    ],
+)
+def test_a_survey_outside_the_range_or_without_continuation_is_refused(
+    change: dict, loc: tuple
+) -> None:
+    spec = load_example(EXAMPLE)
+    options = PairResponseOptions.model_validate({**spec["options"], **change})
+    with pytest.raises(InputRuleError) as error:
+        check_response(GearPairDesign.model_validate(spec["design"]), options)
+    surveyed = ("options", "continuation", "motion_survey", "mesh_frequencies_Hz")
+    assert error.value.loc == (*surveyed, *loc)
+
+
 def test_a_branch_out_of_points_is_returned_with_its_reason() -> None:
     spec = load_example(EXAMPLE)
     spec["options"]["continuation"]["max_points"] = 6
+    spec["options"]["continuation"]["motion_survey"]["mesh_frequencies_Hz"] = []
     result = run_job_inline(spec)
     assert result["converged"] is False and result["reason"] == "point budget reached"
     (branch,) = result["branches"]

@@ -16,11 +16,23 @@ from dataclasses import dataclass
 import numpy as np
 
 from gearvib.solver.pair.orbit_system import FREQUENCY_SCALE_HZ, OrbitSystem
+from gearvib.solver.pair.orbits import SHOOTING_TOLERANCE
 from gearvib.solver.pair.period_map import PairPeriodMap
+from gearvib.solver.periodic.branch import Branch
 from gearvib.solver.periodic.motion_character import MotionCharacter, characterise
+from gearvib.solver.periodic.shooting import shoot
 
 NUDGE = 1e-3
 """Size of the push off an unstable orbit along its most unstable direction (reduced units)."""
+
+
+@dataclass(frozen=True)
+class SurveyStart:
+    """Where a survey starts: a state at θ = 0 and the orbit it was taken from."""
+
+    y: np.ndarray
+    orbit_stable: bool
+    orbit_max_multiplier_abs: float
 
 
 @dataclass(frozen=True)
@@ -31,7 +43,7 @@ class MotionSurvey:
     character: MotionCharacter
     section_dte_um: np.ndarray
     """DTE at θ = 0 of each kept cycle (µm)."""
-    section_dte_next_um: np.ndarray
+    section_dte_quarter_um: np.ndarray
     """DTE a quarter cycle later in the same cycle (µm): the section's second coordinate."""
     contact_loss_fraction: float
 
@@ -43,6 +55,22 @@ def unstable_start(period_map: PairPeriodMap, y: np.ndarray, lam: float) -> np.n
     values, vectors = np.linalg.eig(monodromy)
     direction = np.real(vectors[:, int(np.argmax(np.abs(values)))])
     return y + NUDGE * direction / max(float(np.max(np.abs(direction))), 1e-300)
+
+
+def start_from_branch(orbit: OrbitSystem, branch: Branch, mesh_frequency_Hz: float) -> SurveyStart:
+    """The orbit of ``branch`` at ``mesh_frequency_Hz``: shooting from the nearest traced point
+    (that point itself if shooting does not converge), nudged off it if it is unstable."""
+    period_map = PairPeriodMap(orbit)
+    lam = mesh_frequency_Hz / FREQUENCY_SCALE_HZ
+    nearest = int(np.argmin(np.abs(np.asarray(branch.parameter) - lam)))
+    shot = shoot(period_map, branch.y[nearest], lam, tolerance=SHOOTING_TOLERANCE)
+    if shot.converged:
+        y, stable, largest = shot.y, shot.stable, float(np.max(np.abs(shot.multipliers)))
+    else:
+        y, stable = branch.y[nearest], branch.stable[nearest]
+        largest = branch.max_multiplier_abs[nearest]
+    start = y if stable else unstable_start(period_map, y, lam)
+    return SurveyStart(start, stable, largest)
 
 
 def survey_motion(
@@ -72,6 +100,6 @@ def survey_motion(
         mesh_frequency_Hz=mesh_frequency_Hz,
         character=characterise(signal, samples, jacobians),
         section_dte_um=np.array([cycle[0] for cycle in dte]),
-        section_dte_next_um=np.array([cycle[samples // 4] for cycle in dte]),
+        section_dte_quarter_um=np.array([cycle[samples // 4] for cycle in dte]),
         contact_loss_fraction=lost / cycles,
     )
