@@ -1,9 +1,11 @@
 // View of ``pair-response``: RMS DTE and twist versus mesh frequency (linear vs nonlinear
 // speed-up/down), total-contact-loss bands shaded; at selected frequencies time histories,
-// spectrum and dynamic contact pattern.
+// spectrum and dynamic contact pattern; a continuation result (``branches``) its periodic orbits
+// and surveyed motions (pair_continuation.js).
 
 import { COLORS, axis, missing, need } from "../plot_helpers.js";
 import { contactPatternPanels } from "./mesh.js";
+import { continuationPanels } from "./pair_continuation.js";
 
 const SWEEP_STYLE = {
   linear: { color: COLORS.linear, dash: "dash", name: "linear (Eq. 3.19)" },
@@ -91,6 +93,7 @@ function detailPanels(detail, points) {
 export function panels(result) {
   const absent = need(result, ["points"]);
   if (absent) return [missing("rms-dte", "Frequency response", absent)];
+  if (Array.isArray(result.branches)) return continuationPanels(result);
   const points = result.points;
   const out = [
     rmsPlot(points, "rms-dte", "RMS dynamic transmission error", "rms_dte_um", "RMS DTE [µm]"),
