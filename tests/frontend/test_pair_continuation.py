@@ -4,14 +4,18 @@ RMS DTE split into runs of one stability (stable solid, unstable dashed, a run's
 drawn by both runs), one marker per bifurcation at its frequency, the largest Floquet multiplier
 modulus with the |μ| = 1 line, and the surveyed motion's Poincaré section and DTE lines."""
 
+import gzip
 import itertools
+import json
 import math
 from typing import Any
 
 import httpx
 from frontend.browser_support import missing_panels, plot, run_view_with_plots
+from support import REPO
 
 EXAMPLE = "pair-response--continuation-table2.1"
+STORED = REPO / "tests" / "data" / "example_results" / f"{EXAMPLE}.json.gz"
 Segment = list[tuple[float, float]]
 
 
@@ -141,3 +145,52 @@ def _assert_motion(page: Any, motions: list[dict[str, Any]]) -> None:
     assert math.isclose(residual, motion["repeat_residual"], rel_tol=1e-5)
     largest = float(summary["largest Lyapunov exponent [1/cycle]"])
     assert math.isclose(largest, motion["lyapunov_exponents_per_cycle"][0], rel_tol=1e-4)
+
+
+def test_period_two_sweep_points_and_an_unfinished_run_are_told_apart(dashboard) -> None:
+    """The stored result with its branch repeated as a period-2 branch, time-sweep points and
+    converged false, through the view's own panels in the page: a legend entry per period and
+    stability (period 2 in another colour), the speed-up/down points as markers, the reason in
+    the title."""
+    result = json.loads(gzip.decompress(STORED.read_bytes()))
+    result["branches"].append({**result["branches"][0], "period_cycles": 2})
+    result["converged"], result["reason"] = False, "branch 1: step below its minimum"
+    sweep = [
+        {"sweep": sweep, "mesh_frequency_Hz": 6000.0 + i, "rms_dte_um": 4.0 + i}
+        for i, sweep in enumerate(("up", "down", "linear"))
+    ]
+    result["points"] = sweep
+    panels = dashboard.page.evaluate(
+        """async (result) => {
+            const view = await import('/js/views/pair_continuation.js');
+            return view.continuationPanels(result).map(p => ({
+                id: p.id, title: p.title,
+                traces: (p.data || []).map(t => ({
+                    name: t.name, showlegend: t.showlegend, x: t.x, y: t.y,
+                    color: t.line ? t.line.color : null})),
+            }));
+        }""",
+        result,
+    )
+    dte = panels[0]
+    assert dte["id"] == "orbit-dte"
+    assert dte["title"].endswith("not converged: branch 1: step below its minimum")
+    names = [t["name"] for t in dte["traces"]]
+    assert names[:4] == [
+        "period 1, stable",
+        "period 1, unstable",
+        "period 2, stable",
+        "period 2, unstable",
+    ]
+    lines = dte["traces"][:4]
+    assert lines[0]["color"] == lines[1]["color"] != lines[2]["color"] == lines[3]["color"]
+    assert lines[2]["y"] == lines[0]["y"] and lines[3]["y"] == lines[1]["y"]
+    markers = {t["name"]: t for t in dte["traces"][4:]}
+    assert (markers["speed-up"]["x"], markers["speed-up"]["y"]) == ([6000.0], [4.0])
+    assert (markers["speed-down"]["x"], markers["speed-down"]["y"]) == ([6001.0], [5.0])
+    assert not any("linear" in name for name in markers)
+    multiplier = panels[1]
+    assert [t["name"] for t in multiplier["traces"]] == [
+        "period 1 (branch 0)",
+        "period 2 (branch 1)",
+    ]
