@@ -26,13 +26,15 @@ class MotionSurveyOptions(Schema):
         f"labelled (≤ {MAX_SURVEYS}).",
     )
     transient_cycles: int = Field(
-        default=300,
+        default=2000,
         ge=0,
         le=MAX_SURVEY_CYCLES,
-        description=f"Mesh cycles integrated and dropped first (≤ {MAX_SURVEY_CYCLES}).",
+        description="Mesh cycles integrated and dropped first: leaving an unstable orbit takes "
+        "about ln(amplitude / nudge) / ln |μ| cycles (≈ 700 at |μ| = 1.008), settling on the "
+        f"attractor as long again (≤ {MAX_SURVEY_CYCLES}).",
     )
     cycles: int = Field(
-        default=600,
+        default=1000,
         ge=64,
         le=MAX_SURVEY_CYCLES,
         description="Mesh cycles kept for the label: a zero Lyapunov exponent is estimated to "

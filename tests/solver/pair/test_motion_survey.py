@@ -46,13 +46,15 @@ def test_beyond_the_neimark_sacker_point_the_motion_is_a_torus() -> None:
     sweeps never settle there). Started from that orbit, the motion neither repeats nor
     separates: largest exponent 0 within the 0.01 threshold, and the DTE carries sidebands at
     orders 1 ± δ whose δ is the critical multiplier's angle / 2π within 10 % (the torus's
-    second frequency is born at that angle; measured 0.0797 against 0.0831)."""
+    second frequency is born at that angle; measured 0.0797 against 0.0831). After 2000
+    transient cycles the section is a closed curve: its mean radius about its centre changes by
+    under 5 % between the first and last 100 kept cycles (after 300 it was still growing 10×)."""
     orbit = table_2_1_orbits()
     period_map, shot = period_1_orbit(6600.0)
     critical = shot.multipliers[0]
     assert abs(critical) > 1.0 and abs(critical.imag) > 0.1
     start = unstable_start(period_map, shot.y, 6600.0 / FREQUENCY_SCALE_HZ)
-    survey = survey_motion(orbit, start, 6600.0, transient_cycles=300, cycles=600)
+    survey = survey_motion(orbit, start, 6600.0, transient_cycles=2000, cycles=600)
     character = survey.character
     assert character.label == "quasi-periodic" and character.period_cycles is None
     assert abs(character.lyapunov_exponents[0]) <= 0.01
@@ -60,3 +62,6 @@ def test_beyond_the_neimark_sacker_point_the_motion_is_a_torus() -> None:
     orders = [line.order for line in character.lines[:4]]
     assert any(abs((1.0 - order) - delta) <= 0.1 * delta for order in orders)
     assert any(abs((order - 1.0) - delta) <= 0.1 * delta for order in orders)
+    x, y = survey.section_dte_um, survey.section_dte_quarter_um
+    radius = np.hypot(x - x.mean(), y - y.mean())
+    assert radius[-100:].mean() == pytest.approx(radius[:100].mean(), rel=0.05)
