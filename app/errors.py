@@ -81,13 +81,18 @@ def install_error_handlers(app: FastAPI) -> None:
 
 def documented_methods(request: Request) -> str:
     """Every method the OpenAPI document lists at the request's path (Starlette names only the
-    first route's)."""
+    first route's). A concrete path is matched before a templated one (OpenAPI 3, Paths
+    Object): ``/designs/import`` is not ``/designs/{design_id}``, so only the most concrete
+    matching templates count."""
     path = request.url.path
-    methods = {
-        method.upper()
+    matches = [
+        (template.count("{"), item)
         for template, item in request.app.openapi()["paths"].items()
         if re.fullmatch(_template_regex(template), path)
-        for method in item
+    ]
+    concrete = min((templated for templated, _ in matches), default=0)
+    methods = {
+        method.upper() for templated, item in matches if templated == concrete for method in item
     }
     return ", ".join(sorted(methods))
 

@@ -34,3 +34,14 @@ def test_kind_is_inferred_when_absent(client: httpx.Client) -> None:
     design = load_example("geometry--table2.1-modified-helical")["design"]
     design.pop("kind")
     assert client.post("/api/v1/designs", json=design).json()["kind"] == "gear-pair"
+
+
+def test_allow_names_the_documented_methods_of_the_most_concrete_path(
+    client: httpx.Client,
+) -> None:
+    """A method the path does not take is 405 with the OpenAPI document's methods for it; the
+    concrete ``/designs/import`` is matched before ``/designs/{design_id}`` (OpenAPI 3)."""
+    imported = client.request("OPTIONS", "/api/v1/designs/import")
+    assert imported.status_code == 405 and imported.headers["allow"] == "POST"
+    design = client.request("OPTIONS", "/api/v1/designs/0123abcd")
+    assert design.status_code == 405 and design.headers["allow"] == "DELETE, GET, PUT"
