@@ -135,16 +135,26 @@ def fresh_database(prefix: str = "gearvib_test") -> Iterator[str]:
         admin.dispose()
 
 
-def refusal(command: str, env: dict[str, str]) -> list[str]:
-    """The stderr lines of ``gearvib <command>``, which must refuse to start (exit 2)."""
-    done = subprocess.run(
-        [sys.executable, "-m", "gearvib", command],
+def gearvib(
+    *args: str, stdin: str | None = "", env: dict[str, str] | None = None, timeout: float = 600
+) -> subprocess.CompletedProcess[str]:
+    """``gearvib <args>`` in a subprocess from the repository (``python -m gearvib``), its
+    output captured as text (stdin an empty pipe unless given); never raises on a non-zero
+    exit."""
+    return subprocess.run(
+        [sys.executable, "-m", "gearvib", *args],
         check=False,
+        input=stdin,
         env=env,
         cwd=REPO,
         capture_output=True,
         text=True,
-        timeout=120,
+        timeout=timeout,
     )
+
+
+def refusal(command: str, env: dict[str, str]) -> list[str]:
+    """The stderr lines of ``gearvib <command>``, which must refuse to start (exit 2)."""
+    done = gearvib(command, env=env, timeout=120)
     assert done.returncode == 2, done.stderr
     return done.stderr.strip().splitlines()

@@ -1,30 +1,13 @@
 """The ``gearvib`` command: exit codes, one-line errors, result on stdout."""
 
 import json
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 from example_regression import first_difference
-from support import EXAMPLES, REPO, load_example, service_env
+from support import EXAMPLES, gearvib, load_example, service_env
 
 from gearvib.jobs.inline import run_job_inline
-
-
-def gearvib(
-    *args: str, stdin: str | None = None, env: dict | None = None
-) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(
-        [sys.executable, "-m", "gearvib", *args],
-        check=False,
-        input=stdin,
-        capture_output=True,
-        text=True,
-        cwd=REPO,
-        timeout=600,
-        env=env,
-    )
 
 
 @pytest.mark.parametrize("name", ["geometry--table5.1-p4", "planetary-response--table5.1-p5"])

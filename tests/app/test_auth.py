@@ -3,14 +3,12 @@ no evaluation of user input."""
 
 import ast
 import socket
-import subprocess
-import sys
 from collections.abc import Iterator
 from pathlib import Path
 
 import httpx
 import pytest
-from support import REPO, Service, load_example, service_env, wait_for_job
+from support import REPO, Service, gearvib, load_example, service_env, wait_for_job
 
 ORIGIN = "http://dashboard.example:8080"
 PROTECTED = [
@@ -37,21 +35,6 @@ OPEN = [
     "/js/api.js",
     "/vendor/plotly.min.js",
 ]
-
-
-def gearvib(
-    *args: str, env: dict[str, str] | None = None, stdin: str = ""
-) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(
-        [sys.executable, "-m", "gearvib", *args],
-        capture_output=True,
-        text=True,
-        input=stdin,
-        env=env,
-        cwd=REPO,
-        timeout=60,
-        check=False,
-    )
 
 
 @pytest.fixture(scope="module")

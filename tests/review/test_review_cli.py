@@ -3,12 +3,11 @@
 import json
 import sqlite3
 import subprocess
-import sys
 from pathlib import Path
 from xml.etree import ElementTree as ET
 
 from review.xsd_subset import SchemaSubset
-from support import EXAMPLES, REPO, Service, service_env
+from support import EXAMPLES, Service, gearvib, service_env
 
 SCHEMA = SchemaSubset(Path(__file__).with_name("junit.xsd"))
 
@@ -16,16 +15,7 @@ SCHEMA = SchemaSubset(Path(__file__).with_name("junit.xsd"))
 def gearvib_review(
     data: Path, *args: str, stdin: str | None = None
 ) -> subprocess.CompletedProcess[str]:
-    return subprocess.run(
-        [sys.executable, "-m", "gearvib", "review", *args],
-        check=False,
-        input=stdin,
-        capture_output=True,
-        text=True,
-        cwd=REPO,
-        timeout=300,
-        env=service_env(data),
-    )
+    return gearvib("review", *args, stdin=stdin, env=service_env(data), timeout=300)
 
 
 def sub_job_count(data: Path) -> int:
