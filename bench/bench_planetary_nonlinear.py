@@ -13,7 +13,8 @@ With ``--sweep N``: the nonlinear sweep of examples/planetary-response--nonlinea
 same set, 800–2000 Hz) at N mesh frequencies up and down, every point run to its steady state
 (the analysis' speed-up chunk, with its linear points, and speed-down chunk): wall time of both
 chunks on one worker, then on two workers at once (target: one worker ≤ 5 min at N = 100, two
-≥ 1.7 × faster). The kernels are compiled before the workers fork; the load average before and
+≥ 1.7 × faster), with each chunk's wall and CPU time (CPU well below wall: the workers waited
+for a core). The kernels are compiled before the workers fork; the load average before and
 after says what else ran.
 
     .venv/bin/python bench/bench_planetary_nonlinear.py [--sweep 100]
@@ -141,21 +142,28 @@ def _sweep_job(points: int) -> tuple[PlanetaryGearsDesign, PlanetaryResponseOpti
     return design, PlanetaryResponseOptions.model_validate(spec["options"])
 
 
-def _chunk(direction: str) -> tuple[float, int, int]:
-    """Wall time, points and steady points of one sweep direction (the forked job)."""
+def _chunk(direction: str) -> tuple[float, float, int, int]:
+    """Wall and CPU time, points and steady points of one sweep direction (the forked job)."""
     design, options = _SWEEP["job"]
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     result = run_nonlinear_chunk(design, options, {"index": 0, "sweep": direction}, no_progress)
     points = result["points"]
     steady = sum(p["steady_state"] for p in points if p["sweep"] != "linear")
-    return time.perf_counter() - start, len(points), steady
+    return time.perf_counter() - start, time.process_time() - cpu, len(points), steady
 
 
-def _pool_wall(workers: int) -> tuple[float, list[tuple[float, int, int]]]:
+def _pool_wall(workers: int) -> float:
+    """Wall time of both directions on ``workers`` processes; prints each chunk."""
     start = time.perf_counter()
     with multiprocessing.get_context("fork").Pool(workers) as pool:
         chunks = pool.map(_chunk, ["up", "down"], chunksize=1)
-    return time.perf_counter() - start, chunks
+    wall = time.perf_counter() - start
+    for direction, (chunk_wall, cpu, count, steady) in zip(("up", "down"), chunks):
+        print(
+            f"  {workers} worker(s), {direction}: {count} points ({steady} nonlinear steady), "
+            f"{chunk_wall:.1f} s wall, {cpu:.1f} s CPU"
+        )
+    return wall
 
 
 def sweep_benchmark(points: int) -> None:
@@ -164,10 +172,8 @@ def sweep_benchmark(points: int) -> None:
     design, options = _sweep_job(2)
     run_nonlinear_chunk(design, options, {"index": 0, "sweep": "up"}, no_progress)
     print(f"load average before: {os.getloadavg()[0]:.2f} (1 min), {os.cpu_count()} cores")
-    one, chunks = _pool_wall(1)
-    for direction, (wall, count, steady) in zip(("up", "down"), chunks):
-        print(f"  {direction}: {count} points ({steady} nonlinear steady) in {wall:.1f} s")
-    two, _ = _pool_wall(2)
+    one = _pool_wall(1)
+    two = _pool_wall(2)
     print(f"one worker {one:.1f} s (target ≤ 300 s at 100 points), two workers {two:.1f} s")
     print(f"speed-up two / one = {one / two:.2f} (target ≥ 1.7)")
     print(f"load average after: {os.getloadavg()[0]:.2f} (1 min)")
