@@ -86,10 +86,16 @@ class Sweeper:
         return self
 
     def sweep(self) -> list[ChunkRef]:
-        """Dispatch again every chunk whose lease has expired; returns them."""
+        """Dispatch again every chunk whose lease has expired, and chunk 0 of every job left
+        unassembled (its run assembles the job); returns them."""
         expired = self.store.requeue_expired(self.lease_s)
         for job_id, idx in expired:
             log_event(log, "chunk.lease_expired", job_id=job_id, chunk=idx, worker=self.node)
+        for job_id in self.store.orphaned_assemblies(self.lease_s):
+            log_event(
+                log, "job.assembly_orphaned", logging.WARNING, job_id=job_id, worker=self.node
+            )
+            expired.append((job_id, 0))
         for job_id, idx in expired:
             try:
                 self.dispatch(job_id, [idx])

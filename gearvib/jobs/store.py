@@ -546,6 +546,51 @@ class JobStore:
             ).all()
         return [(str(row.job_id), int(row.idx)) for row in rows]
 
+    def orphaned_assemblies(self, lease_s: float) -> list[str]:
+        """Jobs left unassembled: running or assembling, every chunk done, the last one more
+        than ``lease_s`` ago (the process that finished it, or its assembler, died). Each is
+        returned to one caller, who dispatches one of its chunks again (which assembles it),
+        and not again for ``REDISPATCH_LEASES`` leases: the mark is the lease of its chunk 0,
+        which a done chunk does not otherwise use."""
+        now = _now()
+        stale = [
+            job_id
+            for job_id, done_at in self._all_done_at().items()
+            if done_at < now - timedelta(seconds=lease_s)
+        ]
+        unmarked = or_(chunks.c.lease_expires_at.is_(None), chunks.c.lease_expires_at < now)
+        mark = now + timedelta(seconds=REDISPATCH_LEASES * lease_s)
+        claimed = []
+        for job_id in stale:
+            with self.engine.begin() as connection:
+                changed = connection.execute(
+                    update(chunks)
+                    .where(chunks.c.job_id == job_id, chunks.c.idx == 0, unmarked)
+                    .values(lease_expires_at=mark)
+                ).rowcount
+            if changed == 1:
+                claimed.append(job_id)
+        return claimed
+
+    def _all_done_at(self) -> dict[str, datetime]:
+        """When the last chunk finished, for every running or assembling job whose chunks
+        are all done."""
+        unfinished = select(chunks.c.job_id).where(chunks.c.status != "done")
+        with self.engine.connect() as connection:
+            rows = connection.execute(
+                select(chunks.c.job_id, chunks.c.started_at, chunks.c.duration_s)
+                .join(jobs, jobs.c.id == chunks.c.job_id)
+                .where(
+                    jobs.c.status.in_(["running", "assembling"]),
+                    chunks.c.job_id.not_in(unfinished),
+                )
+            ).all()
+        done_at: dict[str, datetime] = {}
+        for row in rows:
+            end = (row.started_at or _now()) + timedelta(seconds=row.duration_s or 0.0)
+            done_at[row.job_id] = max(done_at.get(row.job_id, end), end)
+        return done_at
+
     def release_leases(self, node: str) -> list[ChunkRef]:
         """Hand back the running chunks of ``node``'s processes: their leases end now, with no
         owner, so that the next sweep anywhere dispatches them again (not counted lost) and a
@@ -621,12 +666,17 @@ class JobStore:
             )
 
     def complete_chunk(self, job_id: str, idx: int, result: dict[str, Any]) -> bool:
-        """Store a chunk's result; True when every chunk of the job is now done."""
+        """Store a chunk's result; True when every chunk of the job is now done.
+
+        The job's row is locked first (PostgreSQL; SQLite serialises writers anyway): two
+        chunks finishing at once would otherwise each count the other as not done, under
+        read-committed isolation, and neither would assemble the job."""
         text = json.dumps(result, allow_nan=True)
         share = 1.0 / self._chunk_count(job_id)
         now = _now()
         where = and_(chunks.c.job_id == job_id, chunks.c.idx == idx, chunks.c.status != "done")
         with self.engine.begin() as connection:
+            connection.execute(select(jobs.c.id).where(jobs.c.id == job_id).with_for_update())
             started = connection.execute(select(chunks.c.started_at).where(where)).scalar()
             connection.execute(
                 update(chunks)

@@ -1,6 +1,8 @@
 """The job store on SQLite and on the machine's PostgreSQL: the same behaviour on both."""
 
+import threading
 from collections.abc import Iterator
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
@@ -111,3 +113,23 @@ def test_status_reads_agree_with_the_job_record(store: JobStore) -> None:
         store.job_status(job.id),
     ]
     assert listed[1].spec == {"analysis": "geometry"}
+
+
+def test_the_last_two_chunks_finishing_at_once_make_exactly_one_assembler(
+    store: JobStore,
+) -> None:
+    """Two processes store a job's last two chunks at the same moment (a barrier releases
+    both): exactly one learns the job is complete, in each of 20 trials. Under PostgreSQL's
+    read-committed isolation each transaction would count the other's chunk as not done and
+    neither would assemble, unless the job's row is locked first."""
+    with ThreadPoolExecutor(2) as pool:
+        for trial in range(20):
+            job = store.create_job("geometry", {}, f"{trial:064d}", [{}, {}])
+            barrier = threading.Barrier(2)
+
+            def finish(idx: int, job_id: str = job.id, gate: threading.Barrier = barrier) -> bool:
+                store.start_chunk(job_id, idx)
+                gate.wait()
+                return store.complete_chunk(job_id, idx, {"idx": idx})
+
+            assert sorted(pool.map(finish, [0, 1])) == [False, True], f"trial {trial}"
