@@ -2,12 +2,11 @@
 
 ``set_mesh_phases``: the phases φ_j at which the 2p contact-line meshes run (sun-planet meshes
 Z_s(α_i − α_1)/2π, then ring-planet −Z_r(α_i − α_1)/2π cycles, ``phasing_rules``).
-``cancellation_of_window``: the largest net load that Tables 6.1/6.2 cancel over the largest
-surviving one, harmonics 1 … P of a steady window
-(:func:`gearvib.solver.planetary.nonlinear_loads.steady_member_loads`), measured as the linear
-analysis measures it (``response.cancellation_ratio``).
 ``harmonic_checks``: per harmonic p, the net loads on sun, ring and carrier (Σ over planets of
-their planet loads, N and N·m), which of them the rules cancel and the ratio above; and the
+their planet loads, N and N·m, of a steady window:
+:func:`gearvib.solver.planetary.nonlinear_loads.steady_member_loads`), which of them the rules
+cancel and the largest cancelled over the largest surviving one, measured as the linear
+analysis measures it (``response.cancellation_ratio``); and the
 response's share of each linear mode type (:func:`nonlinear_loads.harmonic_type_shares`) with the
 share that leaks into the types the rules say harmonic p does not excite (Section 6.3:
 in-phase → rotational-axial, sequential → translational-tilting, counter-phase → planet modes;
@@ -40,13 +39,6 @@ def set_mesh_phases(gears: GearSet) -> np.ndarray:
     sun = [p.sun_planet_phase_cycles for p in rules.planets]
     ring = [p.ring_planet_phase_cycles for p in rules.planets]
     return np.array(sun + ring, dtype=float)
-
-
-def cancellation_of_window(
-    setup: NonlinearSetup, q: np.ndarray, steps: int, cycles: int, harmonics: int
-) -> float:
-    """max over harmonics 1 … ``harmonics`` of the cancelled-over-surviving net-load level."""
-    return max(_ratios(setup, q, steps, cycles, harmonics)[0])
 
 
 def _ratios(

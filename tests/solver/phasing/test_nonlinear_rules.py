@@ -16,7 +16,6 @@ from planetary_nonlinear_cases import nonlinear_design, steady_from_linear
 from gearvib.schemas.planetary_gears import PlanetaryGearsDesign
 from gearvib.solver.phasing.nonlinear_rules import (
     LOAD_GROUPS,
-    cancellation_of_window,
     harmonic_checks,
     set_mesh_phases,
 )
@@ -44,8 +43,6 @@ def _checks(setup: NonlinearSetup, harmonics: int, basis: ModeBasis) -> list[dic
     assert steady.contact_loss_fraction.max() == 0.0
     cycles = steady.q.shape[0] // setup.settings.samples_per_cycle
     checks = harmonic_checks(setup, steady.q, steps, cycles, harmonics, basis)
-    window = cancellation_of_window(setup, steady.q, steps, cycles, harmonics)
-    assert max(c["cancellation_ratio"] for c in checks) == window
     return checks
 
 
