@@ -2,14 +2,16 @@
 API and two Celery nodes on a private append-only redis-server and a fresh PostgreSQL database;
 client threads submit distinct jobs and follow them while a pool process is killed every few
 seconds, a node is killed and replaced, Redis is restarted and the API is restarted. Every job
-ends as expected, every result equals an in-process run, and the store holds each job once."""
+ends as expected, every result equals an in-process run, and the store holds each job once
+(besides the record of each submission refused with 503 while Redis restarted: the API stores
+it as failed, "not queued", and the client submits again)."""
 
 import json
 from pathlib import Path
 
 import pytest
 from chaos_driver import chaos_specs, run_chaos
-from sqlalchemy import create_engine, func, select
+from sqlalchemy import create_engine, select
 
 from gearvib.jobs.inline import run_job_inline
 from gearvib.jobs.store import finite_json, jobs
@@ -56,9 +58,12 @@ def test_every_job_survives_the_faults_once_and_equals_an_in_process_run(
     assert len(report.ids) == JOBS and not unexpected, f"jobs not ending as expected {unexpected}"
     engine = create_engine(postgres_url)
     with engine.connect() as connection:
-        stored = connection.execute(select(func.count()).select_from(jobs)).scalar_one()
+        rows = connection.execute(select(jobs.c.id, jobs.c.status, jobs.c.error)).all()
     engine.dispose()
-    assert stored == JOBS == len(set(report.ids.values())), "each job stored once"
+    refused = {r.id for r in rows if r.status == "failed" and "was not queued" in (r.error or "")}
+    accepted = {r.id for r in rows} - refused
+    assert accepted == set(report.ids.values()) and len(accepted) == JOBS, "each job stored once"
+    assert len(refused) <= report.refused, "a refused submission is one the client saw refused"
     for number, job_id in report.ids.items():
         if report.finals[job_id] == "succeeded":
             body = {key: value for key, value in specs[number].items() if key != "_cancel"}
