@@ -32,7 +32,7 @@ def test_sigterm_drains_requests_and_hands_running_chunks_back(tmp_path: Path) -
     service = Service(env, tmp_path / "serve.log").start()
     store = JobStore(f"sqlite:///{tmp_path / 'gearvib.sqlite3'}")
     with httpx.Client(base_url=service.url, timeout=60) as client:
-        job = client.post("/api/v1/jobs", json=slow_sweep(6)).json()
+        job = client.post("/api/v1/jobs", json=slow_sweep(6, periods=10_000)).json()
         wait_for(lambda: running_sweep_chunks(store, job["id"]), 120, service.log)
         (handed,) = running_sweep_chunks(store, job["id"])
         answers: list[httpx.Response] = []
