@@ -11,6 +11,11 @@ mistuned or unequally spaced set, on those of its tuned, equally spaced counterp
 override's sun-planet or ring-planet mesh mistunes that mesh's contact-line model: its k_c and
 k_b are scaled by the override's k over the derived k (:mod:`gearvib.solver.planetary.mistuning`),
 and its κ and c are the scaled model's mesh-cycle means.
+
+The input member (sun or carrier, ring fixed) sets the applied torques
+(:mod:`gearvib.solver.planetary.drive`). At each detail frequency (nearest sweep point) a sweep
+also returns the histories of its steady window and every mesh's dynamic contact pattern, binned
+as a gear pair's (:func:`gearvib.solver.pair.response.contact_pattern`).
 """
 
 from functools import partial
@@ -23,15 +28,22 @@ from gearvib.analyses.planetary_gears import derived_set
 from gearvib.schemas.planetary import PlanetaryDesign
 from gearvib.schemas.planetary_gears import PlanetaryGearsDesign
 from gearvib.schemas.planetary_response_analysis import (
+    NonlinearDetail,
     NonlinearPoint,
     NonlinearSweepOptions,
     PlanetaryResponseOptions,
 )
+from gearvib.solver.pair.response import contact_pattern
 from gearvib.solver.phasing.nonlinear_rules import harmonic_checks, set_mesh_phases
 from gearvib.solver.planetary.gear_design import GearSet
 from gearvib.solver.planetary.gear_meshes import MESH_NAMES
 from gearvib.solver.planetary.mistuning import mistuned_set, reference_basis
-from gearvib.solver.planetary.nonlinear import NonlinearSetup, prepare_nonlinear
+from gearvib.solver.planetary.nonlinear import (
+    NonlinearSetup,
+    NonlinearSteadyState,
+    prepare_nonlinear,
+)
+from gearvib.solver.planetary.nonlinear_details import detail_histories, mesh_segment_states
 from gearvib.solver.planetary.nonlinear_loads import ModeBasis
 from gearvib.solver.planetary.nonlinear_sweep import linear_points, sweep
 
@@ -81,6 +93,7 @@ def run_nonlinear_chunk(
         set_mesh_phases(gears),
         options.damping_ratio,
         segments_per_line=given.mesh_model.segments_per_line,
+        input_member=options.nonlinear.input_member,
         tolerance=options.nonlinear.tolerance,
         max_cycles=options.nonlinear.max_cycles,
     )
@@ -88,9 +101,42 @@ def run_nonlinear_chunk(
     frequencies = _frequencies(options.nonlinear, direction)
     progress(0.05, f"{direction} sweep prepared")
     check = partial(_rule_check, reference_basis(given, setup.system))
+    wanted = _detail_indices(options.nonlinear.detail_frequencies_Hz, frequencies)
+    details: list[JSONDict] = []
+
+    def keep(index: int, f: float, steady: NonlinearSteadyState) -> None:
+        for requested in wanted.get(index, []):
+            details.append(_detail(setup, steady, requested, f, direction))
+
     points = linear_points(setup, frequencies, check) if direction == "up" else []
-    points += sweep(setup, frequencies, direction, check, progress)
-    return {"index": chunk["index"], "sweep": direction, "points": points}
+    points += sweep(setup, frequencies, direction, check, progress, keep)
+    return {"index": chunk["index"], "sweep": direction, "points": points, "details": details}
+
+
+def _detail_indices(requested: list[float], frequencies: list[float]) -> dict[int, list[float]]:
+    """Sweep index of the point nearest each requested detail frequency → those frequencies."""
+    out: dict[int, list[float]] = {}
+    for f in requested:
+        out.setdefault(int(np.argmin(np.abs(np.asarray(frequencies) - f))), []).append(f)
+    return out
+
+
+def _detail(
+    setup: NonlinearSetup, steady: NonlinearSteadyState, requested: float, f: float, sweep: str
+) -> JSONDict:
+    steps = setup.steps_per_cycle(f)
+    patterns = [
+        contact_pattern(states, pair.geometry.base_radius_pinion_m, pair.geometry.face_width_m)
+        for pair, states in zip(setup.couplings.pairs, mesh_segment_states(setup, steady.q))
+    ]
+    return {
+        "requested_frequency_Hz": requested,
+        "mesh_frequency_Hz": f,
+        "sweep": sweep,
+        "steady_state": steady.converged,
+        **detail_histories(setup, steady.q, steps),
+        "contact_patterns": patterns,
+    }
 
 
 def _override_field(name: str) -> str:
@@ -139,3 +185,11 @@ def nonlinear_points(chunk_results: list[JSONDict]) -> list[NonlinearPoint] | No
     if not chunks:
         return None
     return [NonlinearPoint(**p) for d in DIRECTIONS for p in chunks[d]]
+
+
+def nonlinear_details(chunk_results: list[JSONDict]) -> list[NonlinearDetail] | None:
+    """The detail histories of the nonlinear chunks, up then down (None without a sweep)."""
+    chunks = {r["sweep"]: r.get("details", []) for r in chunk_results if "sweep" in r}
+    if not chunks:
+        return None
+    return [NonlinearDetail(**d) for direction in DIRECTIONS for d in chunks[direction]]

@@ -17,6 +17,7 @@ from gearvib.analyses.planetary_gears import (
 from gearvib.analyses.planetary_nonlinear import (
     check_nonlinear,
     nonlinear_chunks,
+    nonlinear_details,
     nonlinear_points,
     run_nonlinear_chunk,
 )
@@ -400,6 +401,7 @@ def assemble(
         rules_hold=all(h.rule_check.agrees for h in harmonics),
         warnings=_warnings(design, system, rules),
         nonlinear_points=nonlinear_points(chunk_results),
+        nonlinear_details=nonlinear_details(chunk_results),
     )
 
 

@@ -6,12 +6,19 @@ Amplitudes are single-sided: a harmonic x(t) = Re(X e^{jpωt}) has amplitude |X|
 dynamic generalized forces on a central member, moments about its mass centre, basis {E}.
 """
 
-from typing import Literal, Self
+from typing import Annotated, Literal, Self
 
 from pydantic import Field, model_validator
 
 from gearvib.schemas.common import MAX_SAMPLES, ResultSchema, Schema
 from gearvib.schemas.phasing_analysis import Category, MemberVanishing
+from gearvib.schemas.planetary_nonlinear_results import (
+    BearingLoad,
+    BodyMotion,
+    MeshLoads,
+    MeshSpectra,
+    NonlinearDetail,
+)
 
 MAX_MESH_FREQUENCIES = 5000
 MAX_HARMONICS = 20
@@ -26,11 +33,12 @@ ResponseModeType = Literal[
 
 MAX_NONLINEAR_POINTS = 100
 MAX_NONLINEAR_CYCLES = 400
+MAX_NONLINEAR_DETAILS = 4
 
 
 class NonlinearSweepOptions(Schema):
-    """A nonlinear sweep (Section 7.2.3): the 2p contact-line meshes integrated in time, input
-    torque on the sun, ring and carrier held by their bearings; speed-up and speed-down."""
+    """A nonlinear sweep (Section 7.2.3): the 2p contact-line meshes integrated in time, ring
+    fixed, input on the sun or the carrier; speed-up and speed-down."""
 
     mesh_frequency_start_Hz: float = Field(gt=0, description="Lowest mesh frequency, Hz.")
     mesh_frequency_stop_Hz: float = Field(gt=0, le=1e5, description="Highest mesh frequency, Hz.")
@@ -42,6 +50,21 @@ class NonlinearSweepOptions(Schema):
     )
     max_cycles: int = Field(
         default=200, ge=6, le=MAX_NONLINEAR_CYCLES, description="Mesh cycles per point at most."
+    )
+    input_member: Literal["sun", "carrier"] = Field(
+        default="sun",
+        description="The driving member, ring fixed. sun: the design's sun torque on the sun, "
+        "ring and carrier held by their bearings' rotation springs; carrier: the carrier driven "
+        "by −(1 + Z_r/Z_s) times the sun torque, the sun loaded by the sun torque (output), the "
+        "ring held. The mesh frequency is Z_r n_c = Z_s (n_s − n_c) either way; the points give "
+        "both speeds.",
+    )
+    detail_frequencies_Hz: list[Annotated[float, Field(gt=0)]] = Field(
+        default_factory=list,
+        max_length=MAX_NONLINEAR_DETAILS,
+        description=f"Mesh frequencies (nearest sweep point, each direction; at most "
+        f"{MAX_NONLINEAR_DETAILS}) with time histories over the recorded cycles and the dynamic "
+        "contact pattern of every mesh.",
     )
 
     @model_validator(mode="after")
@@ -298,6 +321,24 @@ class NonlinearPoint(ResultSchema):
         "unclassified (mistuned, unequally spaced) those of its tuned, equally spaced "
         "counterpart.",
     )
+    sun_speed_rpm: float | None = Field(
+        default=None, description="Sun speed at this mesh frequency, ring fixed, rpm."
+    )
+    carrier_speed_rpm: float | None = Field(
+        default=None, description="Carrier speed at this mesh frequency, ring fixed, rpm."
+    )
+    motions: dict[str, BodyMotion] | None = Field(
+        default=None, description="RMS motions of sun, ring, carrier and planet-1 … planet-p."
+    )
+    bearing_loads: list[BearingLoad] | None = Field(
+        default=None, description="Dynamic loads of every bearing (stiffness × deflection)."
+    )
+    mesh_loads: MeshLoads | None = Field(
+        default=None, description="Dynamic mesh loads, same order as rms_dte_um."
+    )
+    spectrum: MeshSpectra | None = Field(
+        default=None, description="DTE and mesh-force amplitudes at mesh harmonics 1 … 4."
+    )
 
 
 class PlanetaryResponseResult(ResultSchema):
@@ -316,4 +357,9 @@ class PlanetaryResponseResult(ResultSchema):
     warnings: list[str]
     nonlinear_points: list[NonlinearPoint] | None = Field(
         default=None, description="The nonlinear sweep's points: linear, up, down."
+    )
+    nonlinear_details: list[NonlinearDetail] | None = Field(
+        default=None,
+        description="Histories and contact patterns at the nonlinear sweep's detail frequencies "
+        "(up then down).",
     )

@@ -3,6 +3,7 @@ per-harmonic checks through a whole job."""
 
 from typing import Any
 
+import numpy as np
 import pytest
 from planetary_nonlinear_cases import nonlinear_design
 
@@ -22,6 +23,29 @@ def _mistuned_document() -> dict[str, Any]:
     tuned = gear_set(PlanetaryGearsDesign.model_validate(document)).design.sun_planet_mesh
     stiffer = tuned.model_dump() | {"k_N_per_m": 1.05 * tuned.k_N_per_m}
     return document | {"planet_overrides": [{"planet": 2, "sun_planet_mesh": stiffer}]}
+
+
+def _short_job(design: dict[str, Any], **nonlinear: Any) -> dict[str, Any]:
+    """``design`` swept 800–1000 Hz, 2 nonlinear points each way of at most 6 cycles, 5 %
+    damping, with the further ``nonlinear`` options."""
+    return {
+        "analysis": "planetary-response",
+        "design": design,
+        "options": {
+            "mesh_frequency_start_Hz": 800.0,
+            "mesh_frequency_stop_Hz": 1000.0,
+            "mesh_frequency_points": 3,
+            "harmonics": 1,
+            "damping_ratio": 0.05,
+            "nonlinear": {
+                "mesh_frequency_start_Hz": 800.0,
+                "mesh_frequency_stop_Hz": 1000.0,
+                "mesh_frequency_points": 2,
+                "max_cycles": 6,
+                **nonlinear,
+            },
+        },
+    }
 
 
 def test_a_planet_override_mesh_mistunes_its_contact_line_mesh() -> None:
@@ -47,24 +71,7 @@ def test_a_mistuned_job_reports_its_harmonics_on_the_counterpart_modes() -> None
     """The mistuned set through a whole job (2 points each way): every point's harmonics 1 … 4
     are measured on the tuned counterpart's modes, with Table 6.1's cancelled loads (Z_s = 30,
     N = 4: odd p everything, even p radial force and tilting moment) and finite leaks."""
-    job = {
-        "analysis": "planetary-response",
-        "design": _mistuned_document(),
-        "options": {
-            "mesh_frequency_start_Hz": 800.0,
-            "mesh_frequency_stop_Hz": 1000.0,
-            "mesh_frequency_points": 3,
-            "harmonics": 1,
-            "damping_ratio": 0.05,
-            "nonlinear": {
-                "mesh_frequency_start_Hz": 800.0,
-                "mesh_frequency_stop_Hz": 1000.0,
-                "mesh_frequency_points": 2,
-                "max_cycles": 6,
-            },
-        },
-    }
-    points = run_job_inline(job)["nonlinear_points"]
+    points = run_job_inline(_short_job(_mistuned_document()))["nonlinear_points"]
     assert [p["sweep"] for p in points] == ["linear"] * 2 + ["up"] * 2 + ["down"] * 2
     every = ["radial_force_N", "tilting_moment_Nm", "axial_thrust_N", "torque_Nm"]
     for point in points:
@@ -73,3 +80,40 @@ def test_a_mistuned_job_reports_its_harmonics_on_the_counterpart_modes() -> None
             cancelled = every if h["harmonic"] % 2 else every[:2]
             assert h["cancelled"] == {m: cancelled for m in ("sun", "ring", "carrier")}
             assert h["leak_amplitude_ratio"] > 1e-4 and h["cancellation_ratio"] > 1e-5
+
+
+def test_carrier_input_details_and_per_point_loads_through_a_job() -> None:
+    """The helical test set driven by the carrier, 2 points each way and a detail at 880 Hz
+    (nearest point 800 Hz): every point gives the ring-fixed speeds (Z_r n_c = f_m), motions of
+    the 3 + 4 bodies, 14 bearing loads, 8 mesh loads and 4-harmonic spectra; the detail comes once
+    per direction with 256 samples of each mesh's DTE and force, the central members' six
+    coordinates and 8 contact patterns of non-negative load; its force history's mean is the
+    point's mean mesh force (1e-12)."""
+    job = _short_job(nonlinear_design(False), input_member="carrier", detail_frequencies_Hz=[880.0])
+    result = run_job_inline(job)
+    points = result["nonlinear_points"]
+    for point in points:
+        assert 70 * point["carrier_speed_rpm"] / 60 == pytest.approx(point["mesh_frequency_Hz"])
+        assert len(point["motions"]) == 7 and len(point["bearing_loads"]) == 14
+        assert len(point["mesh_loads"]["mean_force_N"]) == 8
+        assert np.array(point["spectrum"]["dte_um"]).shape == (8, 4)
+    details = result["nonlinear_details"]
+    assert [(d["sweep"], d["mesh_frequency_Hz"]) for d in details] == [
+        ("up", 800.0),
+        ("down", 800.0),
+    ]
+    for detail in details:
+        assert detail["requested_frequency_Hz"] == 880.0
+        assert (
+            np.array(detail["dte_um"]).shape == np.array(detail["mesh_force_N"]).shape == (8, 256)
+        )
+        assert set(detail["members"]) == {"sun", "ring", "carrier"}
+        assert len(detail["members"]["carrier"]["beta_urad"]) == 256
+        assert len(detail["contact_patterns"]) == 8
+        assert all(np.min(p["load_N_per_mm"]) >= 0 for p in detail["contact_patterns"])
+        (point,) = [
+            p for p in points if p["sweep"] == detail["sweep"] and p["mesh_frequency_Hz"] == 800.0
+        ]
+        assert np.mean(detail["mesh_force_N"], axis=1) == pytest.approx(
+            point["mesh_loads"]["mean_force_N"], rel=1e-12
+        )

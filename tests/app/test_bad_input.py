@@ -18,6 +18,7 @@ from support import REPO, Service, load_example, service_env
 from gearvib.schemas.common import MAX_LIST_ITEMS, MAX_SWEEP_POINTS, MAX_TABLE_AXIS
 from gearvib.schemas.pair_dynamics_analysis import MAX_CONTINUATION_STEP, MAX_POINTS
 from gearvib.schemas.phasing_analysis import MAX_HARMONICS
+from gearvib.schemas.planetary_response_analysis import MAX_NONLINEAR_DETAILS
 
 BAD = "__BAD__"
 """Placeholder replaced in the request text by a
@@ -444,6 +445,29 @@ CASES: list[tuple[str, Spec, list[str | int], str | None]] = [
         None,
     ),
     (
+        "nonlinear planetary details over the cap",
+        spec_from(
+            NONLINEAR,
+            setter(
+                "options.nonlinear.detail_frequencies_Hz", [900.0] * (MAX_NONLINEAR_DETAILS + 1)
+            ),
+        ),
+        ["body", "options", "nonlinear", "detail_frequencies_Hz"],
+        None,
+    ),
+    (
+        "nonlinear planetary detail at 0 Hz",
+        spec_from(NONLINEAR, setter("options.nonlinear.detail_frequencies_Hz", [0.0])),
+        ["body", "options", "nonlinear", "detail_frequencies_Hz", 0],
+        None,
+    ),
+    (
+        "nonlinear planetary input on the ring",
+        spec_from(NONLINEAR, setter("options.nonlinear.input_member", "ring")),
+        ["body", "options", "nonlinear", "input_member"],
+        None,
+    ),
+    (
         "pair continuation step over its cap",
         spec_from(
             RESPONSE,
@@ -577,6 +601,7 @@ CLI_CASES = [
     "unassemblable equal planets",
     "empty planetary sweep",
     "planetary design for a gear-pair analysis",
+    "nonlinear planetary details over the cap",
 ]
 
 

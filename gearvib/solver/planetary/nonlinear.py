@@ -3,8 +3,10 @@
 The Chapter 5 model M q̈ + C q̇ + K_b q + Σ_j g_j(q, τ + φ_j) = f with each of the 2p meshes
 evaluated by its Chapter 2 contact-line model at its own Chapter 6 phase (coupling and phases in
 :mod:`gearvib.solver.planetary.nonlinear_meshes`, time integration in
-:mod:`gearvib.solver.planetary.nonlinear_integration`). f is the input torque on the sun
-(β_s); the ring and carrier are held by their bearings' rotation springs. C is the modal damping
+:mod:`gearvib.solver.planetary.nonlinear_integration`). f is the constant torque of the input
+member (:mod:`gearvib.solver.planetary.drive`: on the sun, ring and carrier held by their
+bearings' rotation springs; or on the carrier with the output's load torque on the sun, the ring
+held). C is the modal damping
 of the linear model (``response_system``), whose K = K_b + Σ_j (k_j δ_jᵀ δ_j + κ_j γ_jᵀ γ_j).
 
 Static state. q̄ solves K_b q̄ + ⟨Σ_j g_j(q̄, τ)⟩_τ = f (cycle mean) by Newton iterations with the
@@ -30,8 +32,9 @@ from typing import Any
 import numpy as np
 
 from gearvib.solver.mesh.grid_force import grid_force_kernel, grid_kernel_args
+from gearvib.solver.planetary.drive import InputMember, applied_torque
 from gearvib.solver.planetary.gear_design import GearSet
-from gearvib.solver.planetary.model import SUN, PlanetaryModel, planetary_model
+from gearvib.solver.planetary.model import PlanetaryModel, planetary_model
 from gearvib.solver.planetary.nonlinear_integration import (
     BLOCK_CYCLES,
     NonlinearSettings,
@@ -42,7 +45,6 @@ from gearvib.solver.planetary.nonlinear_integration import (
 from gearvib.solver.planetary.nonlinear_meshes import MeshCouplings, mesh_couplings
 from gearvib.solver.planetary.response import ResponseSystem, harmonic_response, response_system
 
-BETA = 2
 STATIC_TOLERANCE = 1e-12
 STATIC_ITERATIONS = 50
 STATIC_POSITIONS = 64
@@ -63,6 +65,7 @@ class NonlinearSetup:
     delta_rows: np.ndarray
     sun_teeth: int
     ring_teeth: int
+    input_member: InputMember = "sun"
     grids: dict[int, tuple[Any, ...]] = field(default_factory=dict)
 
     @property
@@ -101,22 +104,22 @@ def prepare_nonlinear(
     damping_ratio: float = 0.02,
     sun_torque_Nm: float | None = None,
     segments_per_line: int = 40,
+    input_member: InputMember = "sun",
     **integration: Any,
 ) -> NonlinearSetup:
     """Set up the nonlinear model of ``gears`` with mesh phases ``phases_cycles`` (φ_j, sun-planet
-    meshes first; :func:`gearvib.solver.phasing.nonlinear_rules.set_mesh_phases`); torque
-    default: the sum of its sun-planet pinion torques. ``integration`` are
-    :class:`NonlinearSettings` fields."""
+    meshes first; :func:`gearvib.solver.phasing.nonlinear_rules.set_mesh_phases`); the sun torque
+    T_s the meshes transmit (default: the sum of its sun-planet pinion torques) applied as
+    ``input_member`` drives (:func:`gearvib.solver.planetary.drive.applied_torque`).
+    ``integration`` are :class:`NonlinearSettings` fields."""
     model = planetary_model(gears.design)
     system = response_system(model, damping_ratio)
     couplings = mesh_couplings(gears, model, segments_per_line, phases_cycles)
     n = model.dof_count
-    torque = np.zeros(n)
     if sun_torque_Nm is None:
         sun_torque_Nm = sum(
             gears.mesh("sun-planet", i).pair.torque_Nm for i in range(1, model.planet_count + 1)
         )
-    torque[6 * SUN + BETA] = sun_torque_Nm
     lengths = np.where(np.arange(n) % 6 < 3, model.carrier_radius_m, 1.0)
     highest = float(system.modes.frequencies_Hz.max())
     return NonlinearSetup(
@@ -124,7 +127,7 @@ def prepare_nonlinear(
         system=system,
         couplings=couplings,
         bearings=system.stiffness - couplings.frozen_matrix(n),
-        torque=torque,
+        torque=applied_torque(model, sun_torque_Nm, input_member),
         settings=NonlinearSettings(
             highest_frequency_Hz=HIGHEST_MODE_MARGIN * highest, **integration
         ),
@@ -132,6 +135,7 @@ def prepare_nonlinear(
         delta_rows=couplings.dense_rows(n)[0],
         sun_teeth=gears.design.sun_teeth,
         ring_teeth=gears.design.ring_teeth,
+        input_member=input_member,
     )
 
 

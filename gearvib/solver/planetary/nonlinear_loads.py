@@ -92,7 +92,7 @@ def planet_load_histories(
     )
 
 
-def _harmonics(history: np.ndarray, cycles: int, count: int) -> np.ndarray:
+def mesh_harmonics(history: np.ndarray, cycles: int, count: int) -> np.ndarray:
     """Complex amplitudes of harmonics 1 … count of the mesh frequency along axis −2."""
     spectrum = np.fft.fft(history, axis=-2) * 2 / history.shape[-2]
     return np.take(spectrum, cycles * np.arange(1, count + 1), axis=-2)
@@ -106,8 +106,10 @@ def steady_member_loads(
     loads = mesh_load_histories(setup, q, steps)
     out = []
     for member, name in enumerate(BODY_NAMES_CENTRAL):
-        each = _harmonics(planet_load_histories(setup, q, loads, member), cycles, harmonics)
-        bearing = _harmonics(_spring_load(setup, q, f"{name}-bearing-", member), cycles, harmonics)
+        each = mesh_harmonics(planet_load_histories(setup, q, loads, member), cycles, harmonics)
+        bearing = mesh_harmonics(
+            _spring_load(setup, q, f"{name}-bearing-", member), cycles, harmonics
+        )
         scale = np.stack(
             [
                 np.linalg.norm(each[..., 3:], axis=-1).sum(axis=0),
@@ -141,7 +143,7 @@ def harmonic_type_shares(
 ) -> list[dict[str, float]]:
     """Per harmonic p = 1 … ``harmonics`` of the window ``q`` (``cycles`` mesh cycles): the share
     of Σ_r |η_p,r|² of each mode type of ``basis``, η_p = Φᵀ M Q_p (module docstring)."""
-    response = _harmonics(q, cycles, harmonics)
+    response = mesh_harmonics(q, cycles, harmonics)
     energy = np.abs(response @ (basis.shapes * basis.mass_diagonal[:, None])) ** 2
     types = np.array(basis.types)
     total = energy.sum(axis=1)

@@ -7,8 +7,12 @@ are the frequency-domain solution for the blocked mesh forces
 (:func:`gearvib.solver.planetary.nonlinear.linear_solution`) at the same frequencies; their
 contact-loss fraction is that of the contact meshes evaluated along the linear motion.
 
-Per point: RMS DTE (approach at each mesh's centre of stiffness, mean removed) and total
-contact-loss fraction per mesh, sun-planet meshes first; steady-state flag, residual and cycles;
+Per point: the member speeds the mesh frequency stands for (ring fixed,
+:func:`gearvib.solver.planetary.drive.member_speeds_rpm`); RMS DTE (approach at each mesh's centre
+of stiffness, mean removed) and total contact-loss fraction per mesh, sun-planet meshes first;
+body motions, bearing and mesh loads and mesh spectra
+(:func:`gearvib.solver.planetary.nonlinear_motions.point_dynamics`); steady-state flag, residual
+and cycles;
 the mode-type shares of the response (:func:`nonlinear_loads.mode_type_shares`) and the fields
 of the caller's rule check (the largest cancelled net load relative to the surviving ones, the
 per-harmonic net loads and mode-type shares), given the steady window (one cycle of the linear
@@ -20,8 +24,10 @@ from typing import Any
 
 import numpy as np
 
+from gearvib.solver.planetary.drive import member_speeds_rpm
 from gearvib.solver.planetary.nonlinear import (
     NonlinearSetup,
+    NonlinearSteadyState,
     blocked_force_harmonics,
     linear_solution,
     rms_dte_m,
@@ -29,12 +35,29 @@ from gearvib.solver.planetary.nonlinear import (
     static_state,
 )
 from gearvib.solver.planetary.nonlinear_loads import mesh_load_histories, mode_type_shares
+from gearvib.solver.planetary.nonlinear_motions import point_dynamics
 
 LINEAR_HARMONICS = 31
 RuleCheck = Callable[[NonlinearSetup, np.ndarray, int, int, bool], dict[str, Any]]
 """(setup, steady q window, steps per cycle, cycles in the window, linear point) → the point's
 rule-check fields."""
 UNCHECKED = {"max_cancellation_ratio": None}
+SteadyHook = Callable[[int, float, NonlinearSteadyState], None]
+"""(index in the sweep, mesh frequency, steady state): called at every nonlinear point."""
+
+
+def _common(
+    setup: NonlinearSetup, f: float, sweep: str, q: np.ndarray, steps: int, cycles: int
+) -> dict[str, Any]:
+    """The fields every point has from its window ``q`` of ``cycles`` mesh cycles."""
+    return {
+        "mesh_frequency_Hz": float(f),
+        "sweep": sweep,
+        **member_speeds_rpm(f, setup.sun_teeth, setup.ring_teeth),
+        "rms_dte_um": (rms_dte_m(setup, q) * 1e6).tolist(),
+        **point_dynamics(setup, q, steps, cycles),
+        "mode_type_participation": mode_type_shares(setup, q),
+    }
 
 
 def _linear(
@@ -63,14 +86,11 @@ def linear_points(
         force = mesh_load_histories(setup, q, steps)[:, 0, :]
         points.append(
             {
-                "mesh_frequency_Hz": float(f),
-                "sweep": "linear",
-                "rms_dte_um": (rms_dte_m(setup, q) * 1e6).tolist(),
+                **_common(setup, f, "linear", q, steps, 1),
                 "contact_loss_fraction": (force <= 0.0).mean(axis=0).tolist(),
                 "steady_state": True,
                 "periodicity_residual": 0.0,
                 "cycles": 0,
-                "mode_type_participation": mode_type_shares(setup, q),
                 **(UNCHECKED if rule_check is None else rule_check(setup, q, steps, 1, True)),
             }
         )
@@ -83,9 +103,11 @@ def sweep(
     direction: str,
     rule_check: RuleCheck | None = None,
     progress: Callable[[float, str], None] | None = None,
+    on_steady: SteadyHook | None = None,
 ) -> list[dict[str, Any]]:
     """Nonlinear points over ``frequencies_Hz`` in the given order, carrying the state;
-    ``rule_check`` gives each point's rule-check fields (None: ``max_cancellation_ratio`` null)."""
+    ``rule_check`` gives each point's rule-check fields (None: ``max_cancellation_ratio`` null);
+    ``on_steady`` sees every point's steady state (detail frequencies)."""
     start = np.zeros(1)
     first = _linear(setup, frequencies_Hz[0], {})
     q, v = first.history(start)[0], first.velocity(start, frequencies_Hz[0])[0]
@@ -97,14 +119,11 @@ def sweep(
         cycles = steady.q.shape[0] // setup.settings.samples_per_cycle
         points.append(
             {
-                "mesh_frequency_Hz": float(f),
-                "sweep": direction,
-                "rms_dte_um": (rms_dte_m(setup, steady.q) * 1e6).tolist(),
+                **_common(setup, f, direction, steady.q, steps, cycles),
                 "contact_loss_fraction": steady.contact_loss_fraction.tolist(),
                 "steady_state": steady.converged,
                 "periodicity_residual": steady.residual,
                 "cycles": steady.cycles,
-                "mode_type_participation": mode_type_shares(setup, steady.q),
                 **(
                     UNCHECKED
                     if rule_check is None
@@ -112,6 +131,8 @@ def sweep(
                 ),
             }
         )
+        if on_steady is not None:
+            on_steady(index, f, steady)
         if progress is not None:
             progress((index + 1) / len(frequencies_Hz), f"{direction} {f:.1f} Hz")
     return points
