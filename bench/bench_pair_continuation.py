@@ -18,6 +18,10 @@ import time
 from pathlib import Path
 from typing import Any
 
+# one core, as the time sweeps' numba kernels: BLAS threads would contend for it
+os.environ.setdefault("OMP_NUM_THREADS", "1")
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
 from gearvib.analyses.base import no_progress
 from gearvib.analyses.pair_dynamics import ANALYSES
 from gearvib.schemas.gear_pair import GearPairDesign

@@ -93,3 +93,15 @@ def sampled_force_and_tangent(  # type: ignore[no-untyped-def]
     for k in range(n):
         force_and_tangent(grid, z[k], positions[k], steps, force[k], tangent[k], work)
     return force, tangent
+
+
+@njit(cache=True)
+def sampled_force(  # type: ignore[no-untyped-def]
+    grid, z: np.ndarray, positions: np.ndarray
+) -> np.ndarray:
+    """f (N × 3) at N samples (z (N × 3), mesh positions (N)), without the tangent."""
+    n = positions.size
+    force = np.empty((n, 3))
+    for k in range(n):
+        coordinate_force(grid, z[k, 0], z[k, 1], z[k, 2], positions[k], force[k])
+    return force

@@ -7,10 +7,13 @@ force (partial and total contact loss included) and reuse :mod:`gearvib.solver.p
   the Jacobian from the mesh tangent on z = (ρ, θp, θg) (:mod:`.mesh_coordinates`), with a
   given harmonic count or one grown until the residual and the next harmonics are below a
   tolerance (:func:`~gearvib.solver.periodic.harmonic_count.adapt_harmonics`);
-* shooting on the period map of :mod:`.period_map` (monodromy from the variational equations,
-  so every point carries its Floquet multipliers), which the continuation uses: pseudo-arc-length
-  in λ = f_mesh / 10 Hz with step control, folds and period-doubling, Neimark–Sacker and branch
-  points located from the multipliers, and the period-2 branch traced from each period doubling.
+* shooting on the period map of :mod:`.period_map` (monodromy from the variational equations),
+  the independent method for the same orbits and their Floquet multipliers;
+* the continuation (:func:`trace_pair_orbits`): pseudo-arc-length in λ = f_mesh / 10 Hz on the
+  harmonic balance condensed onto z (:mod:`.mesh_balance`, 16 harmonics), the multipliers of
+  each point from the mesh tangent at its AFT samples (:mod:`.balance_continuation`), folds and
+  period-doubling, Neimark–Sacker and branch points located from them, and the period-2 branch
+  traced from each period doubling.
 
 The tabulated Eq. (2.30) force jumps by one segment's share when a segment enters or leaves
 contact, so both residuals have a small non-smooth floor: Newton is stopped on its step size
@@ -18,31 +21,32 @@ contact, so both residuals have a small non-smooth floor: Newton is stopped on i
 sweeps (:func:`.response.point_metrics`) over the orbit's samples.
 """
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
+from gearvib.solver.pair.balance_continuation import ChordBalance, doubled_start, point_measures
+from gearvib.solver.pair.mesh_balance import MeshBalance
 from gearvib.solver.pair.orbit_system import FREQUENCY_SCALE_HZ, HB_POSITIONS, OrbitSystem
-from gearvib.solver.pair.period_map import PairPeriodMap
 from gearvib.solver.pair.response import point_metrics
 from gearvib.solver.periodic.arclength import ContinuationSettings, continue_branch
 from gearvib.solver.periodic.branch import Branch, ContinuationResult
 from gearvib.solver.periodic.harmonic_balance import HarmonicBalance, derivative_matrix
 from gearvib.solver.periodic.harmonic_count import adapt_harmonics
 from gearvib.solver.periodic.newton import solve_fixed
-from gearvib.solver.periodic.period_doubling import trace_period_doubled
-from gearvib.solver.periodic.shooting import Measures, shooting_residual
 
 SHOOTING_TOLERANCE = 1e-2
 """Residual (µm of base-circle arc, and µm per radian of mesh phase) accepted by shooting."""
-STEP_TOLERANCE = 5e-3
-"""Newton step below which the non-smooth floor of the residual is reached."""
-START_ITERATIONS = 40
-"""Newton iterations of shooting from the harmonic-balance start (its orbit can be far from the
-period map's where the contact is lost: more than a corrector gets)."""
 PERIOD_ONE_DIFFERENCE = 1e-2
 """A period-2 orbit whose two cycles differ by less than this (relative) is a period-1 orbit."""
 REASON_REJOINED = "rejoined the period-1 branch (at the other period doubling)"
+CONTINUATION_HARMONICS = 16
+"""Harmonics of the continuation's harmonic balance (32 half orders on period-2 branches)."""
+BALANCE_SAMPLES = 256
+"""AFT samples per mesh cycle of the continuation's harmonic balance."""
+BALANCE_TOLERANCE = 1e-2
+"""Residual (µm of approach per coefficient) and Newton step at which the continuation's harmonic
+balance has converged (the tabulated force's non-smooth floor is above 1e-3)."""
 HB_STEP_TOLERANCE = 1e-6
 """Newton step (µm) at which harmonic balance has reached its non-smooth floor."""
 MEASURES = (
@@ -164,27 +168,6 @@ def balanced_state(orbit: OrbitSystem, balanced: BalancedOrbit) -> np.ndarray:
     return np.concatenate([at_zero @ c, rate @ c])
 
 
-def _measures(orbit: OrbitSystem, period_map: PairPeriodMap) -> Measures:
-    def read() -> dict[str, float]:
-        record = period_map.record
-        frequency = period_map.last_parameter * FREQUENCY_SCALE_HZ
-        values = orbit_measures(orbit, record.r, record.force_N, frequency)
-        values["contact_loss_fraction"] = record.contact_loss_fraction
-        values["period_one_difference"] = _period_one_difference(record.r)
-        return values
-
-    return read
-
-
-def _period_one_difference(r: np.ndarray) -> float:
-    """max |r(θ + 2π) − r(θ)| / max |r − mean| over a two-cycle record (0 for one cycle)."""
-    half = r.shape[0] // 2
-    if r.shape[0] < 2 or r.shape[0] % 2:
-        return 0.0
-    spread = max(float(np.abs(r - r.mean(axis=0)).max()), 1e-300)
-    return float(np.abs(r[half:] - r[:half]).max()) / spread
-
-
 def rejoined_period_one(branch: Branch) -> Branch:
     """A period-2 branch cut where its orbits repeat every cycle again: once their two cycles
     have differed by 10 × :data:`PERIOD_ONE_DIFFERENCE` (relative), the first point below it
@@ -224,8 +207,8 @@ def continuation_settings(
         step_min=1e-4,
         step_max=step_max,
         max_points=max_points,
-        tolerance=SHOOTING_TOLERANCE,
-        step_tolerance=STEP_TOLERANCE,
+        tolerance=BALANCE_TOLERANCE,
+        step_tolerance=BALANCE_TOLERANCE,
         max_iterations=12,
         fast_iterations=3,
         bisections=8,
@@ -240,27 +223,50 @@ def trace_pair_orbits(
     *,
     start_harmonics: int = 16,
     switch_branches: bool = True,
+    harmonics: int = CONTINUATION_HARMONICS,
 ) -> ContinuationResult:
-    """The period-1 branch from the HB orbit at ``settings.parameter_min`` (refined by shooting)
-    and the period-2 branches of its period doublings (``switch_branches``)."""
-    period_map = PairPeriodMap(orbit)
-    measures = _measures(orbit, period_map)
+    """The period-1 branch from the HB orbit at ``settings.parameter_min`` (``start_harmonics``,
+    then ``harmonics``) and the period-2 branches of its period doublings (``switch_branches``),
+    by the condensed harmonic balance with split-monodromy stability
+    (:mod:`.balance_continuation`). Each branch's ``y`` is the shooting state (r, r') at θ = 0."""
+    single = MeshBalance(orbit, harmonics, samples_per_cycle=BALANCE_SAMPLES)
+    measures = point_measures(lambda r, force, f: orbit_measures(orbit, r, force, f))
     start = settings.parameter_min
-    seed = balance(orbit, start * FREQUENCY_SCALE_HZ, harmonics=start_harmonics)
-    residual = shooting_residual(period_map, 1, measures)
-    y, _, _ = solve_fixed(
-        residual,
-        balanced_state(orbit, seed),
-        start,
-        settings.tolerance,
-        START_ITERATIONS,
-        settings.step_tolerance,
+    seeding = MeshBalance(orbit, start_harmonics)
+    seed, _, _ = solve_fixed(
+        seeding, seeding.static, start, settings.tolerance, 40, settings.step_tolerance
     )
-    primary = continue_branch(residual, y, start, settings)
-    branches = [primary]
+    x = np.zeros((2 * harmonics + 1, 3))
+    rows = min(2 * start_harmonics + 1, x.shape[0])
+    x[:rows] = seed.reshape(-1, 3)[:rows]
+    residual = ChordBalance(single, measures, settings.tolerance)
+    primary = continue_branch(residual, x.reshape(-1), start, settings, accept=residual.accept)
+    branches = [(primary, single)]
     if switch_branches:
+        doubled = MeshBalance(
+            orbit, 2 * harmonics, base_periods=2, samples_per_cycle=BALANCE_SAMPLES
+        )
         for bifurcation in primary.bifurcations:
             if bifurcation.type == "period-doubling":
-                doubled = trace_period_doubled(period_map, bifurcation, settings, measures=measures)
-                branches.append(rejoined_period_one(doubled))
-    return ContinuationResult(branches=branches)
+                x2, direction = doubled_start(single, doubled, bifurcation)
+                residual = ChordBalance(doubled, measures, settings.tolerance)
+                branch = continue_branch(
+                    residual,
+                    x2,
+                    bifurcation.parameter,
+                    settings,
+                    initial_tangent=direction,
+                    period_multiple=2,
+                    accept=residual.accept,
+                )
+                branches.append((rejoined_period_one(branch), doubled))
+    return ContinuationResult(branches=[_with_states(b, hb) for b, hb in branches])
+
+
+def _with_states(branch: Branch, solver: MeshBalance) -> Branch:
+    """The branch with its HB coefficients replaced by the states (r, r') at θ = 0."""
+    branch.y = [solver.state(x, lam) for x, lam in zip(branch.y, branch.parameter)]
+    branch.bifurcations = [
+        replace(f, y=solver.state(f.y, f.parameter)) for f in branch.bifurcations
+    ]
+    return branch

@@ -7,8 +7,14 @@ with ``converged`` False. Between neighbouring points a sign change of the tange
 is a fold; a change of the Floquet multipliers outside the unit circle a bifurcation
 (:func:`.floquet.crossing_types`). Each is located by bisection along the chord, correcting on
 planes normal to it, on its test function (t_λ for folds, the critical multiplier otherwise).
+
+A residual whose Newton steps do not give the multipliers (harmonic balance) passes ``accept``:
+it completes the evaluation of every point the continuation keeps (the start, each corrected
+point, each bisection point), e.g. with multipliers from the orbit's sampled stiffness, so the
+corrector's own iterations stay cheap.
 """
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
@@ -24,6 +30,14 @@ from gearvib.solver.periodic.branch import (
 )
 from gearvib.solver.periodic.floquet import UNIT_TOLERANCE, critical_multiplier, crossing_types
 from gearvib.solver.periodic.newton import Residual, solve_fixed, solve_on_plane, tangent
+
+Accept = Callable[[np.ndarray, Evaluation, bool], Evaluation]
+"""(z = (y, λ), the corrector's evaluation there, whether the point is kept with its measures
+or only tested in a bisection) → the point's full evaluation."""
+
+
+def _as_is(z: np.ndarray, evaluation: Evaluation, measured: bool) -> Evaluation:
+    return evaluation
 
 
 @dataclass(frozen=True)
@@ -61,9 +75,11 @@ def continue_branch(
     direction: float = 1.0,
     initial_tangent: np.ndarray | None = None,
     period_multiple: int = 1,
+    accept: Accept = _as_is,
 ) -> Branch:
     """Trace the branch through (y, λ); ``initial_tangent`` starts it in a chosen direction
-    (branch switching), otherwise along +λ × ``direction``."""
+    (branch switching), otherwise along +λ × ``direction``; ``accept`` completes the
+    evaluation of each point kept (see the module docstring)."""
     branch = Branch(period_multiple=period_multiple)
     y, evaluation, ok = solve_fixed(
         residual, y, parameter, settings.tolerance, settings.max_iterations, settings.step_tolerance
@@ -72,6 +88,7 @@ def continue_branch(
         branch.reason = REASON_START
         return branch
     z = np.append(y, parameter)
+    evaluation = accept(z, evaluation, True)
     if initial_tangent is None:
         guess = np.zeros(z.size)
         guess[-1] = direction
@@ -86,7 +103,7 @@ def continue_branch(
             branch.reason = REASON_BUDGET
             return branch
         predicted = z + step * t
-        corrected = _correct(residual, predicted, t, settings)
+        corrected = _correct(residual, predicted, t, settings, accept)
         if corrected is not None and _far(corrected[0], predicted, step, settings):
             corrected = None
         if corrected is None:
@@ -105,7 +122,7 @@ def continue_branch(
             continue
         # a switched branch starts on the bifurcation itself: nothing to detect on its first step
         if initial_tangent is None or len(branch.parameter) > 1:
-            _detect(residual, branch, (z, evaluation, t), (z_new, new, t_new), settings)
+            _detect(residual, branch, (z, evaluation, t), (z_new, new, t_new), settings, accept)
         _record(branch, z_new, new)
         z, evaluation, t = z_new, new, t_new
         if not settings.parameter_min <= z[-1] <= settings.parameter_max:
@@ -130,9 +147,14 @@ def _turned_back(chord: np.ndarray, t: np.ndarray, t_new: np.ndarray, cosine: fl
 
 
 def _correct(
-    residual: Residual, z: np.ndarray, normal: np.ndarray, settings: ContinuationSettings
+    residual: Residual,
+    z: np.ndarray,
+    normal: np.ndarray,
+    settings: ContinuationSettings,
+    accept: Accept,
+    measured: bool = True,
 ) -> tuple[np.ndarray, Evaluation, int] | None:
-    return solve_on_plane(
+    corrected = solve_on_plane(
         residual,
         z,
         normal,
@@ -140,6 +162,10 @@ def _correct(
         settings.max_iterations,
         settings.step_tolerance,
     )
+    if corrected is None:
+        return None
+    z_new, evaluation, iterations = corrected
+    return z_new, accept(z_new, evaluation, measured), iterations
 
 
 def _record(branch: Branch, z: np.ndarray, evaluation: Evaluation) -> None:
@@ -159,6 +185,7 @@ def _detect(
     before: tuple[np.ndarray, Evaluation, np.ndarray],
     after: tuple[np.ndarray, Evaluation, np.ndarray],
     settings: ContinuationSettings,
+    accept: Accept,
 ) -> None:
     """Locate and append the bifurcations between two neighbouring points."""
     turned = np.sign(before[2][-1]) != np.sign(after[2][-1])
@@ -168,7 +195,7 @@ def _detect(
     else:
         kinds = crossing_types(m_before, m_after, bool(turned))
     for kind in kinds:
-        z, evaluation = _locate(residual, before, after, kind, settings)
+        z, evaluation = _locate(residual, before, after, kind, settings, accept)
         branch.bifurcations.append(
             Bifurcation(
                 parameter=float(z[-1]),
@@ -192,6 +219,7 @@ def _locate(
     after: tuple[np.ndarray, Evaluation, np.ndarray],
     kind: str,
     settings: ContinuationSettings,
+    accept: Accept,
 ) -> tuple[np.ndarray, Evaluation]:
     """Bisection on the chord between the two points for the sign change of the test function;
     the better end when a correction fails."""
@@ -200,16 +228,16 @@ def _locate(
     normal = chord / np.linalg.norm(chord)
     f_a = _test(e_a, kind, t_a)
     lo, hi = 0.0, 1.0
-    best = (z_b, e_b)
+    best, tested = (z_b, e_b), False
     for _ in range(settings.bisections):
         middle = 0.5 * (lo + hi)
-        corrected = _correct(residual, z_a + middle * chord, normal, settings)
+        corrected = _correct(residual, z_a + middle * chord, normal, settings, accept, False)
         if corrected is None:
             break
         z_m, e_m, _ = corrected
-        best = (z_m, e_m)
+        best, tested = (z_m, e_m), True
         if np.sign(_test(e_m, kind, t_a)) == np.sign(f_a):
             lo = middle
         else:
             hi = middle
-    return best
+    return (best[0], accept(best[0], best[1], True)) if tested else best

@@ -5,9 +5,11 @@ accepted point, so its Jacobians, multipliers and measures belong to the point r
 """
 
 import math
+import warnings
 from collections.abc import Callable
 
 import numpy as np
+from scipy.linalg import LinAlgWarning, lu_factor, lu_solve
 
 from gearvib.solver.periodic.branch import Evaluation
 
@@ -51,6 +53,7 @@ def solve_on_plane(
     or None when it does not converge (criteria as :func:`solve_fixed`)."""
     anchor = np.array(z, dtype=float)
     z = anchor.copy()
+    bordered = _BorderedSolver(normal)
     for iteration in range(max_iterations + 1):
         evaluation = residual(z[:-1], float(z[-1]))
         r = evaluation.residual
@@ -61,7 +64,7 @@ def solve_on_plane(
             return z, evaluation, iteration
         if iteration == max_iterations:
             return None
-        step = _solve(_bordered(evaluation, normal), -np.append(r, normal @ (z - anchor)))
+        step = bordered.solve(evaluation, -np.append(r, normal @ (z - anchor)))
         if step is None:
             return None
         if _norm(step) <= step_tolerance:
@@ -88,6 +91,32 @@ def _bordered(evaluation: Evaluation, row: np.ndarray) -> np.ndarray:
     matrix[:n, n] = evaluation.jacobian_parameter
     matrix[n] = row
     return matrix
+
+
+class _BorderedSolver:
+    """Solves with [[∂R/∂y, ∂R/∂λ], [row]], factorised once for as long as the evaluations
+    carry the same Jacobian arrays (a chord Newton's frozen ones)."""
+
+    def __init__(self, row: np.ndarray) -> None:
+        self.row = row
+        self.jacobians: tuple[np.ndarray, np.ndarray] | None = None
+        self.factors: tuple[np.ndarray, np.ndarray] | None = None
+
+    def solve(self, evaluation: Evaluation, rhs: np.ndarray) -> np.ndarray | None:
+        held = self.jacobians
+        if (
+            held is None
+            or held[0] is not evaluation.jacobian_y
+            or held[1] is not evaluation.jacobian_parameter
+        ):
+            self.jacobians = (evaluation.jacobian_y, evaluation.jacobian_parameter)
+            matrix = _bordered(evaluation, self.row)
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", LinAlgWarning)
+                self.factors = lu_factor(matrix, check_finite=False)
+        assert self.factors is not None
+        step = lu_solve(self.factors, rhs, check_finite=False)
+        return step if math.isfinite(float(step @ step)) else None
 
 
 def _norm(v: np.ndarray) -> float:
