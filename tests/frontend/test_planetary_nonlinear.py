@@ -1,12 +1,16 @@
 """The nonlinear planetary sweep in the browser: the planetary-response view draws the RMS DTE and
 the contact-loss fraction of every mesh, the mode-type participation and the cancellation ratio
 against mesh frequency, and per harmonic the mode-type shares, the leaked amplitude and the net
-loads on sun, ring and carrier, each trace exactly the API's numbers (linear points dashed, up
-solid, down dotted)."""
+loads on sun, ring and carrier; the RMS motions of every body, the bearing and mesh loads and the
+mesh-harmonic spectra against mesh frequency; at each detail frequency the DTE, mesh-force and
+central-member histories and the dynamic contact pattern of every mesh — each trace exactly the
+API's numbers (linear points dashed, up solid, down dotted)."""
 
 from typing import Any
 
 import httpx
+import numpy as np
+import pytest
 from frontend.browser_support import missing_panels, plot, run_view_with_plots
 
 EXAMPLE = "planetary-response--nonlinear-p4"
@@ -77,6 +81,8 @@ def test_the_nonlinear_sweep_panels_plot_the_api_numbers(dashboard) -> None:
     )
     assert log_axis == "log"
     _assert_harmonic_panels(page, points)
+    _assert_motion_and_load_panels(page, points)
+    _assert_detail_panels(page, result["nonlinear_details"])
     assert page.locator("#result-view .plot[data-plot-id='motion-p1']").count() == 1
     assert not missing_panels(page), missing_panels(page)
     dashboard.screenshot("view-planetary-response-nonlinear")
@@ -120,3 +126,85 @@ def _assert_harmonic_panels(page: Any, points: list[dict[str, Any]]) -> None:
     assert drawn_traces(page, "nonlinear-leak") == leak
     counter = [n for n, *_ in drawn_traces(page, "nonlinear-net-loads-p1") if "(cancelled)" in n]
     assert len(counter) == 3 * 4 * len(SWEEPS)
+
+
+MOTIONS = {
+    "translation": "rms_translation_um",
+    "axial": "rms_axial_um",
+    "tilt": "rms_tilt_urad",
+    "rotation": "rms_rotation_urad",
+}
+
+
+def _assert_motion_and_load_panels(page: Any, points: list[dict[str, Any]]) -> None:
+    """Motions per body, RMS radial force per bearing, mesh RMS and largest force per mesh, and
+    harmonics 1 … 4 of DTE and force of planet 1's sun-planet and ring-planet meshes."""
+    bodies = list(points[0]["motions"])
+    assert len(bodies) == 7
+    for suffix, field in MOTIONS.items():
+        expected = expected_traces(
+            points, bodies, lambda p, i, field=field: p["motions"][bodies[i]][field], SWEEPS
+        )
+        assert drawn_traces(page, f"nonlinear-motion-{suffix}") == expected
+    bearings = [b["bearing"] for b in points[0]["bearing_loads"]]
+    radial = expected_traces(
+        points, bearings, lambda p, i: p["bearing_loads"][i]["rms_radial_force_N"], SWEEPS
+    )
+    assert drawn_traces(page, "nonlinear-bearing-loads") == radial
+    meshes = mesh_names(8)
+    for plot_id, field in (("rms-force", "rms_force_N"), ("max-force", "max_force_N")):
+        expected = expected_traces(
+            points, meshes, lambda p, i, field=field: p["mesh_loads"][field][i], SWEEPS
+        )
+        assert drawn_traces(page, f"nonlinear-mesh-{plot_id}") == expected
+    pairs = [(m, k) for m in (0, 4) for k in range(4)]
+    names = [f"{meshes[m]}, p = {k + 1}" for m, k in pairs]
+    for plot_id, field in (("dte", "dte_um"), ("force", "mesh_force_N")):
+        expected = expected_traces(
+            points,
+            names,
+            lambda p, i, field=field: p["spectrum"][field][pairs[i][0]][pairs[i][1]],
+            SWEEPS,
+        )
+        assert drawn_traces(page, f"nonlinear-spectrum-{plot_id}") == expected
+
+
+def _assert_detail_panels(page: Any, details: list[dict[str, Any]]) -> None:
+    """Per detail: DTE and force histories per mesh, the central members' x, y, z and φ, θ, β,
+    and the 8 contact-pattern heatmaps ([face][roll] of the API's [roll][face] grid)."""
+    assert [d["sweep"] for d in details] == ["up", "down"]
+    meshes = mesh_names(8)
+    for index, detail in enumerate(details):
+        plot_id = f"nonlinear-detail-{index}"
+        x = detail["phase_cycles"]
+        for suffix, field in (("dte", "dte_um"), ("force", "mesh_force_N")):
+            expected = [(name, x, detail[field][i]) for i, name in enumerate(meshes)]
+            _assert_about_mean(drawn_traces(page, f"{plot_id}-{suffix}"), expected)
+        for suffix, fields in (
+            ("translations", ("x_um", "y_um", "z_um")),
+            ("rotations", ("phi_urad", "theta_urad", "beta_urad")),
+        ):
+            expected = [
+                (f"{member} {f.split('_')[0]}", x, detail["members"][member][f])
+                for member in ("sun", "ring", "carrier")
+                for f in fields
+            ]
+            _assert_about_mean(drawn_traces(page, f"{plot_id}-{suffix}"), expected)
+        drawn = plot(page, f"{plot_id}-patterns")["traces"]
+        assert [t["name"] for t in drawn] == meshes
+        for trace, pattern in zip(drawn, detail["contact_patterns"], strict=True):
+            assert trace["type"] == "heatmap"
+            assert trace["x"] == pattern["roll_angle_pinion_deg"]
+            assert trace["y"] == pattern["face_mm"]
+            assert trace["z"] == [list(column) for column in zip(*pattern["load_N_per_mm"])]
+
+
+def _assert_about_mean(
+    drawn: list[Any], expected: list[tuple[str, list[float], list[float]]]
+) -> None:
+    """History traces (name, solid, x, y) = the API's y about its mean (1e-9 of its largest
+    value: the mean is summed in the page)."""
+    assert [(n, d, x) for n, d, x, _ in drawn] == [(n, "solid", x) for n, x, _ in expected]
+    for (*_, y), (*_, values) in zip(drawn, expected, strict=True):
+        about = np.array(values) - np.mean(values)
+        assert y == pytest.approx(about.tolist(), abs=1e-9 * np.abs(values).max())

@@ -5,32 +5,12 @@
 // cancelled to a surviving net load (log scale: the Chapter 6 rules hold at round-off). Per
 // harmonic p of the mesh frequency (``harmonics`` of each point): the share of each linear mode
 // type at that harmonic, the amplitude leaking into the types the rules exclude, and the net
-// loads on sun, ring and carrier (those the rules cancel marked in the legend).
+// loads on sun, ring and carrier (those the rules cancel marked in the legend). Then the motions,
+// loads and detail frequencies (planetary_nonlinear_dynamics.js).
 
 import { COLORS, axis } from "../plot_helpers.js";
-
-const SWEEPS = [
-  ["linear", "lines", "dash"],
-  ["up", "lines+markers", "solid"],
-  ["down", "lines+markers", "dot"],
-];
-
-/** Mesh names in the result's order: the N sun-planet meshes, then the N ring-planet meshes. */
-export function meshNames(count) {
-  const planets = count / 2;
-  return Array.from({ length: count }, (_, i) => `${i < planets ? "sun" : "ring"}-planet P${(i % planets) + 1}`);
-}
-
-const pointsOf = (result, sweep) => result.nonlinear_points.filter((p) => p.sweep === sweep);
-
-function sweepTrace(points, sweep, mode, dash, name, color, y) {
-  return {
-    type: "scatter", mode, name: `${name}, ${sweep}`, legendgroup: name,
-    x: points.map((p) => p.mesh_frequency_Hz), y: points.map(y),
-    line: { color, dash, width: 1.6 },
-    marker: { color, size: 7, symbol: points.map((p) => (p.steady_state ? "circle" : "x-thin-open")) },
-  };
-}
+import { dynamicsPanels } from "./planetary_nonlinear_dynamics.js";
+import { SWEEPS, meshNames, pointsOf, sweepSeries, sweepTrace } from "./planetary_nonlinear_traces.js";
 
 function perMeshPanel(result, id, title, yaxis, field) {
   const names = meshNames(result.nonlinear_points[0][field].length);
@@ -87,18 +67,7 @@ const LOAD_GROUPS = [
 ];
 const MEMBERS = ["sun", "ring", "carrier"];
 
-/** Traces of ``series`` ([name, value(point)]) for every sweep, one colour per series. */
-function seriesTraces(result, series) {
-  const data = [];
-  for (const [sweep, mode, dash] of SWEEPS) {
-    const points = pointsOf(result, sweep).filter((p) => p.harmonics);
-    if (!points.length) continue;
-    series.forEach(([name, value], i) => {
-      data.push(sweepTrace(points, sweep, mode, dash, name, COLORS.series[i % COLORS.series.length], value));
-    });
-  }
-  return data;
-}
+const seriesTraces = (result, series) => sweepSeries(result, series, "harmonics");
 
 const logAxis = (title) => axis(title, { type: "log", exponentformat: "power" });
 
@@ -162,5 +131,5 @@ export function nonlinearPanels(result) {
   ];
   const cancellation = cancellationPanel(result);
   if (cancellation.data.length) out.push(cancellation);
-  return [...out, ...harmonicPanels(result)];
+  return [...out, ...harmonicPanels(result), ...dynamicsPanels(result)];
 }
