@@ -62,6 +62,16 @@ MISSING = {
 }
 
 
+def pytest_sessionstart(session: pytest.Session) -> None:
+    """In the one process that starts the others (xdist's controller, or the only one), before
+    any worker starts: compile the kernels several service processes would otherwise compile
+    at once (:mod:`kernel_warmup`)."""
+    if not hasattr(session.config, "workerinput"):
+        from kernel_warmup import warm_kernels
+
+        warm_kernels()
+
+
 def pytest_itemcollected(item: pytest.Item) -> None:
     """Mark a test by the fixtures it uses (before ``-m`` selects); a store fixture
     parametrized "postgres" asks for ``postgres_url`` only when it runs, so that parameter

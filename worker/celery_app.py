@@ -62,3 +62,12 @@ def make_celery() -> Celery:
 
 
 celery_app = make_celery()
+
+
+def broker_backlog() -> int:
+    """Chunk messages waiting in the broker's queue, not yet taken by any node."""
+    with celery_app.connection_for_read() as connection:
+        connection.ensure_connection(max_retries=1, timeout=BROKER_CONNECT_TIMEOUT_S)
+        with connection.channel() as channel:
+            declared = channel.queue_declare(queue=celery_app.conf.task_default_queue)
+    return int(declared.message_count)

@@ -22,7 +22,7 @@ from gearvib.config import get_settings
 from gearvib.jobs.leases import Heartbeat
 from gearvib.jobs.store import RESERVED, ChunkRef, JobStore
 from gearvib.logs import configure_logging, log_event
-from worker.celery_app import TASK_RUN_CHUNK, celery_app
+from worker.celery_app import TASK_RUN_CHUNK, broker_backlog, celery_app
 
 log = logging.getLogger(__name__)
 
@@ -50,7 +50,10 @@ def _start_heartbeat(sender: Any = None, **_: Any) -> None:
     """Once the pool runs: beat for the node (its own store connection, never forked)."""
     processes = int(getattr(sender.controller, "concurrency", 1) or 1)
     store = JobStore(get_settings().job_store_url)
-    _heartbeat.append(Heartbeat(store, "celery", processes, dispatch, holds=held_chunks).start())
+    beat = Heartbeat(
+        store, "celery", processes, dispatch, holds=held_chunks, backlog=broker_backlog
+    )
+    _heartbeat.append(beat.start())
     log_event(log, "worker.ready", worker=_heartbeat[0].node, processes=processes)
 
 

@@ -7,20 +7,26 @@ from kombu.exceptions import OperationalError
 from gearvib.jobs.execution import RunnerUnavailable
 from gearvib.jobs.leases import Sweeper
 from gearvib.jobs.store import JobStore
-from worker.celery_app import BROKER_CONNECT_TIMEOUT_S, TASK_RUN_CHUNK, celery_app
+from worker.celery_app import (
+    BROKER_CONNECT_TIMEOUT_S,
+    TASK_RUN_CHUNK,
+    broker_backlog,
+    celery_app,
+)
 
 
 class CeleryRunner:
     """Sends each chunk as a ``gearvib.run_chunk`` task; workers may be on any machine.
 
-    The API also sweeps the store for chunks whose lease expired and sends them again, so that
-    a lost node's chunks come back even while no other worker node runs a heartbeat.
+    The API also sweeps the store for chunks whose lease expired or whose message was lost and
+    sends them again, so that a lost node's chunks come back even while no other worker node
+    runs a heartbeat, and a job submitted while the broker was down is sent once it is back.
     """
 
     name = "celery"
 
     def __init__(self, store: JobStore) -> None:
-        self._sweeper = Sweeper(store, self.submit).start()
+        self._sweeper = Sweeper(store, self.submit, backlog=broker_backlog).start()
 
     def shutdown(self) -> None:
         """Stop sweeping."""

@@ -7,8 +7,7 @@ from fastapi import APIRouter, HTTPException, Query, Response
 from starlette.concurrency import run_in_threadpool
 
 from app.deps import JobDep, RunnerDep, StoreDep
-from app.errors import error_response, not_found
-from gearvib.jobs.execution import RunnerUnavailable
+from app.errors import not_found
 from gearvib.jobs.spec import JobSpec
 from gearvib.jobs.status import JobStatus
 from gearvib.jobs.submission import UnknownDesign, submit_job
@@ -18,31 +17,16 @@ router = APIRouter(prefix="/jobs", tags=["jobs"])
 log = logging.getLogger(__name__)
 
 
-@router.post(
-    "",
-    status_code=202,
-    response_model=JobStatus,
-    responses={
-        503: {"description": "The broker is down: the job was not queued (it is stored as failed)."}
-    },
-)
-def create_job(
-    spec: JobSpec, store: StoreDep, runner: RunnerDep, response: Response
-) -> JobStatus | Response:
+@router.post("", status_code=202, response_model=JobStatus)
+def create_job(spec: JobSpec, store: StoreDep, runner: RunnerDep, response: Response) -> JobStatus:
     """Queue a job (202). An identical earlier job (same analysis, design, options and solver
-    version) is returned instead with 200, unless ``"force": true``. 503 when the runner cannot
-    take the job; the job is then stored as failed, so that no job waits for a task that was
-    never sent, and the same spec may be submitted again."""
+    version) is returned instead with 200, unless ``"force": true``. A job submitted while the
+    broker is down is queued all the same, its message saying so, and runs once the broker is
+    back."""
     try:
         job, created = submit_job(store, runner, spec.spec)
     except UnknownDesign as missing:
         raise not_found("design", str(missing)) from missing
-    except RunnerUnavailable as down:
-        message = f"job {down.job_id} was not queued, {down}; submit it again when /health is ok"
-        store.fail_job(down.job_id, message)
-        refused = error_response(503, ["runner"], message, "runner_unavailable")
-        refused.headers["Retry-After"] = "10"
-        return refused
     if created:
         log_event(
             log, "job.submitted", job_id=job.id, analysis=job.analysis, chunks=job.chunk_count

@@ -13,9 +13,13 @@ reserves the chunk under a lease too, renewed only while the node still holds th
 Every node (and the API) sweeps the store every few seconds: each chunk whose lease expired is
 moved back to queued by one conditional UPDATE and dispatched again by the one sweeper that
 moved it, whatever the time limits; if it has not started some leases later (its message went
-to a node that stopped first), it is dispatched once more. A late finish of the earlier attempt is
-harmless: a finished chunk is never counted again, and a second start of a chunk held under a
-live lease is refused.
+to a node that stopped first), it is dispatched once more. A chunk queued at its job's
+submission and held by no node is dispatched again too when the broker's queue has been empty
+while it waited more than a lease: its message went to a node killed before it could record the
+reservation, or the broker lost it. A new job whose chunks the broker did not take (it was down)
+stays queued, and the first sweep after the broker's return dispatches them. A late finish of
+the earlier attempt is harmless: a finished chunk is never counted again, and a second start of
+a chunk held under a live lease is refused.
 """
 
 import logging
@@ -38,6 +42,9 @@ Dispatch = Callable[[str, list[int]], None]
 
 Holds = Callable[[], set[ChunkRef]]
 """The chunks whose broker messages a node holds now (reserved or running)."""
+
+Backlog = Callable[[], int]
+"""How many chunk messages wait in the broker's queue, taken by no node yet."""
 
 
 def node_id(pid: int | None = None) -> str:
@@ -73,9 +80,12 @@ class Sweeper:
     """A thread dispatching again, every few seconds, the chunks whose lease expired anywhere
     (the API runs one; each worker node's :class:`Heartbeat` is one)."""
 
-    def __init__(self, store: JobStore, dispatch: Dispatch, node: str = "") -> None:
+    def __init__(
+        self, store: JobStore, dispatch: Dispatch, node: str = "", backlog: Backlog | None = None
+    ) -> None:
         settings = get_settings()
         self.store, self.dispatch, self.node = store, dispatch, node or node_id()
+        self.backlog = backlog
         self.lease_s, self.period_s = settings.chunk_lease_s, settings.heartbeat_s
         self._stop = threading.Event()
         self._thread = threading.Thread(target=self._run, name="gearvib-leases", daemon=True)
@@ -86,11 +96,12 @@ class Sweeper:
         return self
 
     def sweep(self) -> list[ChunkRef]:
-        """Dispatch again every chunk whose lease has expired, and chunk 0 of every job left
-        unassembled (its run assembles the job); returns them."""
+        """Dispatch again every chunk whose lease has expired or whose message was lost, and
+        chunk 0 of every job left unassembled (its run assembles the job); returns them."""
         expired = self.store.requeue_expired(self.lease_s)
         for job_id, idx in expired:
             log_event(log, "chunk.lease_expired", job_id=job_id, chunk=idx, worker=self.node)
+        expired += self.lost_messages()
         for job_id in self.store.orphaned_assemblies(self.lease_s):
             log_event(
                 log, "job.assembly_orphaned", logging.WARNING, job_id=job_id, worker=self.node
@@ -110,6 +121,20 @@ class Sweeper:
                     error=str(error),
                 )
         return expired
+
+    def lost_messages(self) -> list[ChunkRef]:
+        """The chunks queued, held by no node, for more than a lease while the broker's queue is
+        empty (module doc); none without a broker, or while it does not answer."""
+        if self.backlog is None or not self.store.has_unheld_chunks(self.lease_s):
+            return []
+        try:
+            waiting = self.backlog()
+        except Exception:  # noqa: BLE001 - the broker is down: nothing can be dispatched now
+            return []
+        lost = self.store.claim_unheld_chunks(self.lease_s) if waiting == 0 else []
+        for job_id, idx in lost:
+            log_event(log, "chunk.message_lost", logging.WARNING, job_id=job_id, chunk=idx)
+        return lost
 
     def beat(self) -> None:
         """What the thread does every heartbeat period besides sweeping (nothing here)."""
@@ -147,8 +172,9 @@ class Heartbeat(Sweeper):
         dispatch: Dispatch,
         node: str = "",
         holds: Holds | None = None,
+        backlog: Backlog | None = None,
     ) -> None:
-        super().__init__(store, dispatch, node)
+        super().__init__(store, dispatch, node, backlog)
         self.kind, self.processes, self.holds = kind, processes, holds
 
     def start(self) -> "Heartbeat":

@@ -20,6 +20,7 @@ from sqlalchemy import (
     JSON,
     Boolean,
     Column,
+    ColumnElement,
     DateTime,
     Float,
     Index,
@@ -528,7 +529,8 @@ class JobStore:
         A chunk dispatched again this way must start within ``REDISPATCH_LEASES`` leases of
         ``lease_s``, or it is dispatched once more (its message may have gone to a node that
         stopped before running it, or the broker was down); chunks queued by their job's
-        submission wait in the broker as long as it takes."""
+        submission wait in the broker as long as it takes, unless the broker's queue is empty
+        (:meth:`claim_unheld_chunks`)."""
         now = _now()
         was_held = and_(chunks.c.status == "running", chunks.c.lease_owner.is_not(None))
         with self.engine.begin() as connection:
@@ -612,6 +614,61 @@ class JobStore:
                 .where(chunks.c.job_id == job_id, chunks.c.idx == idx, chunks.c.status == "queued")
                 .values(lease_expires_at=_now())
             )
+
+    def defer_dispatch(self, job_id: str, reason: str) -> None:
+        """A new job whose chunks the runner did not take (the broker is down): the job stays
+        queued, saying why, and its chunks go to the next sweep, which dispatches them once the
+        broker is back."""
+        now = _now()
+        with self.engine.begin() as connection:
+            connection.execute(
+                update(chunks)
+                .where(chunks.c.job_id == job_id, chunks.c.status == "queued")
+                .values(lease_expires_at=now)
+            )
+            connection.execute(
+                update(jobs)
+                .where(jobs.c.id == job_id, jobs.c.status == "queued")
+                .values(message=f"queued; not dispatched yet: {reason}")
+            )
+
+    def _unheld_since(self, lease_s: float) -> ColumnElement[bool]:
+        """Queued chunks of live jobs that no node holds and no sweep dispatched, queued more
+        than ``lease_s`` ago: their message waits in the broker, or was lost with it."""
+        live_jobs = select(jobs.c.id).where(jobs.c.status.in_(["queued", "running"]))
+        return and_(
+            chunks.c.status == "queued",
+            chunks.c.lease_owner.is_(None),
+            chunks.c.lease_expires_at.is_(None),
+            chunks.c.queued_at < _now() - timedelta(seconds=lease_s),
+            chunks.c.job_id.in_(live_jobs),
+        )
+
+    def has_unheld_chunks(self, lease_s: float) -> bool:
+        """Whether a chunk is queued, unheld, for more than ``lease_s`` (:meth:`_unheld_since`)."""
+        with self.engine.connect() as connection:
+            found = connection.execute(
+                select(chunks.c.idx).where(self._unheld_since(lease_s)).limit(1)
+            ).first()
+        return found is not None
+
+    def claim_unheld_chunks(self, lease_s: float) -> list[ChunkRef]:
+        """The chunks queued, unheld, for more than ``lease_s`` while the broker's queue is
+        empty — their messages were lost (taken by a node killed before it recorded them, or
+        with a broker that keeps nothing); each returned to one caller, who dispatches it, and
+        dispatched once more if it has not started within ``REDISPATCH_LEASES`` leases."""
+        now = _now()
+        with self.engine.begin() as connection:
+            rows = connection.execute(
+                update(chunks)
+                .where(self._unheld_since(lease_s))
+                .values(
+                    lease_expires_at=now + timedelta(seconds=REDISPATCH_LEASES * lease_s),
+                    queued_at=now,
+                )
+                .returning(chunks.c.job_id, chunks.c.idx)
+            ).all()
+        return [(str(row.job_id), int(row.idx)) for row in rows]
 
     # worker heartbeats ---------------------------------------------------------------------
     def beat(self, worker_id: str, kind: str, processes: int) -> None:

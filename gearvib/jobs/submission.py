@@ -1,15 +1,20 @@
 """Turning a job spec into a stored job and handing its chunks to a runner."""
 
+import logging
 from typing import Any, Protocol
 
 from pydantic import ValidationError
 
 from gearvib.analyses import REGISTRY
 from gearvib.analyses.base import InputRuleError
+from gearvib.jobs.execution import RunnerUnavailable
 from gearvib.jobs.input_errors import ErrorList, rule_errors, validation_errors
 from gearvib.jobs.spec import JobSpecBase, design_adapter, spec_hash, with_design
 from gearvib.jobs.status import JobRecord
 from gearvib.jobs.store import JobStore
+from gearvib.logs import log_event
+
+log = logging.getLogger(__name__)
 
 
 class Runner(Protocol):
@@ -68,6 +73,8 @@ def check_rules(spec: JobSpecBase) -> None:
 
 def submit_job(store: JobStore, runner: Runner, spec: JobSpecBase) -> tuple[JobRecord, bool]:
     """Store and start a job; an identical earlier job is returned instead unless ``force``.
+    A job the runner cannot take now (the broker is down) stays queued, saying so, and is
+    dispatched by the lease sweep once the broker is back (:mod:`gearvib.jobs.leases`).
 
     Returns ``(job, created)``.
     """
@@ -80,5 +87,10 @@ def submit_job(store: JobStore, runner: Runner, spec: JobSpecBase) -> tuple[JobR
     descriptors = analysis.plan(spec.design, spec.options)
     document = spec.model_dump(mode="json", exclude={"design_id", "force"})
     job = store.create_job(spec.analysis, document, digest, descriptors)
-    runner.submit(job.id, list(range(len(descriptors))))
+    try:
+        runner.submit(job.id, list(range(len(descriptors))))
+    except RunnerUnavailable as down:
+        store.defer_dispatch(job.id, str(down))
+        log_event(log, "job.dispatch_deferred", logging.WARNING, job_id=job.id, reason=str(down))
+        job = store.get_job(job.id) or job
     return job, True

@@ -1,21 +1,27 @@
 """Chunk leases in the store (claim, refusal, takeover, expiry swept once, hand-back, late
-finish), contradicting settings refused in one line, and the node's heartbeat renewing a lease
-while its pool process sits in one long numba call (which holds that process's GIL)."""
+finish), messages lost before a node recorded them and jobs submitted while the broker was
+down sent by the sweep, contradicting settings refused in one line, and the node's heartbeat
+renewing a lease while its pool process sits in one long numba call (which holds that
+process's GIL)."""
 
 import time
 from datetime import UTC, datetime
 from pathlib import Path
 from threading import Barrier, Thread
+from typing import Any
 
 import httpx
 import pytest
 from fault_injection import chunk_states, embedded_service, running_sweep_chunks, slow_sweep
 from sqlalchemy import select
-from support import refusal, service_env, wait_for
+from support import load_example, refusal, service_env, wait_for
 
 from gearvib.config import Settings, check_settings
-from gearvib.jobs.leases import Heartbeat
+from gearvib.jobs.execution import RunnerUnavailable
+from gearvib.jobs.leases import Heartbeat, Sweeper
+from gearvib.jobs.spec import parse_spec
 from gearvib.jobs.store import REDISPATCH_LEASES, RESERVED, JobStore, chunks
+from gearvib.jobs.submission import submit_job
 
 OWNER_A, OWNER_B = "host-a:10/11", "host-b:20/21"
 
@@ -214,3 +220,69 @@ def test_a_reservation_whose_message_the_live_node_dropped_is_dispatched_again(
     assert heartbeat.sweep() == [(job_id, 0)] and sent == [(job_id, [0])]
     with store.engine.connect() as connection:
         assert connection.execute(select(chunks.c.lost)).scalars().all() == [0, 0], "not lost"
+
+
+def sweeper_with_backlog(
+    store: JobStore, waiting: list[int | Exception], lease_s: float
+) -> tuple[Sweeper, list[tuple[str, list[int]]]]:
+    """A sweeper whose broker queue holds ``waiting[0]`` messages (or fails with it)."""
+    sent: list[tuple[str, list[int]]] = []
+
+    def backlog() -> int:
+        if isinstance(waiting[0], Exception):
+            raise waiting[0]
+        return waiting[0]
+
+    sweeper = Sweeper(store, lambda job, idx: sent.append((job, idx)), "host-a:10", backlog)
+    sweeper.lease_s = lease_s
+    return sweeper, sent
+
+
+def test_a_message_lost_before_a_node_recorded_it_is_sent_again_once_the_queue_is_empty(
+    store: JobStore,
+) -> None:
+    """A node killed just after taking a chunk's message from the broker, before its
+    reservation reached the store: the chunk stays queued, held by nobody, while the message
+    waits for the broker's visibility timeout (over an hour by default)."""
+    job_id, other = two_chunk_job(store), two_chunk_job(store)
+    store.reserve_chunk(job_id, 1, "host-b:20" + RESERVED, 60)
+    store.cancel_job(other)
+    waiting: list[int | Exception] = [0]
+    sweeper, sent = sweeper_with_backlog(store, waiting, 0.3)
+    assert sweeper.sweep() == [], "queued less than a lease ago"
+    time.sleep(0.4)
+    waiting[0] = 3
+    assert sweeper.sweep() == [] and sent == [], "its message may still wait in the queue"
+    waiting[0] = ConnectionError("broker down")
+    assert sweeper.sweep() == [], "the broker does not answer: nothing to dispatch to"
+    waiting[0] = 0
+    assert sweeper.sweep() == [(job_id, 0)] and sent == [(job_id, [0])], "lost: sent again"
+    assert sweeper.sweep() == [], "once: it has REDISPATCH_LEASES leases to start"
+    assert store.start_chunk(job_id, 0, OWNER_A, 60) == 1
+    with store.engine.connect() as connection:
+        assert connection.execute(select(chunks.c.lost)).scalars().all() == [0] * 4
+
+
+def test_a_job_submitted_while_the_broker_is_down_is_queued_and_sent_when_it_is_back(
+    store: JobStore,
+) -> None:
+    class BrokerDown:
+        name = "celery"
+
+        def submit(self, job_id: str, chunk_indices: list[int]) -> None:
+            raise RunnerUnavailable(job_id, "the broker is unavailable: connection refused")
+
+        def health(self) -> dict[str, Any]:
+            return {"mode": self.name, "ok": False}
+
+    spec = parse_spec(load_example("geometry--table2.1-unmodified-spur"))
+    job, created = submit_job(store, BrokerDown(), spec)
+    assert created and job.status == "queued"
+    assert job.message == (
+        "queued; not dispatched yet: the broker is unavailable: connection refused"
+    )
+    sweeper, sent = sweeper_with_backlog(store, [0], 60)
+    assert sweeper.sweep() == [(job.id, 0)] and sent == [(job.id, [0])], "sent at the next sweep"
+    assert sweeper.sweep() == []
+    with store.engine.connect() as connection:
+        assert connection.execute(select(chunks.c.lost)).scalars().all() == [0], "not lost"

@@ -3,8 +3,7 @@ API and two Celery nodes on a private append-only redis-server and a fresh Postg
 client threads submit distinct jobs and follow them while a pool process is killed every few
 seconds, a node is killed and replaced, Redis is restarted and the API is restarted. Every job
 ends as expected, every result equals an in-process run, and the store holds each job once
-(besides the record of each submission refused with 503 while Redis restarted: the API stores
-it as failed, "not queued", and the client submits again)."""
+(a job submitted while Redis restarts is accepted and sent once Redis is back)."""
 
 import json
 from pathlib import Path
@@ -58,12 +57,9 @@ def test_every_job_survives_the_faults_once_and_equals_an_in_process_run(
     assert len(report.ids) == JOBS and not unexpected, f"jobs not ending as expected {unexpected}"
     engine = create_engine(postgres_url)
     with engine.connect() as connection:
-        rows = connection.execute(select(jobs.c.id, jobs.c.status, jobs.c.error)).all()
+        stored = connection.execute(select(jobs.c.id)).scalars().all()
     engine.dispose()
-    refused = {r.id for r in rows if r.status == "failed" and "was not queued" in (r.error or "")}
-    accepted = {r.id for r in rows} - refused
-    assert accepted == set(report.ids.values()) and len(accepted) == JOBS, "each job stored once"
-    assert len(refused) <= report.refused, "a refused submission is one the client saw refused"
+    assert sorted(stored) == sorted(report.ids.values()) and len(stored) == JOBS, "stored once"
     for number, job_id in report.ids.items():
         if report.finals[job_id] == "succeeded":
             body = {key: value for key, value in specs[number].items() if key != "_cancel"}

@@ -1,6 +1,7 @@
 """Faults against real processes: worker processes and whole Celery worker nodes killed with
 SIGKILL mid-chunk, a chunk that loses its worker every time, the broker stopped and restarted
-under queued and running jobs, the embedded runner's process killed while other jobs run.
+under queued and running jobs and a job submitted while it is down, the embedded runner's
+process killed while other jobs run.
 
 The distributed tests run a private redis-server (append-only, so that queued messages survive
 its restart) and a fresh PostgreSQL database; the machine's Redis is never touched."""
@@ -217,28 +218,28 @@ def test_broker_stopped_and_restarted_under_queued_and_running_jobs(cluster: Clu
         assert health.status_code == 503
         assert health.json()["status"] == "degraded" and health.json()["broker"]["ok"] is False
         start = time.monotonic()
-        refused = client.post(
+        deferred = client.post(
             "/api/v1/jobs", json=load_example("geometry--table2.1-unmodified-spur")
         )
         answered = time.monotonic() - start
-        print(f"broker down: POST /jobs answered {refused.status_code} in {answered:.2f} s")
+        print(f"broker down: POST /jobs answered {deferred.status_code} in {answered:.2f} s")
         assert answered <= ANSWER_S
-        assert refused.status_code == 503
-        (entry,) = refused.json()["detail"]
-        assert set(entry) == {"loc", "msg", "type"} and "broker is unavailable" in entry["msg"]
-        stored = [j for j in client.get("/api/v1/jobs").json() if j["id"] in entry["msg"]]
-        assert [j["status"] for j in stored] == ["failed"], "a refused job is not left queued"
+        assert deferred.status_code == 202, "accepted while the broker is down"
+        status = deferred.json()
+        assert status["status"] == "queued" and "broker is unavailable" in status["message"]
         assert client.get(f"/api/v1/jobs/{done}/result").text == before
         time.sleep(OUTAGE_S)
         cluster.redis.start()
+        back = time.monotonic()
         final = wait_for_job(client, busy["id"], 120)
         assert final["status"] == "succeeded", final
         print(f"broker back: the job with {queued} chunks queued during the outage succeeded")
         assert len(client.get(f"/api/v1/jobs/{busy['id']}/result").json()["numerical"]) > 0
+        late = wait_for_job(client, status["id"], 120)
+        assert late["status"] == "succeeded", late
+        print(f"the job submitted during the outage ran {time.monotonic() - back:.1f} s after")
+        assert late["message"] != status["message"], "its message no longer says it waits"
         wait_for(lambda: client.get("/health").status_code == 200, 30)
-        again = client.post("/api/v1/jobs", json=load_example("geometry--table2.1-unmodified-spur"))
-        assert again.status_code == 202
-        assert wait_for_job(client, again.json()["id"])["status"] == "succeeded"
         assert client.get(f"/api/v1/jobs/{done}/result").text == before
 
 
