@@ -1,9 +1,10 @@
 """Chaos run on the distributed path (tests/chaos_driver.py): the API and two Celery nodes on a
 private append-only redis-server and a fresh PostgreSQL database (created and dropped here);
 client threads submit distinct jobs and follow them while a pool process is killed every few
-seconds, a node is killed and replaced, Redis and the API are restarted. Prints throughput,
-status latency p50/p95/p99, recovery times, and every job that did not end as expected or whose
-result differs from an in-process run.
+seconds, a node is killed and replaced, Redis and the API are restarted. Prints a progress line
+every minute; at the end (or when stopped by SIGTERM or Ctrl-C, with what it has so far)
+throughput, status latency p50/p95/p99, recovery times, and every job that did not end as
+expected or whose result differs from an in-process run.
 
     .venv/bin/python bench/bench_chaos.py [--jobs 2000] [--clients 16] [--check-every 10]
 """
@@ -17,13 +18,14 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "tests"))
 
-from chaos_driver import chaos_specs, run_chaos
+from chaos_driver import ChaosReport, chaos_specs, run_chaos
 from support import fresh_database
 
 from gearvib.jobs.inline import run_job_inline
 from gearvib.jobs.store import finite_json
 
 SCHEDULE = ["node", "redis", "api", "node", "redis", "api"]
+PROGRESS_EVERY_S = 60.0
 
 
 def main() -> None:
@@ -34,21 +36,25 @@ def main() -> None:
     parser.add_argument("--timeout", type=float, default=3600)
     args = parser.parse_args()
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(1))  # stop the cluster on the way out
-    specs = chaos_specs(args.jobs)
-    with (
-        fresh_database("gearvib_chaos") as url,
-        tempfile.TemporaryDirectory(prefix="gearvib-chaos-") as data,
-    ):
-        report = run_chaos(
-            Path(data),
-            url,
-            specs,
-            clients=args.clients,
-            schedule=SCHEDULE,
-            timeout_s=args.timeout,
-        )
-    print(f"{args.jobs} jobs, {args.clients} clients, 2 Celery nodes x 2 processes, PostgreSQL")
-    print("\n".join(report.lines()))
+    specs, report = chaos_specs(args.jobs), ChaosReport()
+    try:
+        with (
+            fresh_database("gearvib_chaos") as url,
+            tempfile.TemporaryDirectory(prefix="gearvib-chaos-") as data,
+        ):
+            run_chaos(
+                Path(data),
+                url,
+                specs,
+                clients=args.clients,
+                schedule=SCHEDULE,
+                timeout_s=args.timeout,
+                report=report,
+                progress_every_s=PROGRESS_EVERY_S,
+            )
+    finally:
+        print(f"{args.jobs} jobs, {args.clients} clients, 2 Celery nodes x 2 processes, PostgreSQL")
+        print("\n".join(report.lines()))
     wrong = [
         (number, report.finals.get(job_id))
         for number, job_id in report.ids.items()

@@ -75,6 +75,15 @@ class ChaosReport:
     recoveries: dict[str, list[float]] = field(default_factory=dict)
     wall_s: float = 0.0
 
+    def progress_line(self) -> str:
+        """Where a run stands: jobs submitted and ended, faults injected so far."""
+        ended = list(self.finals.values())
+        counts = ", ".join(f"{s} {ended.count(s)}" for s in TERMINAL if s in ended)
+        return (
+            f"[{self.wall_s:7.1f} s] submitted {len(self.ids)}, ended {len(ended)} ({counts}), "
+            f"status polls {len(self.status_s)}, faults {len(self.faults)}"
+        )
+
     def lines(self) -> list[str]:
         """The figures, one per line."""
         p50, p95, p99, top = percentiles(self.status_s)
@@ -82,7 +91,7 @@ class ChaosReport:
             (
                 f"jobs {len(self.ids)}, ended {len(self.finals)} "
                 f"({', '.join(f'{s} {list(self.finals.values()).count(s)}' for s in TERMINAL)}), "
-                f"wall {self.wall_s:.1f} s, throughput {len(self.finals) / self.wall_s:.2f} jobs/s"
+                f"wall {self.wall_s:.1f} s, throughput {len(self.finals) / max(self.wall_s, 1e-9):.2f} jobs/s"
             ),
             (
                 f"requests refused (503) {self.refused}, retried after a connection error "
@@ -258,11 +267,15 @@ def run_chaos(
     pool_kill_every_s: float = 5.0,
     timeout_s: float = 600,
     submit_every_s: float = 0.0,
+    report: ChaosReport | None = None,
+    progress_every_s: float | None = None,
 ) -> ChaosReport:
     """Run the clients against a fresh cluster while the driver injects faults; each client
     waits ``submit_every_s`` between its submissions (so that a small run outlasts the
-    schedule of faults)."""
-    report, lock = ChaosReport(), threading.Lock()
+    schedule of faults). Fills ``report`` (a new one by default), and prints its progress line
+    every ``progress_every_s``. Client threads are daemons: a run stopped by a signal (the
+    cluster stopped on the way out) does not wait for them."""
+    report, lock = report or ChaosReport(), threading.Lock()
     with Cluster(data, database_url, CHAOS_SETTINGS) as cluster:
         cluster.worker("node1", concurrency=2)
         cluster.worker("node2", concurrency=2)
@@ -277,18 +290,24 @@ def run_chaos(
                     lock,
                     deadline,
                     submit_every_s,
-                ).run
+                ).run,
+                daemon=True,
             )
             for i in range(clients)
         ]
         driver = ChaosDriver(cluster, report, lock, pool_kill_every_s)
-        chaos = threading.Thread(target=driver.run, args=(schedule,))
+        chaos = threading.Thread(target=driver.run, args=(schedule,), daemon=True)
         start = time.perf_counter()
         for thread in threads:
             thread.start()
         chaos.start()
         for thread in threads:
-            thread.join()
+            while thread.is_alive():
+                thread.join(progress_every_s)
+                report.wall_s = time.perf_counter() - start
+                if progress_every_s is not None and thread.is_alive():
+                    with lock:
+                        print(report.progress_line(), flush=True)
         driver.stopping.set()
         chaos.join()
         report.wall_s = time.perf_counter() - start
