@@ -87,11 +87,12 @@ class ChaosReport:
     def lines(self) -> list[str]:
         """The figures, one per line."""
         p50, p95, p99, top = percentiles(self.status_s)
+        rate = len(self.finals) / max(self.wall_s, 1e-9)
         out = [
             (
                 f"jobs {len(self.ids)}, ended {len(self.finals)} "
                 f"({', '.join(f'{s} {list(self.finals.values()).count(s)}' for s in TERMINAL)}), "
-                f"wall {self.wall_s:.1f} s, throughput {len(self.finals) / max(self.wall_s, 1e-9):.2f} jobs/s"
+                f"wall {self.wall_s:.1f} s, throughput {rate:.2f} jobs/s"
             ),
             (
                 f"requests refused (503) {self.refused}, retried after a connection error "
