@@ -1,5 +1,6 @@
-"""The p = 4 helical set of the nonlinear planetary tests and a steady state started from the
-linear solution, shared by the nonlinear planetary and phasing tests."""
+"""The p = 4 helical set of the nonlinear planetary tests, a steady state started from the
+linear solution and the deviation of the contact meshes' mean Jacobian from the linear springs,
+shared by the nonlinear planetary, phasing and analysis tests."""
 
 import json
 import math
@@ -8,12 +9,14 @@ from typing import Any
 
 import numpy as np
 
+from gearvib.solver.mesh.grid_force import grid_force_kernel
 from gearvib.solver.planetary.nonlinear import (
     LinearSolution,
     NonlinearSetup,
     NonlinearSteadyState,
     blocked_force_harmonics,
     linear_solution,
+    mesh_force_vector,
     run_to_steady_state,
     static_state,
 )
@@ -52,3 +55,27 @@ def steady_from_linear(
     start = np.zeros(1)
     steady = run_to_steady_state(setup, linear.history(start)[0], linear.velocity(start, f)[0], f)
     return steady, linear, steps
+
+
+def mean_jacobian_deviation(setup: NonlinearSetup, f: float = 1000.0) -> float:
+    """Largest entry of (cycle-mean Jacobian of the 2p contact meshes at the static state, central
+    differences of 1 nm / 1 nm-equivalent rotations over 32 positions) − Σ k δᵀδ + κ γᵀγ of the
+    linear model, over the largest entry of the latter, both weighted by the length scales."""
+    steps = setup.steps_per_cycle(f)
+    args = setup.grid_args(steps)
+    q_static = static_state(setup, steps)
+    positions = np.arange(32) / 32
+    n = setup.dof_count
+    scale = setup.length_scale
+    jacobian = np.zeros((n, n))
+    for k in range(n):
+        step = np.zeros(n)
+        step[k] = 1e-9 / scale[k]
+        for t in positions:
+            plus = mesh_force_vector(setup, q_static + step, float(t), grid_force_kernel, args)[0]
+            minus = mesh_force_vector(setup, q_static - step, float(t), grid_force_kernel, args)[0]
+            jacobian[:, k] += (plus - minus) / (2 * step[k]) / positions.size
+    frozen = setup.couplings.frozen_matrix(n)
+    weighted = (jacobian - frozen) * scale[:, None] * scale[None, :]
+    reference = np.abs(frozen * scale[:, None] * scale[None, :]).max()
+    return float(np.abs(weighted).max() / reference)

@@ -9,8 +9,8 @@ Chapter 6 rules cancel, and the mode-type shares with their leak
 (:func:`gearvib.solver.phasing.nonlinear_rules.harmonic_checks`) on the set's own modes or, for a
 mistuned or unequally spaced set, on those of its tuned, equally spaced counterpart. A planet
 override's sun-planet or ring-planet mesh mistunes that mesh's contact-line model: its k_c and
-k_b are scaled by the override's k over the derived k (:mod:`gearvib.solver.planetary.mistuning`),
-and its κ and c are the scaled model's mesh-cycle means.
+k_b are scaled by the override's k over the derived k, and the override's κ and c are kept apart
+from the scaling (:mod:`gearvib.analyses.planetary_mesh_overrides`).
 
 The input member (sun or carrier, ring fixed) sets the applied torques
 (:mod:`gearvib.solver.planetary.drive`). At each detail frequency (nearest sweep point) a sweep
@@ -24,7 +24,7 @@ from typing import Any
 import numpy as np
 
 from gearvib.analyses.base import InputRuleError, JSONDict, Progress
-from gearvib.analyses.planetary_gears import derived_set
+from gearvib.analyses.planetary_mesh_overrides import nonlinear_set, pattern_springs
 from gearvib.schemas.planetary import PlanetaryDesign
 from gearvib.schemas.planetary_gears import PlanetaryGearsDesign
 from gearvib.schemas.planetary_response_analysis import (
@@ -35,9 +35,7 @@ from gearvib.schemas.planetary_response_analysis import (
 )
 from gearvib.solver.pair.response import contact_pattern
 from gearvib.solver.phasing.nonlinear_rules import harmonic_checks, set_mesh_phases
-from gearvib.solver.planetary.gear_design import GearSet
-from gearvib.solver.planetary.gear_meshes import MESH_NAMES
-from gearvib.solver.planetary.mistuning import mistuned_set, reference_basis
+from gearvib.solver.planetary.mistuning import reference_basis
 from gearvib.solver.planetary.nonlinear import (
     NonlinearSetup,
     NonlinearSteadyState,
@@ -94,6 +92,7 @@ def run_nonlinear_chunk(
         options.damping_ratio,
         segments_per_line=given.mesh_model.segments_per_line,
         input_member=options.nonlinear.input_member,
+        pattern_springs=pattern_springs(given, gears),
         tolerance=options.nonlinear.tolerance,
         max_cycles=options.nonlinear.max_cycles,
     )
@@ -137,33 +136,6 @@ def _detail(
         **detail_histories(setup, steady.q, steps),
         "contact_patterns": patterns,
     }
-
-
-def _override_field(name: str) -> str:
-    return f"{name.replace('-', '_')}_mesh"
-
-
-def nonlinear_set(given: PlanetaryGearsDesign) -> GearSet:
-    """The derived set; a planet override's mesh is a scaled contact-line mesh (module doc)."""
-    overridden = [
-        (name, o.planet, getattr(o, _override_field(name)).k_N_per_m)
-        for o in given.planet_overrides
-        for name in MESH_NAMES
-        if getattr(o, _override_field(name)) is not None
-    ]
-    if not overridden:
-        return derived_set(given)
-    cleared = {_override_field(name): None for name in MESH_NAMES}
-    plain = given.model_copy(
-        update={"planet_overrides": [o.model_copy(update=cleared) for o in given.planet_overrides]}
-    )
-    derived = derived_set(plain)
-    stiffness = given.mesh_model.stiffness
-    factors = {
-        (name, planet): k / getattr(derived.mesh(name, planet).springs, stiffness).k_N_per_m
-        for name, planet, k in overridden
-    }
-    return mistuned_set(plain, factors)
 
 
 def _rule_check(

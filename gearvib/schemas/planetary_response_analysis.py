@@ -129,7 +129,8 @@ class PlanetaryResponseOptions(Schema):
         description="Also sweep the nonlinear model (a set given by its gears only): one chunk "
         "per direction, each keeping its branch. A planet override's sun-planet or ring-planet "
         "mesh mistunes that planet's contact-line mesh: k_c and k_b scaled by the override's k "
-        "over the derived k, κ and c those of the scaled mesh.",
+        "over the derived k; its κ and c kept as given (the contact pattern centred at c, the "
+        "difference to the scaled mesh's κ added as a tilting spring).",
     )
 
     @model_validator(mode="after")

@@ -7,11 +7,19 @@ import numpy as np
 import pytest
 from planetary_nonlinear_cases import nonlinear_design
 
-from gearvib.analyses.planetary_nonlinear import nonlinear_set
+from gearvib.analyses.planetary_mesh_overrides import nonlinear_set, pattern_springs
 from gearvib.jobs.inline import run_job_inline
 from gearvib.schemas.gear_pair import GivenStiffness
 from gearvib.schemas.planetary_gears import PlanetaryGearsDesign
+from gearvib.solver.mesh.grid_force import grid_force_kernel
+from gearvib.solver.phasing.nonlinear_rules import set_mesh_phases
 from gearvib.solver.planetary.gear_design import gear_set
+from gearvib.solver.planetary.nonlinear import (
+    NonlinearSetup,
+    mesh_force_vector,
+    prepare_nonlinear,
+    static_state,
+)
 
 K_C, K_B = 256.0, 4494.0
 """k_c (N/(mm·µm)) and k_b (N/µm) of tests/data/planetary_nonlinear_p4.json, both meshes."""
@@ -117,3 +125,61 @@ def test_carrier_input_details_and_per_point_loads_through_a_job() -> None:
         assert np.mean(detail["mesh_force_N"], axis=1) == pytest.approx(
             point["mesh_loads"]["mean_force_N"], rel=1e-12
         )
+
+
+def _mesh_tangent(setup: NonlinearSetup, mesh: int) -> np.ndarray:
+    """Cycle-mean [[∂F/∂d, ∂F/∂t], [∂M/∂d, ∂M/∂t]] of mesh ``mesh`` at the static state (1000 Hz
+    grid, 32 positions, central differences of 1 nm and 10 nrad along q moving only d or t)."""
+    steps = setup.steps_per_cycle(1000.0)
+    args = setup.grid_args(steps)
+    q_static = static_state(setup, steps)
+    delta, tilt = setup.couplings.dense_rows(setup.dof_count)
+    directions = np.linalg.pinv(np.array([delta[mesh], tilt[mesh]]))
+    tangent = np.zeros((2, 2))
+    for position in np.arange(32) / 32:
+        for column, step in enumerate((1e-9, 1e-8)):
+            u = directions[:, column] * step
+            plus = mesh_force_vector(setup, q_static + u, position, grid_force_kernel, args)[1]
+            minus = mesh_force_vector(setup, q_static - u, position, grid_force_kernel, args)[1]
+            tangent[:, column] += (plus[:, mesh] - minus[:, mesh]) / (2 * step) / 32
+    return tangent
+
+
+def test_an_override_keeps_its_kappa_and_centre_apart_from_the_scaled_stiffness() -> None:
+    """Every segment in contact (ε_β = 1.01): planet 2's sun-planet mesh overridden with the
+    derived k, 1.5 × κ and c 2 mm off. The linear model's spring of that mesh has exactly the
+    override's κ and c. Its contact-line mesh, pattern moved to c and Δκ = κ − κ_own in parallel,
+    has the cycle-mean tangent of planet 1's untouched sun-planet mesh (measured about that
+    mesh's own c) plus Δκ in ∂M/∂t: every entry within 1e-6 of √(diagonal products) (measured
+    8.7e-12). Without the correction (the scaled model's own κ and c, the pattern where the pair
+    puts it) ∂F/∂t is off by k · 2 mm · cos ψ (1e-6, measured 5e-11): the rows measure d 2 mm
+    from the pattern's centre."""
+    document = nonlinear_design(True)
+    tuned = gear_set(PlanetaryGearsDesign.model_validate(document)).design.sun_planet_mesh
+    moved = tuned.model_dump() | {
+        "kappa_Nm_per_rad": 1.5 * tuned.kappa_Nm_per_rad,
+        "center_of_stiffness_mm": tuned.center_of_stiffness_mm + 2.0,
+    }
+    given = PlanetaryGearsDesign.model_validate(
+        document | {"planet_overrides": [{"planet": 2, "sun_planet_mesh": moved}]}
+    )
+    gears = nonlinear_set(given)
+    (override,) = gears.design.planet_overrides
+    assert override.sun_planet_mesh is not None
+    assert override.sun_planet_mesh.kappa_Nm_per_rad == moved["kappa_Nm_per_rad"]
+    assert override.sun_planet_mesh.center_of_stiffness_mm == moved["center_of_stiffness_mm"]
+    own = pattern_springs(given, gears)
+    assert list(own) == ["sun-planet-2"]
+    phases = set_mesh_phases(gears)
+    corrected = prepare_nonlinear(gears, phases, 0.05, pattern_springs=own)
+    k, kappa = corrected.couplings.stiffness[1]
+    assert kappa == moved["kappa_Nm_per_rad"]
+    extra = kappa - own["sun-planet-2"].kappa_Nm_per_rad
+    assert corrected.couplings.tilt_correction.tolist() == [0, extra] + [0] * 6
+    untouched, shifted = _mesh_tangent(corrected, 0), _mesh_tangent(corrected, 1)
+    shifted[1, 1] -= extra
+    scale = np.sqrt(np.outer(np.diag(untouched), np.diag(untouched)))
+    assert np.abs((shifted - untouched) / scale).max() <= 1e-6
+    plain = _mesh_tangent(prepare_nonlinear(gears, phases, 0.05), 1)
+    cos_psi = corrected.couplings.cos_psi[1]
+    assert abs(plain[0, 1] - untouched[0, 1]) == pytest.approx(k * 2e-3 * cos_psi, rel=1e-6)

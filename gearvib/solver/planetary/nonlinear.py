@@ -25,6 +25,7 @@ velocities over ω), as in the gear-pair integrator; a point that does not is
 flagged with its residual.
 """
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from math import ceil
 from typing import Any
@@ -34,6 +35,7 @@ import numpy as np
 from gearvib.solver.mesh.grid_force import grid_force_kernel, grid_kernel_args
 from gearvib.solver.planetary.drive import InputMember, applied_torque
 from gearvib.solver.planetary.gear_design import GearSet
+from gearvib.solver.planetary.mesh_stiffness import MeshSpring
 from gearvib.solver.planetary.model import PlanetaryModel, planetary_model
 from gearvib.solver.planetary.nonlinear_integration import (
     BLOCK_CYCLES,
@@ -78,7 +80,7 @@ class NonlinearSetup:
 
     def couplings_tuple(self) -> tuple[np.ndarray, ...]:
         c = self.couplings
-        return (c.dofs, c.delta, c.tilt, c.arm_m, c.cos_psi, c.phases_cycles)
+        return (c.dofs, c.delta, c.tilt, c.arm_m, c.cos_psi, c.phases_cycles, c.tilt_correction)
 
     def grid_args(self, steps: int) -> tuple[Any, ...]:
         """Each mesh's grid-tabulated kernel arguments on the 2·steps grid, own warm start."""
@@ -105,16 +107,19 @@ def prepare_nonlinear(
     sun_torque_Nm: float | None = None,
     segments_per_line: int = 40,
     input_member: InputMember = "sun",
+    pattern_springs: Mapping[str, MeshSpring] | None = None,
     **integration: Any,
 ) -> NonlinearSetup:
     """Set up the nonlinear model of ``gears`` with mesh phases ``phases_cycles`` (φ_j, sun-planet
     meshes first; :func:`gearvib.solver.phasing.nonlinear_rules.set_mesh_phases`); the sun torque
     T_s the meshes transmit (default: the sum of its sun-planet pinion torques) applied as
-    ``input_member`` drives (:func:`gearvib.solver.planetary.drive.applied_torque`).
+    ``input_member`` drives (:func:`gearvib.solver.planetary.drive.applied_torque`);
+    ``pattern_springs`` the contact-line models' own mean springs of meshes whose model κ and c
+    were given apart from them (:func:`gearvib.solver.planetary.nonlinear_meshes.mesh_couplings`).
     ``integration`` are :class:`NonlinearSettings` fields."""
     model = planetary_model(gears.design)
     system = response_system(model, damping_ratio)
-    couplings = mesh_couplings(gears, model, segments_per_line, phases_cycles)
+    couplings = mesh_couplings(gears, model, segments_per_line, phases_cycles, pattern_springs)
     n = model.dof_count
     if sun_torque_Nm is None:
         sun_torque_Nm = sum(

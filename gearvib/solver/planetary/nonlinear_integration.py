@@ -58,10 +58,11 @@ class NonlinearSettings:
 def mesh_forces(kernel, mesh_args, couplings, q, position, out, loads, pair_q):  # type: ignore[no-untyped-def]
     """out = Σ_j (F_j δ_j + M_j s_j γ_j) over the meshes; loads[:, j] = F_j (N), M_j (N·m).
 
-    ``couplings`` = (dofs (2p, 12), δ entries, s γ entries, Ā_p, cos ψ, φ_j); ``pair_q`` a (12,)
-    buffer for the pair coordinates.
+    ``couplings`` = (dofs (2p, 12), δ entries, s γ entries, Ā_p, cos ψ, φ_j, Δκ_j); ``pair_q`` a
+    (12,) buffer for the pair coordinates. Δκ_j t is added to M_j (a planet override's κ,
+    :mod:`gearvib.solver.planetary.nonlinear_meshes`).
     """
-    dofs, delta, tilt, arms, cos_psi, phases = couplings
+    dofs, delta, tilt, arms, cos_psi, phases, extra_kappa = couplings
     out[:] = 0.0
     for j in range(len(mesh_args)):
         d = 0.0
@@ -74,7 +75,7 @@ def mesh_forces(kernel, mesh_args, couplings, q, position, out, loads, pair_q): 
         at = position + phases[j]
         g = kernel(*mesh_args[j], pair_q, at - floor(at))
         force = g[9] / cos_psi[j]
-        moment = g[1] + arms[j] * force
+        moment = g[1] + arms[j] * force + extra_kappa[j] * t
         loads[0, j] = force
         loads[1, j] = moment
         for k in range(dofs.shape[1]):

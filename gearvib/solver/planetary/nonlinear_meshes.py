@@ -24,11 +24,19 @@ coordinates with F δ_jᵀ + M s_j γ_jᵀ (the transpose of the same map, so th
 Linearised with the mesh-cycle mean tangent matrix this is k δ_jᵀ δ_j + κ γ_jᵀ γ_j: the linear
 model's mesh springs of Eq. (5.1) when it is built from the tangent means.
 
+A mesh whose planetary spring κ_m and centre c_m were given apart from its contact-line model (a
+planet override; the model's own mean springs κ_o, c_o in ``pattern_springs``): the rows measure
+d at c_m while the pair is evaluated with the arm Ā_p of its own centre c_o, which moves the
+contact pattern so that its centre of stiffness sits at c_m, and Δκ = κ_m − κ_o adds Δκ t to M
+(a linear tilting spring in parallel, kept through contact loss). The mean tangent matrix of
+the mesh is then k δ_jᵀ δ_j + κ_m γ_jᵀ γ_j about c_m, the model's spring.
+
 Phases (Chapter 6): mesh j runs at mesh position τ + φ_j, φ_j given by the caller
 (:func:`gearvib.solver.phasing.nonlinear_rules.set_mesh_phases`: sun-planet Z_s(α_i − α_1)/2π,
 ring-planet −Z_r(α_i − α_1)/2π cycles). Units SI.
 """
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from math import cos, sin, tan
 
@@ -37,6 +45,7 @@ import numpy as np
 from gearvib.solver.mesh.force import PairMesh
 from gearvib.solver.planetary.gear_design import GearSet, SetMesh
 from gearvib.solver.planetary.gear_meshes import MESH_NAMES
+from gearvib.solver.planetary.mesh_stiffness import MeshSpring
 from gearvib.solver.planetary.model import PlanetaryModel
 from gearvib.solver.planetary.stiffness import planetary_springs
 
@@ -52,7 +61,8 @@ class MeshCouplings:
     the entries of δ_j and s_j γ_j on them (m, rad per unit coordinate); ``arm_m`` Ā_p of the
     model's centre of stiffness c (in the pair's face coordinate σ c); ``cos_psi`` cos ψ of each
     pair; ``phases_cycles`` φ_j; ``stiffness`` (2p, 2) the model's k (N/m) and κ (N·m/rad), the
-    mean tangent ones when the set's ``mesh_model.stiffness`` is ``tangent``; ``pairs`` the
+    mean tangent ones when the set's ``mesh_model.stiffness`` is ``tangent``;
+    ``tilt_correction`` Δκ_j (N·m/rad, 0 unless given apart, module docstring); ``pairs`` the
     gear-pair meshes (kernel arguments).
     """
 
@@ -64,6 +74,7 @@ class MeshCouplings:
     cos_psi: np.ndarray
     phases_cycles: np.ndarray
     stiffness: np.ndarray
+    tilt_correction: np.ndarray
     pairs: tuple[PairMesh, ...]
 
     @property
@@ -101,13 +112,20 @@ def _coupled(row: np.ndarray) -> np.ndarray:
 
 
 def mesh_couplings(
-    gears: GearSet, model: PlanetaryModel, segments_per_line: int, phases_cycles: np.ndarray
+    gears: GearSet,
+    model: PlanetaryModel,
+    segments_per_line: int,
+    phases_cycles: np.ndarray,
+    pattern_springs: Mapping[str, MeshSpring] | None = None,
 ) -> MeshCouplings:
     """Couplings of every mesh of ``gears`` to the coordinates of ``model`` (its SI model), the
-    meshes at phases ``phases_cycles`` (φ_j, sun-planet meshes first)."""
+    meshes at phases ``phases_cycles`` (φ_j, sun-planet meshes first); ``pattern_springs`` by
+    label (``sun-planet-2``): the own mean springs of meshes given apart (module docstring)."""
     springs = planetary_springs(model)
     sigma = _axial_sign(gears)
+    own_springs = pattern_springs or {}
     labels, dofs, delta, tilt, arms, cosines, stiffness, pairs = [], [], [], [], [], [], [], []
+    corrections = []
     cache: dict[int, PairMesh] = {}
     for name in MESH_NAMES:
         sign = -sigma if name == "sun-planet" else sigma
@@ -121,11 +139,13 @@ def mesh_couplings(
                 id(set_mesh.pair), PairMesh.from_design(set_mesh.pair, segments_per_line)
             )
             spring = (model.sun_meshes if name == "sun-planet" else model.ring_meshes)[planet - 1]
+            own = own_springs.get(label)
             labels.append(label)
             dofs.append(chosen)
             delta.append(rows[0, chosen])
             tilt.append(sign * rows[1, chosen])
-            arms.append(pitch_arm_m(pair, sigma * spring.center_m))
+            arms.append(pitch_arm_m(pair, sigma * spring.center_m if own is None else own.center_m))
+            corrections.append(0.0 if own is None else spring.kappa - own.kappa_Nm_per_rad)
             cosines.append(cos(pair.frame.base_helix_angle_rad))
             stiffness.append((spring.k, spring.kappa))
             pairs.append(pair)
@@ -138,6 +158,7 @@ def mesh_couplings(
         cos_psi=np.array(cosines),
         phases_cycles=np.asarray(phases_cycles, dtype=float),
         stiffness=np.array(stiffness),
+        tilt_correction=np.array(corrections),
         pairs=tuple(pairs),
     )
 

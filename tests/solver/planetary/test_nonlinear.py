@@ -9,18 +9,15 @@ from typing import Any
 
 import numpy as np
 import pytest
-from planetary_nonlinear_cases import nonlinear_design, steady_from_linear
+from planetary_nonlinear_cases import mean_jacobian_deviation, nonlinear_design, steady_from_linear
 
 from gearvib.schemas.planetary_gears import PlanetaryGearsDesign
-from gearvib.solver.mesh.grid_force import grid_force_kernel
 from gearvib.solver.phasing.nonlinear_rules import set_mesh_phases
 from gearvib.solver.planetary.gear_design import gear_set
 from gearvib.solver.planetary.nonlinear import (
     NonlinearSetup,
-    mesh_force_vector,
     prepare_nonlinear,
     rms_dte_m,
-    static_state,
 )
 from gearvib.solver.planetary.nonlinear_integration import (
     integrate_cycles,
@@ -99,26 +96,7 @@ def test_frozen_matrix_is_the_cycle_mean_tangent_of_the_contact_meshes(
     """Every segment in contact: the finite-difference Jacobian of the 2p contact-line meshes at
     the static state, averaged over the 32 positions of the mesh cycle the springs were taken
     from, equals Σ k δᵀδ + κ γᵀγ of the linear model (Eq. 5.1) to 1e-4 of its largest entry."""
-    steps = constant.steps_per_cycle(1000.0)
-    args = constant.grid_args(steps)
-    q_static = static_state(constant, steps)
-    positions = np.arange(32) / 32
-    n = constant.dof_count
-    scale = constant.length_scale
-    jacobian = np.zeros((n, n))
-    for k in range(n):
-        step = np.zeros(n)
-        step[k] = 1e-9 / scale[k]
-        for t in positions:
-            plus = mesh_force_vector(constant, q_static + step, float(t), grid_force_kernel, args)[
-                0
-            ]
-            minus = mesh_force_vector(constant, q_static - step, float(t), grid_force_kernel, args)
-            jacobian[:, k] += (plus - minus[0]) / (2 * step[k]) / positions.size
-    frozen = constant.couplings.frozen_matrix(n)
-    weighted = (jacobian - frozen) * scale[:, None] * scale[None, :]
-    reference = np.abs(frozen * scale[:, None] * scale[None, :]).max()
-    assert np.abs(weighted).max() <= 1e-4 * reference
+    assert mean_jacobian_deviation(constant) <= 1e-4
 
 
 @pytest.mark.parametrize("f", [800.0, 2000.0])
