@@ -6,7 +6,8 @@ integrated to steady state), the continuation the `method: continuation` of pair
 period-1 curve with Floquet stability, folds and bifurcations, and the period-2 branches of its
 period doublings). The static mesh cycle and the JIT compilation are done before the clocks
 start. Prints both wall and CPU times, the continuation's share of the time sweeps' (target at
-most 0.1), the load average, the points traced and the bifurcations found.
+most 0.1) with and without the period-2 branches, the load average, the points traced and the
+bifurcations found. BLAS runs on one thread (as the time sweeps' numba kernels, one core).
 
     .venv/bin/python bench/bench_pair_continuation.py [time-sweep points] [step_max]
 """
@@ -61,11 +62,16 @@ def main() -> None:
     design = GearPairDesign.model_validate(json.loads(EXAMPLE.read_text())["design"])
     sweeps = _options(points=points, spacing="log", sweeps=["up", "down"])
     continuation = _options(method="continuation", continuation={"step_max": step_max})
+    period_one = _options(
+        method="continuation",
+        continuation={"step_max": step_max, "period_doubled_branches": False},
+    )
     warm = _options(mesh_frequency_stop_Hz=310.0, points=2, sweeps=["up"])
     _run(design, warm)
     _run(design, _options(mesh_frequency_stop_Hz=305.0, method="continuation"))
     load = os.getloadavg()[0]
     c_wall, c_cpu, (traced,) = _run(design, continuation)
+    p_wall, p_cpu, (single,) = _run(design, period_one)
     t_wall, t_cpu, _ = _run(design, sweeps)
     print(f"load average before: {load:.1f}, after: {os.getloadavg()[0]:.1f}")
     print(f"time sweeps ({points} frequencies up and down): wall {t_wall:.1f} s, CPU {t_cpu:.1f} s")
@@ -75,6 +81,11 @@ def main() -> None:
         f"{len(traced['branches'])} branches, converged {traced['converged']}"
     )
     print(f"continuation / time sweeps: wall {c_wall / t_wall:.3f}, CPU {c_cpu / t_cpu:.3f}")
+    print(
+        f"period-1 curve alone: wall {p_wall:.1f} s, CPU {p_cpu:.1f} s, "
+        f"{len(single['branches'][0]['points'])} points; / time sweeps: wall "
+        f"{p_wall / t_wall:.3f}, CPU {p_cpu / t_cpu:.3f}"
+    )
     for b in traced["bifurcations"]:
         print(f"  {b['type']} at {b['mesh_frequency_Hz']:.1f} Hz (branch {b['branch']})")
 

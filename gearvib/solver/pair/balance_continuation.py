@@ -76,7 +76,9 @@ class ChordBalance:
     Jacobians of the last point kept, full evaluations with multipliers and measures by
     :meth:`accept`. Where an iteration contracts the residual by less than
     :data:`CONTRACTION` (far from the last point kept, or next to a pitchfork, where the kept
-    Jacobian is singular on the new branch), the Jacobians are refreshed there."""
+    Jacobian is singular on the new branch), the Jacobians are refreshed there. The first
+    point's Jacobians are not kept (a switched branch starts on the bifurcation, where they are
+    singular along it): the first step is corrected by full Newton."""
 
     def __init__(self, balance: MeshBalance, measures: MeasureFunction, tolerance: float) -> None:
         self.balance = balance
@@ -84,6 +86,7 @@ class ChordBalance:
         self.tolerance = tolerance
         self.frozen: Evaluation | None = None
         self.previous = np.inf
+        self.started = False
 
     def __call__(self, x: np.ndarray, lam: float) -> Evaluation:
         """R(x, λ) with the kept Jacobians, or refreshed ones (see the class docstring)."""
@@ -108,7 +111,9 @@ class ChordBalance:
         x, lam = z[:-1], float(z[-1])
         if evaluation.multipliers is None:
             evaluation = self.balance(x, lam)
-            self.frozen, self.previous = evaluation, np.inf
+            if self.started:
+                self.frozen, self.previous = evaluation, np.inf
+            self.started = True
             values = balance_multipliers(self.balance, x, lam)
         else:
             values = evaluation.multipliers

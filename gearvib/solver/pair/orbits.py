@@ -41,7 +41,9 @@ PERIOD_ONE_DIFFERENCE = 1e-2
 """A period-2 orbit whose two cycles differ by less than this (relative) is a period-1 orbit."""
 REASON_REJOINED = "rejoined the period-1 branch (at the other period doubling)"
 CONTINUATION_HARMONICS = 16
-"""Harmonics of the continuation's harmonic balance (32 half orders on period-2 branches)."""
+"""Harmonics of the continuation's harmonic balance (twice as many half orders on period-2
+branches: with as many, up to 8 × the mesh frequency, their corrector stalls within 20–60
+points of the period doublings near 1000 Hz)."""
 BALANCE_SAMPLES = 256
 """AFT samples per mesh cycle of the continuation's harmonic balance."""
 BALANCE_TOLERANCE = 1e-2
@@ -168,19 +170,29 @@ def balanced_state(orbit: OrbitSystem, balanced: BalancedOrbit) -> np.ndarray:
     return np.concatenate([at_zero @ c, rate @ c])
 
 
+def _rejoin_cut(branch: Branch) -> int | None:
+    """Points to keep of a period-2 branch whose orbits repeat every cycle again (see
+    :func:`rejoined_period_one`), None while they do not."""
+    difference = branch.measure("period_one_difference") if branch.measures else np.zeros(0)
+    left = np.flatnonzero(difference > 10 * PERIOD_ONE_DIFFERENCE)
+    if not left.size:
+        return None
+    back = np.flatnonzero(difference[left[0] :] < PERIOD_ONE_DIFFERENCE)
+    return int(left[0] + back[0]) + 1 if back.size else None
+
+
+def _rejoined(branch: Branch) -> str:
+    return REASON_REJOINED if _rejoin_cut(branch) is not None else ""
+
+
 def rejoined_period_one(branch: Branch) -> Branch:
     """A period-2 branch cut where its orbits repeat every cycle again: once their two cycles
     have differed by 10 × :data:`PERIOD_ONE_DIFFERENCE` (relative), the first point below it
     is the other period doubling, past which the doubled map's continuation would go on along
     period-1 orbits."""
-    difference = branch.measure("period_one_difference") if branch.measures else np.zeros(0)
-    left = np.flatnonzero(difference > 10 * PERIOD_ONE_DIFFERENCE)
-    if not left.size:
+    cut = _rejoin_cut(branch)
+    if cut is None:
         return branch
-    back = np.flatnonzero(difference[left[0] :] < PERIOD_ONE_DIFFERENCE)
-    if not back.size:
-        return branch
-    cut = int(left[0] + back[0]) + 1
     return Branch(
         period_multiple=branch.period_multiple,
         parameter=branch.parameter[:cut],
@@ -258,6 +270,7 @@ def trace_pair_orbits(
                     initial_tangent=direction,
                     period_multiple=2,
                     accept=residual.accept,
+                    finished=_rejoined,
                 )
                 branches.append((rejoined_period_one(branch), doubled))
     return ContinuationResult(branches=[_with_states(b, hb) for b, hb in branches])

@@ -76,10 +76,12 @@ def continue_branch(
     initial_tangent: np.ndarray | None = None,
     period_multiple: int = 1,
     accept: Accept = _as_is,
+    finished: Callable[[Branch], str] = lambda branch: "",
 ) -> Branch:
     """Trace the branch through (y, λ); ``initial_tangent`` starts it in a chosen direction
     (branch switching), otherwise along +λ × ``direction``; ``accept`` completes the
-    evaluation of each point kept (see the module docstring)."""
+    evaluation of each point kept (see the module docstring); the branch ends (converged) as soon
+    as ``finished`` returns a reason for it."""
     branch = Branch(period_multiple=period_multiple)
     y, evaluation, ok = solve_fixed(
         residual, y, parameter, settings.tolerance, settings.max_iterations, settings.step_tolerance
@@ -104,7 +106,14 @@ def continue_branch(
             return branch
         predicted = z + step * t
         corrected = _correct(residual, predicted, t, settings, accept)
-        if corrected is not None and _far(corrected[0], predicted, step, settings):
+        # a switched branch leaves the bifurcation along t only to first order: its first
+        # correction (in λ, second order) may be large without being a jump to another branch
+        switched_start = initial_tangent is not None and len(branch.parameter) == 1
+        if (
+            corrected is not None
+            and not switched_start
+            and _far(corrected[0], predicted, step, settings)
+        ):
             corrected = None
         if corrected is None:
             step *= 0.5
@@ -121,10 +130,14 @@ def continue_branch(
                 return branch
             continue
         # a switched branch starts on the bifurcation itself: nothing to detect on its first step
-        if initial_tangent is None or len(branch.parameter) > 1:
+        if not switched_start:
             _detect(residual, branch, (z, evaluation, t), (z_new, new, t_new), settings, accept)
         _record(branch, z_new, new)
         z, evaluation, t = z_new, new, t_new
+        reason = finished(branch)
+        if reason:
+            branch.converged, branch.reason = True, reason
+            return branch
         if not settings.parameter_min <= z[-1] <= settings.parameter_max:
             branch.converged, branch.reason = True, REASON_RANGE
             return branch
@@ -221,23 +234,42 @@ def _locate(
     settings: ContinuationSettings,
     accept: Accept,
 ) -> tuple[np.ndarray, Evaluation]:
-    """Bisection on the chord between the two points for the sign change of the test function;
-    the better end when a correction fails."""
+    """Root of the test function on the chord between the two points by false position with
+    the Illinois halving (superlinear where the test function is smooth, a bisection's bracket
+    where it is not), until the bracket or the last move is below 2^−``bisections`` of the
+    chord, at most ``bisections`` corrections; the better end when a correction fails."""
     (z_a, e_a, t_a), (z_b, e_b, _) = before, after
     chord = z_b - z_a
     normal = chord / np.linalg.norm(chord)
-    f_a = _test(e_a, kind, t_a)
     lo, hi = 0.0, 1.0
-    best, tested = (z_b, e_b), False
+    f_lo, f_hi = _test(e_a, kind, t_a), _test(e_b, kind, t_a)
+    width = 0.5**settings.bisections
+    best, tested, side = (z_b, e_b), False, 0
     for _ in range(settings.bisections):
-        middle = 0.5 * (lo + hi)
+        middle = _false_position(lo, hi, f_lo, f_hi)
         corrected = _correct(residual, z_a + middle * chord, normal, settings, accept, False)
         if corrected is None:
             break
         z_m, e_m, _ = corrected
+        f_m = _test(e_m, kind, t_a)
         best, tested = (z_m, e_m), True
-        if np.sign(_test(e_m, kind, t_a)) == np.sign(f_a):
-            lo = middle
+        if np.sign(f_m) == np.sign(f_lo):
+            moved, lo, f_lo = middle - lo, middle, f_m
+            f_hi = 0.5 * f_hi if side == -1 else f_hi
+            side = -1
         else:
-            hi = middle
+            moved, hi, f_hi = hi - middle, middle, f_m
+            f_lo = 0.5 * f_lo if side == 1 else f_lo
+            side = 1
+        if hi - lo < width or moved < width:
+            break
     return (best[0], accept(best[0], best[1], True)) if tested else best
+
+
+def _false_position(lo: float, hi: float, f_lo: float, f_hi: float) -> float:
+    """Where the line through the bracket's ends crosses zero (its middle when they do not
+    bracket a sign change or the crossing is at an end)."""
+    if np.sign(f_lo) == np.sign(f_hi) or f_lo == f_hi:
+        return 0.5 * (lo + hi)
+    x = lo + (hi - lo) * f_lo / (f_lo - f_hi)
+    return x if lo < x < hi else 0.5 * (lo + hi)
