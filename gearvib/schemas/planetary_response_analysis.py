@@ -8,7 +8,7 @@ dynamic generalized forces on a central member, moments about its mass centre, b
 
 from typing import Annotated, Literal, Self
 
-from pydantic import Field, model_validator
+from pydantic import Field, ValidationInfo, field_validator, model_validator
 
 from gearvib.schemas.common import MAX_SAMPLES, ResultSchema, Schema
 from gearvib.schemas.phasing_analysis import Category, MemberVanishing
@@ -62,9 +62,9 @@ class NonlinearSweepOptions(Schema):
     detail_frequencies_Hz: list[Annotated[float, Field(gt=0)]] = Field(
         default_factory=list,
         max_length=MAX_NONLINEAR_DETAILS,
-        description=f"Mesh frequencies (nearest sweep point, each direction; at most "
-        f"{MAX_NONLINEAR_DETAILS}) with time histories over the recorded cycles and the dynamic "
-        "contact pattern of every mesh.",
+        description=f"Mesh frequencies within the nonlinear sweep (nearest sweep point, each "
+        f"direction; at most {MAX_NONLINEAR_DETAILS}) with time histories over the recorded "
+        "cycles and the dynamic contact pattern of every mesh.",
     )
 
     @model_validator(mode="after")
@@ -72,6 +72,20 @@ class NonlinearSweepOptions(Schema):
         if self.mesh_frequency_stop_Hz <= self.mesh_frequency_start_Hz:
             raise ValueError("mesh_frequency_stop_Hz must exceed mesh_frequency_start_Hz")
         return self
+
+    @field_validator("detail_frequencies_Hz")
+    @classmethod
+    def _within_sweep(cls, value: list[float], info: ValidationInfo) -> list[float]:
+        start = info.data.get("mesh_frequency_start_Hz")
+        stop = info.data.get("mesh_frequency_stop_Hz")
+        if start is not None and stop is not None:
+            outside = [f for f in value if not start <= f <= stop]
+            if outside:
+                raise ValueError(
+                    f"detail frequencies {outside} Hz lie outside the nonlinear sweep "
+                    f"{start}–{stop} Hz"
+                )
+        return value
 
 
 class PlanetaryResponseOptions(Schema):

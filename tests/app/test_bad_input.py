@@ -462,6 +462,12 @@ CASES: list[tuple[str, Spec, list[str | int], str | None]] = [
         None,
     ),
     (
+        "nonlinear planetary detail outside the sweep",
+        spec_from(NONLINEAR, setter("options.nonlinear.detail_frequencies_Hz", [5000.0])),
+        ["body", "options", "nonlinear", "detail_frequencies_Hz"],
+        None,
+    ),
+    (
         "nonlinear planetary input on the ring",
         spec_from(NONLINEAR, setter("options.nonlinear.input_member", "ring")),
         ["body", "options", "nonlinear", "input_member"],
