@@ -30,7 +30,7 @@ from gearvib.solver.pair.mesh_balance import MeshBalance
 from gearvib.solver.pair.orbit_system import FREQUENCY_SCALE_HZ, HB_POSITIONS, OrbitSystem
 from gearvib.solver.pair.response import point_metrics
 from gearvib.solver.periodic.arclength import ContinuationSettings, continue_branch
-from gearvib.solver.periodic.branch import Branch, ContinuationResult
+from gearvib.solver.periodic.branch import Bifurcation, Branch, ContinuationResult
 from gearvib.solver.periodic.harmonic_balance import HarmonicBalance, derivative_matrix
 from gearvib.solver.periodic.harmonic_count import adapt_harmonics
 from gearvib.solver.periodic.newton import solve_fixed
@@ -225,6 +225,7 @@ def continuation_settings(
         fast_iterations=3,
         bisections=8,
         min_tangent_cosine=0.5,
+        divergence=10.0,
         max_correction=0.5,
     )
 
@@ -238,7 +239,8 @@ def trace_pair_orbits(
     harmonics: int = CONTINUATION_HARMONICS,
 ) -> ContinuationResult:
     """The period-1 branch from the HB orbit at ``settings.parameter_min`` (``start_harmonics``,
-    then ``harmonics``) and the period-2 branches of its period doublings (``switch_branches``),
+    then ``harmonics``) and the period-2 branches of its period doublings (``switch_branches``;
+    none from a doubling that a period-2 branch traced before has reached),
     by the condensed harmonic balance with split-monodromy stability
     (:mod:`.balance_continuation`). Each branch's ``y`` is the shooting state (r, r') at θ = 0."""
     single = MeshBalance(orbit, harmonics, samples_per_cycle=BALANCE_SAMPLES)
@@ -259,7 +261,7 @@ def trace_pair_orbits(
             orbit, 2 * harmonics, base_periods=2, samples_per_cycle=BALANCE_SAMPLES
         )
         for bifurcation in primary.bifurcations:
-            if bifurcation.type == "period-doubling":
+            if bifurcation.type == "period-doubling" and not _joined(branches, bifurcation):
                 x2, direction = doubled_start(single, doubled, bifurcation)
                 residual = ChordBalance(doubled, measures, settings.tolerance)
                 branch = continue_branch(
@@ -274,6 +276,17 @@ def trace_pair_orbits(
                 )
                 branches.append((rejoined_period_one(branch), doubled))
     return ContinuationResult(branches=[_with_states(b, hb) for b, hb in branches])
+
+
+def _joined(branches: list[tuple[Branch, MeshBalance]], bifurcation: Bifurcation) -> bool:
+    """A period-2 branch traced already rejoined the period-1 branch and spans this period
+    doubling: it joins the two, and tracing from here would follow it back."""
+    return any(
+        b.period_multiple == 2
+        and b.reason == REASON_REJOINED
+        and min(b.parameter) <= bifurcation.parameter <= max(b.parameter)
+        for b, _ in branches
+    )
 
 
 def _with_states(branch: Branch, solver: MeshBalance) -> Branch:

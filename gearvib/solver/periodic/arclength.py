@@ -60,6 +60,11 @@ class ContinuationSettings:
     lies behind the old one along it, is retried at half the step (−1: never; sharply bending
     branches with a noisy corrector need e.g. 0.9, else the corrector can land on the part of
     the branch already traced)."""
+    divergence: float = np.inf
+    """A correction whose residual grows beyond this multiple of its first one is abandoned at
+    once (the step halves), instead of iterated to ``max_iterations`` (for correctors whose
+    iterations are costly; a contact oscillator's Newton passes through such growth and
+    converges)."""
     max_correction: float = np.inf
     """A step whose corrector moved the predicted point by more than this times the step (plus
     ten times ``tolerance``, the corrector's own noise) is retried at half the step (a large
@@ -174,6 +179,7 @@ def _correct(
         settings.tolerance,
         settings.max_iterations,
         settings.step_tolerance,
+        settings.divergence,
     )
     if corrected is None:
         return None

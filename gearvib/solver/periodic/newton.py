@@ -48,9 +48,11 @@ def solve_on_plane(
     tolerance: float,
     max_iterations: int,
     step_tolerance: float = 0.0,
+    divergence: float = math.inf,
 ) -> tuple[np.ndarray, Evaluation, int] | None:
     """Newton on R(y, λ) = 0 with (z' − z)·normal = 0, z = (y, λ): (z', evaluation, iterations),
-    or None when it does not converge (criteria as :func:`solve_fixed`)."""
+    or None when it does not converge (criteria as :func:`solve_fixed`) or its residual grows
+    beyond ``divergence`` times the first one."""
     anchor = np.array(z, dtype=float)
     z = anchor.copy()
     bordered = _BorderedSolver(normal)
@@ -62,6 +64,10 @@ def solve_on_plane(
             return None
         if size <= tolerance:
             return z, evaluation, iteration
+        if iteration == 0:
+            first = size
+        elif size > divergence * first:
+            return None
         if iteration == max_iterations:
             return None
         step = bordered.solve(evaluation, -np.append(r, normal @ (z - anchor)))

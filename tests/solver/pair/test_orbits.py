@@ -57,8 +57,9 @@ def test_twist_subharmonic_period_doubling_and_its_period_2_branch() -> None:
     """Section 3.3.4: near twice the twist resonance (≈ 490 Hz nonlinear) the period-1 orbit
     loses stability through −1 and the twist responds at half the mesh frequency (Fig. 3.11).
     The continuation finds both period doublings bounding the unstable interval (measured
-    991.7 and 1065.0 Hz), a real multiplier below −1 between them, and traces the period-2
-    branch from them, whose orbits carry a half-order twist amplitude."""
+    986.9 and 1069.9 Hz), a real multiplier below −1 between them, and traces the period-2
+    branch between them (from 986.9 Hz back to the period-1 branch past 1069.9 Hz), whose orbits
+    carry a half-order twist amplitude."""
     settings = continuation_settings(900.0, 1150.0, step_max=1.0)
     traced = trace_pair_orbits(table_2_1_orbits(), settings)
     primary, *doubled = traced.branches
@@ -73,7 +74,14 @@ def test_twist_subharmonic_period_doubling_and_its_period_2_branch() -> None:
     assert inside.any()
     for k in np.flatnonzero(inside):
         assert not primary.stable[k] and np.min(primary.multipliers[k].real) < -1.0
-    assert len(doubled) == 2 and all(b.period_multiple == 2 for b in doubled)
+    assert all(b.period_multiple == 2 for b in doubled)
+    spans = [
+        min(b.parameter) * FREQUENCY_SCALE_HZ <= doublings[0]
+        and max(b.parameter) * FREQUENCY_SCALE_HZ >= doublings[1]
+        for b in doubled
+    ]
+    # one branch from each doubling, or one that joins both (the other is then not traced again)
+    assert len(doubled) == 2 or (len(doubled) == 1 and spans[0])
     longest = max(doubled, key=lambda b: len(b.parameter))
     assert len(longest.parameter) >= 10
     assert (
