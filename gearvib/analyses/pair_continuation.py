@@ -1,6 +1,7 @@
 """The `continuation` method of `pair-response`: periodic orbits of Eq. (3.6) traced in mesh
-frequency by shooting and pseudo-arc-length continuation (gearvib.solver.pair.orbits), with
-Floquet stability, located folds and bifurcations and the period-2 branches of period doublings.
+frequency by harmonic balance and pseudo-arc-length continuation (gearvib.solver.pair.orbits),
+with Floquet stability from the mesh tangent along each orbit, located folds and bifurcations
+and the period-2 branches of period doublings.
 One chunk; a branch that stalls or runs out of points is returned as far as it was traced, with
 ``converged`` false and the reason."""
 
