@@ -135,7 +135,9 @@ class PairModesResult(ResultSchema):
 
 
 class PairContinuationOptions(Schema):
-    """Numerical settings of `method: continuation` (periodic orbits by shooting)."""
+    """Numerical settings of `method: continuation` (periodic orbits by harmonic balance on the
+    mesh coordinates, stability from the monodromy along each kept orbit, shooting as the
+    cross-check)."""
 
     step_max: float = Field(
         default=3.0,
@@ -253,7 +255,7 @@ class PairResponseOptions(_MeshModelOptions):
     method: ResponseMethod = Field(
         default="time",
         description="time: sweeps of time integrations (the sweeps option); continuation: the "
-        "periodic orbits traced in mesh frequency by shooting and pseudo-arc-length "
+        "periodic orbits traced in mesh frequency by harmonic balance and pseudo-arc-length "
         "continuation over [mesh_frequency_start_Hz, mesh_frequency_stop_Hz], with Floquet "
         "stability, folds and bifurcations (points, sweeps and spacing unused).",
     )
