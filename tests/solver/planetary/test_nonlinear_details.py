@@ -26,7 +26,8 @@ def test_histories_and_segment_states_of_the_window() -> None:
     """The helical set at 1000 Hz: 8 meshes × 256 samples (4 recorded cycles); the DTE history
     about its mean has the point's RMS DTE (1e-12); the segment forces of the directly evaluated
     contact-line model sum to the kernel's mesh force within 1e-9 of the mean force at every
-    pattern sample (at most 128; measured 2.7e-15), and the sun's β history moves by its RMS rotation."""
+    pattern sample (at most 128; measured 2.7e-15), and the sun's β history moves by its RMS
+    rotation."""
     gears = gear_set(PlanetaryGearsDesign.model_validate(nonlinear_design(False)))
     setup = prepare_nonlinear(gears, set_mesh_phases(gears), 0.05)
     steady, _, steps = steady_from_linear(setup, MESH_FREQUENCY_HZ)
