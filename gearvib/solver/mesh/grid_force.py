@@ -213,6 +213,65 @@ def grid_resultants(
     return scale * sums[1], scale * sums[2], scale * sums[3]
 
 
+@njit(cache=True)
+def held_set_tangent(
+    constants: np.ndarray,
+    count: np.ndarray,
+    table: np.ndarray,
+    scratch: np.ndarray,
+    position: float,
+    steps: np.ndarray,
+    tangent: np.ndarray,
+) -> bool:
+    """∂(F, Σ f_i A_p,i, Σ f_i A_g,i)/∂(ρ, θp, θg) (3 × 3) with the contact set held, into
+    ``tangent``, from the δ_i and δ_b that :func:`grid_resultants` has just left in ``scratch``
+    at ``position``; returns whether that set is held while each coordinate alone moves by up
+    to its step in ``steps`` (m, rad, rad).
+
+    With the set held the segment forces are linear in the coordinates (Eq. 2.1:
+    ∂δ_i/∂z = a_i = (1, −A_p,i, −A_g,i)), so the tangent is a sum over the loaded segments, and
+    where the set is held over the steps it equals central differences over them (up to
+    rounding). Eq. (2.30): f_i = s l_i δ_i, s = k_b k_c / (k_b + k_c Σ l); in series,
+    f_i = k_c l_i (δ_i − δ_b) with ∂δ_b/∂z = k_c Σ l_i a_i / (k_b + k_c Σ l). The set moves
+    by δ_b's change, so it is held when |δ_i − δ_b| exceeds |a_ij − ∂δ_b/∂z_j| h_j.
+    """
+    p = int(constants[_P])
+    k = int(np.floor(position * p + 0.5)) % p
+    n, rows = count[k], table[k]
+    delta, d_b = scratch[_SCRATCH : _SCRATCH + n], scratch[0]
+    k_c, k_b = constants[_K_C], constants[_K_B]
+    tangent[:, :] = 0.0
+    total = 0.0
+    weights, arms, sums = np.empty(3), np.empty(3), np.zeros(3)
+    for i in range(n):
+        if delta[i] > d_b:
+            length = rows[LENGTH, i]
+            weights[0], weights[1], weights[2] = 1.0, rows[ARM_P, i], rows[ARM_G, i]
+            arms[0], arms[1], arms[2] = 1.0, -rows[ARM_P, i], -rows[ARM_G, i]
+            total += length
+            for r in range(3):
+                sums[r] += length * weights[r]
+                for j in range(3):
+                    tangent[r, j] += length * weights[r] * arms[j]
+    moved = np.empty(3)
+    moved[0] = k_c * sums[0] / (k_b + k_c * total)
+    moved[1] = -k_c * sums[1] / (k_b + k_c * total)
+    moved[2] = -k_c * sums[2] / (k_b + k_c * total)
+    if int(constants[_LAW]) == SERIES:
+        for r in range(3):
+            for j in range(3):
+                tangent[r, j] = k_c * (tangent[r, j] - sums[r] * moved[j])
+    else:
+        tangent[:, :] *= k_b * k_c / (k_b + k_c * total)
+    for i in range(n):
+        gap = abs(delta[i] - d_b)
+        arms[0], arms[1], arms[2] = 1.0, -rows[ARM_P, i], -rows[ARM_G, i]
+        for j in range(3):
+            if gap <= (abs(arms[j] - moved[j]) * steps[j]) * (1.0 + 1e-9) + 1e-15:
+                return False
+    return True
+
+
 # Not disk-cached: it calls generalized_from_resultants of force.py (see _tabulate).
 @njit
 def grid_force_kernel(

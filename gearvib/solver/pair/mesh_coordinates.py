@@ -21,7 +21,7 @@ import numpy as np
 from numba import njit
 
 from gearvib.solver.mesh.force import PairMesh
-from gearvib.solver.mesh.grid_force import grid_resultants
+from gearvib.solver.mesh.grid_force import grid_resultants, held_set_tangent
 
 APPROACH_STEP_M = 1e-6
 """Central-difference step of the approach ρ (and, over the face half-width, of the twists)."""
@@ -68,9 +68,30 @@ def force_and_tangent(  # type: ignore[no-untyped-def]
     tangent: np.ndarray,
     work: np.ndarray,
 ) -> None:
-    """f(z) (3,) into ``force`` and ∂f/∂z (3 × 3, central differences) into ``tangent``;
-    ``work`` is 2 × 3 scratch."""
+    """f(z) (3,) into ``force`` and ∂f/∂z (3 × 3, central differences over ``steps``) into
+    ``tangent``; ``work`` is 2 × 3 scratch. Where the contact set is held over the steps the
+    differences are those of a linear function, and the held-set tangent
+    (:func:`~gearvib.solver.mesh.grid_force.held_set_tangent`) is taken instead."""
     coordinate_force(grid, z[0], z[1], z[2], position, force)
+    if held_set_tangent(grid[0], grid[1], grid[2], grid[3], position, steps, tangent):
+        for j in range(3):
+            tangent[1, j] = -tangent[1, j]
+            tangent[2, j] = -tangent[2, j]
+        return
+    difference_tangent(grid, z, position, steps, tangent, work)
+
+
+@njit(cache=True)
+def difference_tangent(  # type: ignore[no-untyped-def]
+    grid,
+    z: np.ndarray,
+    position: float,
+    steps: np.ndarray,
+    tangent: np.ndarray,
+    work: np.ndarray,
+) -> None:
+    """∂f/∂z (3 × 3) by central differences over ``steps`` into ``tangent``; ``work`` is
+    2 × 3 scratch."""
     shifted = np.empty(3)
     for j in range(3):
         for side in range(2):

@@ -49,6 +49,10 @@ BALANCE_SAMPLES = 256
 BALANCE_TOLERANCE = 1e-2
 """Residual (µm of approach per coefficient) and Newton step at which the continuation's harmonic
 balance has converged (the tabulated force's non-smooth floor is above 1e-3)."""
+CORRECTION_FLOOR_UM = 0.5
+"""Correction (µm) allowed to any continuation step besides its share of the step: next to the
+folds of the mesh resonance a residual within ``BALANCE_TOLERANCE`` leaves the orbit up to about
+0.2 µm off (measured at 5757 Hz), which a tenfold tolerance (0.1 µm) took for a jump."""
 HB_STEP_TOLERANCE = 1e-6
 """Newton step (µm) at which harmonic balance has reached its non-smooth floor."""
 MEASURES = (
@@ -227,6 +231,7 @@ def continuation_settings(
         min_tangent_cosine=0.5,
         divergence=10.0,
         max_correction=0.5,
+        correction_floor=CORRECTION_FLOOR_UM,
     )
 
 
@@ -260,8 +265,9 @@ def trace_pair_orbits(
         doubled = MeshBalance(
             orbit, 2 * harmonics, base_periods=2, samples_per_cycle=BALANCE_SAMPLES
         )
-        for bifurcation in primary.bifurcations:
-            if bifurcation.type == "period-doubling" and not _joined(branches, bifurcation):
+        doublings = [f for f in primary.bifurcations if f.type == "period-doubling"]
+        for bifurcation in doublings:
+            if not _joined(branches, bifurcation, [f.parameter for f in doublings]):
                 x2, direction = doubled_start(single, doubled, bifurcation)
                 residual = ChordBalance(doubled, measures, settings.tolerance)
                 branch = continue_branch(
@@ -278,15 +284,23 @@ def trace_pair_orbits(
     return ContinuationResult(branches=[_with_states(b, hb) for b, hb in branches])
 
 
-def _joined(branches: list[tuple[Branch, MeshBalance]], bifurcation: Bifurcation) -> bool:
-    """A period-2 branch traced already rejoined the period-1 branch and spans this period
-    doubling: it joins the two, and tracing from here would follow it back."""
-    return any(
-        b.period_multiple == 2
-        and b.reason == REASON_REJOINED
-        and min(b.parameter) <= bifurcation.parameter <= max(b.parameter)
-        for b, _ in branches
-    )
+def _joined(
+    branches: list[tuple[Branch, MeshBalance]], bifurcation: Bifurcation, doublings: list[float]
+) -> bool:
+    """A period-2 branch traced already rejoined the period-1 branch at this period doubling
+    (``doublings``: the λ of all of them): it joins the two, and tracing from here would follow
+    it back. A rejoined branch ends at the doubling it spans or, as its orbits repeat every
+    cycle within :data:`PERIOD_ONE_DIFFERENCE` a few hertz before the doubling, at the one
+    nearest its last point other than the one it left."""
+    for b, _ in branches:
+        if b.period_multiple != 2 or b.reason != REASON_REJOINED:
+            continue
+        if min(b.parameter) <= bifurcation.parameter <= max(b.parameter):
+            return True
+        others = [d for d in doublings if d != b.parameter[0]]
+        if others and min(others, key=lambda d: abs(d - b.parameter[-1])) == bifurcation.parameter:
+            return True
+    return False
 
 
 def _with_states(branch: Branch, solver: MeshBalance) -> Branch:

@@ -67,8 +67,13 @@ class ContinuationSettings:
     converges)."""
     max_correction: float = np.inf
     """A step whose corrector moved the predicted point by more than this times the step (plus
-    ten times ``tolerance``, the corrector's own noise) is retried at half the step (a large
-    correction is the mark of a jump to another branch)."""
+    ``correction_floor``) is retried at half the step (a large correction is the mark of a jump
+    to another branch)."""
+    correction_floor: float = 0.0
+    """The corrector's own noise in the state, allowed to any correction besides
+    ``max_correction`` (at least ten times ``tolerance``; more where the residual's floor is
+    non-smooth and the Jacobian nearly singular, as next to a fold, where a residual within
+    ``tolerance`` leaves the point further off)."""
 
 
 def continue_branch(
@@ -128,7 +133,9 @@ def continue_branch(
             continue
         z_new, new, iterations = corrected
         t_new = tangent(new, t)
-        if _turned_back(z_new - z, t, t_new, settings.min_tangent_cosine):
+        if _turned_back(z_new - z, t, t_new, settings.min_tangent_cosine) or _retraced(
+            branch, z, z_new, settings.min_tangent_cosine
+        ):
             step *= 0.5
             if step < settings.step_min:
                 branch.reason = REASON_STALLED
@@ -153,8 +160,19 @@ def continue_branch(
 
 
 def _far(z: np.ndarray, predicted: np.ndarray, step: float, settings: ContinuationSettings) -> bool:
-    limit = settings.max_correction * step + 10.0 * settings.tolerance
+    floor = max(settings.correction_floor, 10.0 * settings.tolerance)
+    limit = settings.max_correction * step + floor
     return bool(np.linalg.norm(z - predicted) > limit)
+
+
+def _retraced(branch: Branch, z: np.ndarray, z_new: np.ndarray, cosine: float) -> bool:
+    """The step went back along the previous one: its chord makes an obtuse angle with the
+    chord that reached z (a corrector landing on the part of the branch already traced, which
+    the tangents alone miss where the Jacobians are noisy, as at a sharp fold)."""
+    if cosine <= -1.0 or len(branch.parameter) < 2:
+        return False
+    before = np.append(branch.y[-2], branch.parameter[-2])
+    return bool((z_new - z) @ (z - before) <= 0.0)
 
 
 def _turned_back(chord: np.ndarray, t: np.ndarray, t_new: np.ndarray, cosine: float) -> bool:

@@ -20,7 +20,10 @@ def test_multipliers_and_dte_agree_with_shooting_across_the_mesh_resonance() -> 
     orbit = table_2_1_orbits()
     settings = continuation_settings(5600.0, 6800.0, step_max=3.0)
     (branch,) = trace_pair_orbits(orbit, settings, switch_branches=False).branches
-    assert sorted(f.type for f in branch.bifurcations) == ["fold", "fold"]
+    # the two folds of the hysteresis; besides them only the Neimark–Sacker pairs of the
+    # resonant branch that a kept point happens to fall between (docs/validation.md)
+    types = [f.type for f in branch.bifurcations]
+    assert types.count("fold") == 2 and set(types) <= {"fold", "neimark-sacker"}
     period_map = PairPeriodMap(orbit)
     compared, unstable = 0, 0
     for k in range(0, len(branch.parameter), 4):
