@@ -30,6 +30,7 @@ services:
 
   api:
     build: .
+    restart: unless-stopped
     command: ["gearvib", "serve", "--host", "0.0.0.0", "--port", "8000"]
     environment: &gearvib-env
       GEARVIB_BROKER_URL: redis://redis:6379/0
@@ -52,6 +53,9 @@ services:
 
   worker:
     build: .
+    # Celery can stop with "Unrecoverable error" when the broker drops its connection at an
+    # unlucky moment (seen in the chaos run on a Redis restart): the container comes back.
+    restart: unless-stopped
     command: ["gearvib", "worker", "--concurrency", "2"]
     environment: *gearvib-env
     depends_on:
