@@ -53,8 +53,8 @@ services:
 
   worker:
     build: .
-    # Celery can stop with "Unrecoverable error" when the broker drops its connection at an
-    # unlucky moment (seen in the chaos run on a Redis restart): the container comes back.
+    # `gearvib worker` restarts its Celery node itself; this restarts the container if the
+    # supervisor itself ends (an out-of-memory kill, say).
     restart: unless-stopped
     command: ["gearvib", "worker", "--concurrency", "2"]
     environment: *gearvib-env

@@ -212,7 +212,8 @@ class RedisServer:
 
 
 class Worker:
-    """A ``gearvib worker`` node in its own process group (its pool processes are children)."""
+    """A ``gearvib worker`` in its own process group: the supervisor (``process``), its Celery
+    node (a child, started again when it exits on its own) and the node's pool processes."""
 
     def __init__(self, env: dict[str, str], log: Path, name: str, concurrency: int) -> None:
         self.name = name
@@ -234,9 +235,15 @@ class Worker:
             start_new_session=True,
         )
 
+    def node_pid(self) -> int | None:
+        """PID of the Celery node now running (None between two of its runs)."""
+        nodes = children(self.process.pid)
+        return nodes[0] if nodes else None
+
     def pool(self) -> list[int]:
         """PIDs of the node's pool processes."""
-        return children(self.process.pid)
+        node = self.node_pid()
+        return children(node) if node is not None else []
 
     def kill_node(self) -> None:
         """SIGKILL the node and its pool at once, as a machine failure would."""

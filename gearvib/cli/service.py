@@ -1,6 +1,7 @@
 """``gearvib serve`` and ``gearvib worker``: the long-running processes."""
 
 import argparse
+import sys
 from typing import Any
 
 from gearvib.cli.console import EXIT_INVALID, fail
@@ -29,7 +30,8 @@ def cmd_serve(args: argparse.Namespace) -> None:
 
 
 def cmd_worker(args: argparse.Namespace) -> None:
-    """Run a Celery worker for the configured broker."""
+    """Run a Celery worker for the configured broker, started again whenever it exits on its own
+    (:mod:`gearvib.cli.supervisor`) unless ``--no-restart``."""
     from gearvib.config import check_settings, get_settings
 
     try:
@@ -42,6 +44,12 @@ def cmd_worker(args: argparse.Namespace) -> None:
             EXIT_INVALID,
             "GEARVIB_BROKER_URL is not set: a worker needs a broker (e.g. redis://127.0.0.1:6379/0)",
         )
+    if not args.no_restart:
+        from gearvib.cli.supervisor import Supervisor
+        from gearvib.logs import configure_logging
+
+        configure_logging()
+        sys.exit(Supervisor(node_command(args)).run())
     from worker.celery_app import celery_app
 
     argv = [
@@ -53,6 +61,13 @@ def cmd_worker(args: argparse.Namespace) -> None:
     if args.hostname:
         argv.append(f"--hostname={args.hostname}")
     celery_app.worker_main(argv)
+
+
+def node_command(args: argparse.Namespace) -> list[str]:
+    """The command running this worker's Celery node in a process of its own."""
+    command = [sys.executable, "-m", "gearvib", "worker", "--no-restart"]
+    command += ["--concurrency", str(args.concurrency), "--log-level", args.log_level]
+    return command + (["--hostname", args.hostname] if args.hostname else [])
 
 
 def register(commands: Any) -> None:
@@ -71,4 +86,10 @@ def register(commands: Any) -> None:
     worker.add_argument("--concurrency", type=int, default=1, help="processes in this worker")
     worker.add_argument("--hostname", default=None, help="Celery node name")
     worker.add_argument("--log-level", default="INFO")
+    worker.add_argument(
+        "--no-restart",
+        action="store_true",
+        help="run the node in this process, not started again when it exits on its own "
+        "(for a supervisor of your own)",
+    )
     worker.set_defaults(handler=cmd_worker)

@@ -1,8 +1,10 @@
 """Leases on real Celery nodes (private redis-server, fresh PostgreSQL database): a node killed
 mid-chunk costs its chunk at most the lease plus a sweep, whatever the time limits (here the
 defaults: a 75-minute visibility timeout that would otherwise hold the chunk); SIGTERM lets the
-running chunk finish; SIGQUIT hands it back at once to the other node."""
+running chunk finish; SIGQUIT hands it back at once to the other node; a node process that
+dies on its own is started again by its supervisor."""
 
+import os
 import signal
 import socket
 import time
@@ -39,7 +41,7 @@ def cluster(tmp_path: Path, postgres_url: str) -> Iterator[Cluster]:
 
 def held_by(cluster: Cluster, job_id: str, node: Worker) -> list[int]:
     """Running chunks of ``job_id`` whose lease a pool process of ``node`` holds."""
-    prefix = f"{socket.gethostname()}:{node.process.pid}/"
+    prefix = f"{socket.gethostname()}:{node.node_pid()}/"
     with cluster.store.engine.connect() as connection:
         rows = connection.execute(
             select(chunks.c.idx).where(
@@ -121,3 +123,27 @@ def test_sigterm_lets_the_running_chunk_finish_and_sigquit_hands_it_back(cluster
         assert lost_counts(cluster, long["id"])[handed] == 0, "handed back, not lost"
         client.post(f"/api/v1/jobs/{long['id']}/cancel")
     assert not running_sweep_chunks(cluster.store, long["id"])
+
+
+def test_a_node_process_that_dies_on_its_own_is_started_again(cluster: Cluster) -> None:
+    """``gearvib worker`` supervises its Celery node (gearvib.cli.supervisor): the node process
+    killed alone — as the out-of-memory killer would, or as Celery's "Unrecoverable error" on a
+    dropped broker connection ends it — is replaced, its chunk comes back through its lease, and
+    the new node runs the next jobs."""
+    node = cluster.worker("one", concurrency=1)
+    first, pool = node.node_pid(), node.pool()
+    assert first is not None and len(pool) == 1
+    with httpx.Client(base_url=cluster.service.url, timeout=30) as client:
+        job = client.post("/api/v1/jobs", json=slow_sweep(4, periods=3000)).json()
+        wait_for(lambda: sweep_held_by(cluster, job["id"], node), 120, cluster.log)
+        (lost,) = sweep_held_by(cluster, job["id"], node)
+        os.kill(first, signal.SIGKILL)
+        killed = time.monotonic()
+        wait_for(lambda: node.node_pid() not in (None, first) and len(node.pool()) == 1, 60)
+        replaced = time.monotonic() - killed
+        print(f"node process killed: a new one with its pool after {replaced:.1f} s")
+        wait_for(lambda: not any(Path(f"/proc/{pid}").exists() for pid in pool), 60, cluster.log)
+        final = wait_for_job(client, job["id"], 300)
+        assert final["status"] == "succeeded", final
+        assert attempts(cluster.store, job["id"])[lost] == 2, "the lost chunk ran again"
+    assert node.process.poll() is None, "the supervisor still runs"

@@ -14,7 +14,8 @@ def test_celery_pool_processes_run_below_the_node(tmp_path: Path, postgres_url: 
     base = os.getpriority(os.PRIO_PROCESS, 0)
     with Cluster(tmp_path, postgres_url, {}) as cluster:
         node = cluster.worker("nice", concurrency=2, GEARVIB_WORKER_NICE=str(NICE))
-        assert niceness(node.process.pid) == base
+        node_pid = node.node_pid()
+        assert node_pid is not None and niceness(node_pid) == base
         pool = node.pool()
         assert len(pool) == 2
         expected = min(base + NICE, 19)
