@@ -4,12 +4,18 @@ no evaluation of user input."""
 import ast
 import socket
 from collections.abc import Iterator
+from functools import partial
 from pathlib import Path
 
 import httpx
 import pytest
 from support import REPO, Service, gearvib, load_example, service_env, wait_for_job
 
+TIMEOUT_S = 60.0
+"""httpx's default 5 s was not enough for a cold /openapi.json with three suites on two cores."""
+get, options, request = (
+    partial(call, timeout=TIMEOUT_S) for call in (httpx.get, httpx.options, httpx.request)
+)
 ORIGIN = "http://dashboard.example:8080"
 PROTECTED = [
     ("GET", "/api/v1/designs"),
@@ -76,20 +82,18 @@ def test_keys_new_prints_a_key_and_its_hash(key: tuple[str, str]) -> None:
 @pytest.mark.parametrize(("method", "path"), PROTECTED)
 def test_protected_routes_need_a_key(keyed: Service, method: str, path: str) -> None:
     body = {} if method in ("POST", "PUT") else None
-    assert_unauthorized(httpx.request(method, keyed.url + path, json=body))
+    assert_unauthorized(request(method, keyed.url + path, json=body))
     assert_unauthorized(
-        httpx.request(method, keyed.url + path, json=body, headers={"X-API-Key": "wrong"})
+        request(method, keyed.url + path, json=body, headers={"X-API-Key": "wrong"})
     )
     assert_unauthorized(
-        httpx.request(
-            method, keyed.url + path, json=body, headers={"Authorization": "Bearer wrong"}
-        )
+        request(method, keyed.url + path, json=body, headers={"Authorization": "Bearer wrong"})
     )
 
 
 def test_open_routes_stay_open(keyed: Service) -> None:
     for path in OPEN:
-        assert httpx.get(keyed.url + path).status_code == 200, path
+        assert get(keyed.url + path).status_code == 200, path
 
 
 def test_a_job_runs_with_either_header_and_its_result_needs_the_key(
@@ -105,14 +109,11 @@ def test_a_job_runs_with_either_header_and_its_result_needs_the_key(
         result = http.get(f"/api/v1/jobs/{job['id']}/result")
         assert result.status_code == 200
     for path in (f"/api/v1/jobs/{job['id']}/result", f"/api/v1/jobs/{job['id']}/spec"):
-        assert_unauthorized(httpx.get(keyed.url + path))
-        assert httpx.get(keyed.url + path, headers={"X-API-Key": key[0]}).status_code == 200
-        assert (
-            httpx.get(keyed.url + path, headers={"X-API-Key": "second-plain-key"}).status_code
-            == 200
-        )
+        assert_unauthorized(get(keyed.url + path))
+        assert get(keyed.url + path, headers={"X-API-Key": key[0]}).status_code == 200
+        assert get(keyed.url + path, headers={"X-API-Key": "second-plain-key"}).status_code == 200
     assert (
-        httpx.get(
+        get(
             f"{keyed.url}/api/v1/jobs/{job['id']}/result", headers={"X-API-Key": key[1]}
         ).status_code
         == 401
@@ -120,7 +121,7 @@ def test_a_job_runs_with_either_header_and_its_result_needs_the_key(
 
 
 def test_openapi_documents_the_keys_when_they_are_on(keyed: Service, client: httpx.Client) -> None:
-    keyed_doc = httpx.get(keyed.url + "/openapi.json").json()
+    keyed_doc = get(keyed.url + "/openapi.json").json()
     operation = keyed_doc["paths"]["/api/v1/jobs/{job_id}/result"]["get"]
     assert operation["security"] and "401" in operation["responses"]
     assert {"HTTPBearer", "APIKeyHeader"} <= set(keyed_doc["components"]["securitySchemes"])
@@ -141,7 +142,7 @@ def test_cors_is_closed_by_default(client: httpx.Client) -> None:
 
 
 def test_cors_opens_exactly_the_configured_origin(keyed: Service) -> None:
-    preflight = httpx.options(
+    preflight = options(
         keyed.url + "/api/v1/jobs",
         headers={
             "Origin": ORIGIN,
@@ -151,9 +152,9 @@ def test_cors_opens_exactly_the_configured_origin(keyed: Service) -> None:
     )
     assert preflight.status_code == 200
     assert preflight.headers["access-control-allow-origin"] == ORIGIN
-    refused = httpx.get(keyed.url + "/api/v1/jobs", headers={"Origin": "http://evil.example"})
+    refused = get(keyed.url + "/api/v1/jobs", headers={"Origin": "http://evil.example"})
     assert "access-control-allow-origin" not in refused.headers
-    unauthorized = httpx.get(keyed.url + "/api/v1/jobs", headers={"Origin": ORIGIN})
+    unauthorized = get(keyed.url + "/api/v1/jobs", headers={"Origin": ORIGIN})
     assert (
         unauthorized.status_code == 401
         and unauthorized.headers["access-control-allow-origin"] == ORIGIN

@@ -146,14 +146,16 @@ def test_processes_refuse_to_start_with_a_lease_shorter_than_the_heartbeat(
 
 
 def test_the_lease_is_renewed_while_the_chunk_sits_in_one_numba_call(tmp_path: Path) -> None:
-    """One sweep frequency of 12 000 periods is one compiled call of 2.4 s or more; over 8 s of
-    such calls the lease (1.5 s, renewed every 0.3 s by the service, not by the computing
-    process) never runs out and the chunk is never dispatched again; then the job is cancelled."""
+    """One sweep frequency of 24 000 periods is one compiled call of 4.8 s or more; over 8 s of
+    such calls the lease (3 s, renewed every 0.3 s by the service, not by the computing
+    process, whose own thread would wait out each call) never runs out and the chunk is never
+    dispatched again; then the job is cancelled. (With a 1.5 s lease and three suites on the
+    two cores, one renewal came 0.2 s late.)"""
     with embedded_service(
-        tmp_path, 1, GEARVIB_CHUNK_LEASE_S="1.5", GEARVIB_CHUNK_HEARTBEAT_S="0.3"
+        tmp_path, 1, GEARVIB_CHUNK_LEASE_S="3.0", GEARVIB_CHUNK_HEARTBEAT_S="0.3"
     ) as (service, store):
         with httpx.Client(base_url=service.url, timeout=30) as client:
-            job = client.post("/api/v1/jobs", json=slow_sweep(4, periods=12000)).json()
+            job = client.post("/api/v1/jobs", json=slow_sweep(4, periods=24000)).json()
             wait_for(lambda: running_sweep_chunks(store, job["id"]), 120, service.log)
             (idx,) = running_sweep_chunks(store, job["id"])
             seen, late = [], []
